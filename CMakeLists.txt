@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(passforge VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PASSFORGE_BUILD_TESTS "Build the test suite" ON)
+option(PASSFORGE_BUILD_BENCH "Build the benchmarks" ON)
+option(PASSFORGE_WERROR "Treat warnings as errors" OFF)
+
+include(cmake/Dependencies.cmake)
+
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports a false -Wrestrict in std::string operator+ at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(PASSFORGE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Where the read-only shared data lives (scenes, textures, envmaps).
+set(PASSFORGE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared test data")
+
+if(PASSFORGE_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
+# One library holds everything; each room adds its own sources and tests.
+add_library(passforge_lib STATIC)
+target_include_directories(passforge_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
+target_link_libraries(passforge_lib PUBLIC passforge::deps)
+target_compile_definitions(passforge_lib PUBLIC
+  PASSFORGE_VERSION="${PROJECT_VERSION}"
+  PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+include(cmake/Testing.cmake)
+if(PASSFORGE_BUILD_TESTS)
+  # Test-only shaders and scenes shared by the render-core tests.
+  add_library(passforge_test_support STATIC tests/support/test_shaders.cpp)
+  target_include_directories(passforge_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(passforge_test_support PUBLIC passforge_lib)
+  target_compile_definitions(passforge_test_support PRIVATE
+    PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
+endif()
+
+add_subdirectory(src/core)
+add_subdirectory(src/io)
+add_subdirectory(src/shading)
+add_subdirectory(passes)
+add_subdirectory(src/scene)
+add_subdirectory(src/render)
+add_subdirectory(src/comp)
+add_subdirectory(src/diff)
+add_subdirectory(src/cmd)
+
+if(PASSFORGE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(PASSFORGE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,187 @@
+// mib_glossy_reflection: multi-sampled glossy reflection (perturbed normals,
+// optional anisotropy) added on top of a base material, with a distance limit
+// that fades to the environment, per-sample edge weighting and dispersion.
+#include <algorithm>
+
+#include "passes/glossy_sampling.h"
+#include "passes/shader_types.h"
+#include "shading/shading_context.h"
+
+namespace pf {
+namespace {
+
+// Stands in for the environment on misses when it is looked up once instead.
+class NoEnvironment final : public Shader {
+ public:
+  Color eval(ShadingContext&) const override { return Color(0.f, 0.f, 0.f, 0.f); }
+};
+
+class MibGlossyReflection final : public Shader {
+ public:
+  MibGlossyReflection(const ShaderInputs& in, GlossyPattern pattern)
+      : base_(in.get("base_material")),
+        reflectionColor_(in.get("reflection_color")),
+        maxDistance_(in.get("max_distance")),
+        falloff_(in.get("falloff")),
+        environmentColor_(in.get("environment_color")),
+        baseWeight_(in.get("reflection_base_weight")),
+        edgeWeight_(in.get("reflection_edge_weight")),
+        edgeFactor_(in.get("edge_factor")),
+        environment_(in.get("environment")),
+        samples_(in.get("samples")),
+        uSpread_(in.get("u_spread")),
+        vSpread_(in.get("v_spread")),
+        uAxis_(in.get("u_axis")),
+        vAxis_(in.get("v_axis")),
+        dispersion_(in.get("dispersion")),
+        singleEnvSample_(in.get("single_env_sample").boolean()),
+        spectrum_(in.get("spectrum").value.colors),
+        pattern_(pattern) {}
+
+  bool writesLightingTerms() const override { return true; }
+
+  Color eval(ShadingContext& ctx) const override {
+    Color base = evalMaterialLayer(base_.link, ctx);
+    Color added = reflection(ctx);
+    ctx.addTerm(Term::GlossyReflection, added);
+    Color result = base + added;
+    result.a = 1.f;
+    return result;
+  }
+
+ private:
+  // What the shader adds to its base material (alpha 0).
+  Color reflection(ShadingContext& ctx) const {
+    const float baseWeight = baseWeight_.scalar(ctx), edgeWeight = edgeWeight_.scalar(ctx);
+    if (baseWeight <= 0.f && edgeWeight <= 0.f) return Color(0.f, 0.f, 0.f, 0.f);
+    const GlossySampling s =
+        glossySampling(ctx, samples_.integer(), uSpread_.scalar(ctx), vSpread_.scalar(ctx));
+    const SurfacePoint& hit = ctx.hit;
+    const TangentFrame frame =
+        glossyFrame(hit, s.uSpread != s.vSpread, uAxis_.vector(ctx), vAxis_.vector(ctx));
+    const float maxDistance = std::max(0.f, maxDistance_.scalar(ctx));
+    const float falloff = falloff_.scalar(ctx);
+    const float edgeFactor = edgeFactor_.scalar(ctx);
+    const float dispersion = std::clamp(dispersion_.scalar(ctx), 0.f, 1.f);
+    const Shader* environment = environment_.link;  // else the material's, else the camera's
+
+    // The context the rays start from: misses see this shader's environment
+    // (or nothing, when it is looked up once afterwards); nested glossy
+    // shaders take one sample.
+    ShadingContext from = ctx;
+    from.setTermSink(nullptr);
+    from.insideGlossySamples = ctx.insideGlossySamples || s.count > 1;
+    if (singleEnvSample_)
+      from.materialEnvironment = &noEnvironment_;
+    else if (environment)
+      from.materialEnvironment = environment;
+
+    const Vec3 mirror = reflect(hit.I, hit.N);
+    const uint32_t n = static_cast<uint32_t>(s.count);
+    Color work, envSum, envWeight;
+    int counted = 0;
+    bool mirrorUsed = false;
+    for (uint32_t i = 0; i < n; ++i) {
+      Vec2 offset(0.f, 0.f);
+      Vec3 normal = hit.N;
+      if (!s.mirror) {
+        offset = glossyDiscOffset(glossySample(ctx, nodeId(), pattern_, i, n));
+        normal = perturbNormal(hit.N, frame, offset, s.uSpread, s.vSpread);
+      }
+      Vec3 d = reflect(hit.I, normal);
+      float cosIn = dot(hit.I, normal);
+      if (dot(d, hit.Ng) < 0.f) {  // below the surface: once the mirror ray, then skipped
+        if (mirrorUsed) continue;
+        mirrorUsed = true;
+        d = mirror;
+        cosIn = hit.dotNd;
+      }
+      ++counted;
+      const float w = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
+      const Color tint = dispersion > 0.f ? dispersionTint(spectrum_, dispersion, offset)
+                                          : Color(1.f, 1.f, 1.f, 1.f);
+      const TraceResult tr =
+          ctx.scene().trace(from, d, RayKind::Reflection, maxDistance, glossyTraceId(nodeId(), i));
+      float envShare = w;
+      if (tr.hit) {
+        const float f =
+            maxDistance > 0.f ? glossyDistanceFade(tr.distance, maxDistance, falloff) : 1.f;
+        work += rgbProduct(tint, tr.color) * (f * w);
+        envShare = (1.f - f) * w;
+        if (envShare > 0.f && !singleEnvSample_)
+          envSum += rgbProduct(tint, ctx.scene().environment(ctx, d, environment)) * envShare;
+      } else if (!singleEnvSample_) {
+        envSum += rgbProduct(tint, tr.color) * w;  // the environment along d
+      }
+      if (singleEnvSample_) envWeight += tint * envShare;
+    }
+    if (counted == 0) return Color(0.f, 0.f, 0.f, 0.f);
+    const float inv = 1.f / static_cast<float>(counted);
+    Color envPart = envSum * inv;
+    if (singleEnvSample_ && !envWeight.isBlack())
+      envPart = rgbProduct(envWeight * inv, ctx.scene().environment(ctx, mirror, environment));
+    return rgbProduct(work * inv, reflectionColor_.color(ctx)) +
+           rgbProduct(envPart, environmentColor_.color(ctx));
+  }
+
+  Input base_, reflectionColor_, maxDistance_, falloff_, environmentColor_, baseWeight_,
+      edgeWeight_, edgeFactor_, environment_, samples_, uSpread_, vSpread_, uAxis_, vAxis_,
+      dispersion_;
+  bool singleEnvSample_;
+  std::vector<Color> spectrum_;
+  GlossyPattern pattern_;
+  NoEnvironment noEnvironment_;
+};
+
+std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildContext&) {
+  return createGlossyReflection(inputs, GlossyPattern::Qmc);
+}
+
+}  // namespace
+
+std::unique_ptr<Shader> createGlossyReflection(const ShaderInputs& inputs, GlossyPattern pattern) {
+  return std::make_unique<MibGlossyReflection>(inputs, pattern);
+}
+
+const ShaderType& mibGlossyReflectionType() {
+  static const ShaderType type{
+      "mib_glossy_reflection",
+      "Multi-sampled glossy reflection added on top of a base material.",
+      {
+          shaderParam("base_material", "Surface the reflections are added to (its own passes)."),
+          colorParam("reflection_color", Color(0.f, 0.f, 0.f, 0.f),
+                     "Multiplier of reflected objects."),
+          scalarParam("max_distance", 0.f,
+                      "Reach of reflection rays; 0 = unlimited. Hits fade to the environment "
+                      "as their distance approaches it."),
+          scalarParam("falloff", 2.f,
+                      "Power of the fade: (1 - t / max_distance)^falloff; <= 0 means 2."),
+          colorParam("environment_color", Color(0.f, 0.f, 0.f, 0.f),
+                     "Multiplier of the environment seen by missing or faded rays."),
+          scalarParam("reflection_base_weight", 0.2f, "Weight where the surface faces the ray."),
+          scalarParam("reflection_edge_weight", 1.f, "Weight at grazing angles (edges)."),
+          scalarParam("edge_factor", 5.f,
+                      "Narrowness of the edge: edge = (1 + min(dot(I, n), 0))^edge_factor."),
+          shaderParam("environment",
+                      "Environment for this shader; else the material's, else the scene's."),
+          booleanParam("single_env_sample", true,
+                       "Look the environment up once along the mirror direction, weighted by "
+                       "the samples that needed it, instead of once per sample."),
+          integerParam("samples", 16, "Glossy rays per shading point; 0 = one mirror ray."),
+          scalarParam("u_spread", 0.5f, "Normal perturbation along u."),
+          scalarParam("v_spread", 0.5f,
+                      "Normal perturbation along v; differing spreads are anisotropic."),
+          vectorParam("u_axis", Vec3(0.f),
+                      "Anisotropy u direction (world); 0 = dP/du, else the object's Z axis."),
+          vectorParam("v_axis", Vec3(0.f), "Anisotropy v direction (world); 0 = cross(N, u)."),
+          scalarParam("dispersion", 0.f,
+                      "Faux chromatic aberration, 0 (none) to 1 (the full spectrum)."),
+          colorArrayParam("spectrum", defaultGlossySpectrum(),
+                          "Colors of the dispersion \"rainbow\", interpolated linearly."),
+      },
+      create,
+  };
+  return type;
+}
+
+}  // namespace pf

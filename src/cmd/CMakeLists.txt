@@ -1,0 +1,40 @@
+add_executable(passforge
+  main.cpp
+  render_command.cpp
+  bake_command.cpp
+  info_command.cpp
+  diff_command.cpp
+  comp_command.cpp
+  sheet_command.cpp
+  shaders_command.cpp
+)
+target_link_libraries(passforge PRIVATE passforge_lib)
+
+if(PASSFORGE_BUILD_TESTS)
+  # docs/shader-reference.md is generated from the parameter tables; it must be current
+  # (regenerate: passforge shaders --markdown > docs/shader-reference.md).
+  add_test(NAME shader_reference_doc_is_current
+    COMMAND sh -c "\"$1\" shaders --markdown | diff -u \"$2\" -" sh $<TARGET_FILE:passforge>
+            ${CMAKE_SOURCE_DIR}/docs/shader-reference.md)
+  # passforge info: JSON for a shared EXR, and exit code 2 for a file that is not there.
+  add_test(NAME passforge_info_json
+    COMMAND passforge info --json ${PASSFORGE_SHARED_DIR}/envmaps/studio.exr)
+  set_tests_properties(passforge_info_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"class\": \"beauty\",\n *\"name\": \"beauty\"")
+  add_test(NAME passforge_info_missing_file_exits_2
+    COMMAND sh -c "\"$1\" info no-such-file.exr; test $? -eq 2" sh $<TARGET_FILE:passforge>)
+endif()
+
+if(PASSFORGE_BUILD_TESTS)
+  # passforge bake: the example's bake step at a small size, and exit code 2 for an unknown instance.
+  add_test(NAME passforge_bake_example
+    COMMAND passforge bake examples/bake-bent-normals.json --instance floor --shader floor_bent
+            --resolution 24 --half -o ${CMAKE_BINARY_DIR}/bake-test-floor-bent.exr
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(passforge_bake_example PROPERTIES
+    PASS_REGULAR_EXPRESSION "baked 'floor' with 'floor_bent': 24x24 texels, 576 on the surface")
+  add_test(NAME passforge_bake_unknown_instance_exits_2
+    COMMAND sh -c "\"$1\" bake examples/bake-bent-normals.json --instance nope -o x.exr; test $? -eq 2"
+            sh $<TARGET_FILE:passforge>
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()

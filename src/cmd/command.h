@@ -1,0 +1,21 @@
+// The subcommand seam: each file in src/cmd registers its options and returns
+// the action main() runs when that subcommand was chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace pf {
+
+// Returns the process exit code (see docs/cli.md).
+using CommandAction = std::function<int()>;
+
+CommandAction setupRenderCommand(CLI::App& sub);
+CommandAction setupInfoCommand(CLI::App& sub);
+CommandAction setupCompCommand(CLI::App& sub);
+CommandAction setupSheetCommand(CLI::App& sub);
+CommandAction setupDiffCommand(CLI::App& sub);
+CommandAction setupBakeCommand(CLI::App& sub);
+CommandAction setupShadersCommand(CLI::App& sub);
+
+}  // namespace pf

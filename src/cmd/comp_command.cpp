@@ -1,0 +1,57 @@
+// passforge comp IN.exr -o OUT: recombine passes with a recipe (docs/compositing.md).
+#include <fmt/core.h>
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "cmd/command.h"
+#include "comp/comp_runner.h"
+
+namespace pf {
+
+CommandAction setupCompCommand(CLI::App& sub) {
+  auto options = std::make_shared<CompOptions>();
+  auto quiet = std::make_shared<bool>(false);
+  sub.add_option("input", options->input, "Multilayer OpenEXR (single- or multi-part, any writer)")
+      ->required();
+  sub.add_option("-o,--output", options->output,
+                 "Output: .exr (keeps the input's pixel types, windows and metadata) or "
+                 ".png/.jpg/.tif (through the OCIO display/view)")
+      ->required();
+  sub.add_option("--recipe", options->recipeFile,
+                 "Recipe JSON; default: the recipe stored in the file (passforge/recipe), else "
+                 "the sum of its lighting passes");
+  sub.add_option("--gain", options->gains,
+                 "PASS=STOPS or PASS=R,G,B: scale a layer as it is read (repeatable), e.g. "
+                 "--gain diffuse=1 --gain key=1,0.9,0.8")
+      ->take_all();
+  sub.add_option("--display", options->display, "OCIO display for image outputs (default: sRGB)");
+  sub.add_option("--view", options->view, "OCIO view for image outputs (default: the display's)");
+  sub.add_option("--ocio", options->colorConfig,
+                 "OCIO config (default: $OCIO, else the bundled config/passforge.ocio)");
+  sub.add_option("--bits", options->bits,
+                 "Bits per channel of image outputs: 8 or 16 "
+                 "(default 8; 16 for TIFF)");
+  sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--strip-rows", options->stripRows,
+                 "Scanlines processed at once (default: chosen from the file)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
+  sub.footer(
+      "Reads only the channels the recipe uses, a strip of scanlines at a time, and writes the\n"
+      "result atomically (nothing is left behind on failure).\n"
+      "Exit codes: 0 success, 1 runtime failure (e.g. cannot write the output), 2 bad input\n"
+      "(unreadable or non-EXR input, bad recipe, unknown layer, channel-count mismatch).");
+
+  return [options, quiet] {
+    CompReport report = runComp(*options);
+    if (!*quiet)
+      fmt::print("wrote {} ({}x{}, {}) with {}; read {}\n", options->output, report.width,
+                 report.height, fmt::join(report.channels, ","), report.recipeOrigin,
+                 fmt::join(report.layersRead, ", "));
+    return 0;
+  };
+}
+
+}  // namespace pf

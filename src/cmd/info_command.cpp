@@ -1,0 +1,52 @@
+// passforge info FILE.exr [--json]: parts, layers, channels and metadata of an EXR.
+#include <fmt/core.h>
+
+#include <memory>
+#include <string>
+
+#include "cmd/command.h"
+#include "core/error.h"
+#include "io/exr_describe.h"
+#include "io/exr_reader.h"
+
+namespace pf {
+
+namespace {
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+};
+}  // namespace
+
+CommandAction setupInfoCommand(CLI::App& sub) {
+  auto options = std::make_shared<InfoOptions>();
+  sub.add_option("file", options->file, "OpenEXR file (single- or multi-part, any writer)")
+      ->required();
+  sub.add_flag("--json", options->json,
+               "Print one JSON object {\"file\", \"parts\", \"layers\"} instead of text "
+               "(schema: docs/exr-layout.md)");
+  sub.footer(
+      "Lists every part (name, compression, data and display window, tiled or scanline), every\n"
+      "layer (channels grouped by the name before the last dot; bare R,G,B,A is 'beauty')\n"
+      "with its pass class and per-channel pixel type, and all header attributes (matrices as\n"
+      "16 numbers, row by row). Pass classes come from the passforge/passes attribute, else\n"
+      "they are guessed from the layer name.\n"
+      "Exit codes: 0 success, 2 missing, unreadable or non-EXR file.");
+
+  return [options] {
+    std::unique_ptr<ExrFile> file;
+    try {
+      file = ExrFile::open(options->file);
+    } catch (const RuntimeError& e) {
+      throw InputError(e.what());  // for info, the file is the user's input
+    }
+    nlohmann::json description = describeExr(*file);
+    if (options->json)
+      fmt::print("{}\n", description.dump(2));
+    else
+      fmt::print("{}", formatExrDescription(description));
+    return 0;
+  };
+}
+
+}  // namespace pf

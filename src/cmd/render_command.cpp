@@ -1,0 +1,153 @@
+// passforge render: scene file -> multilayer EXR + color-managed preview.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+
+#include "cmd/command.h"
+#include "core/error.h"
+#include "io/exr_writer.h"
+#include "io/preview_writer.h"
+#include "render/render_job.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_parser.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct RenderArgs {
+  std::string scene;
+  std::string output;
+  std::string preview;
+  int threads = 0;
+  std::vector<int> region;
+  std::string resolution;
+  int samples = 0;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
+  if (!args.resolution.empty()) {
+    int w = 0, h = 0;
+    char x = 0;
+    if (std::sscanf(args.resolution.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') ||
+        w <= 0 || h <= 0 || w > 65536 || h > 65536)
+      throw InputError("--resolution '" + args.resolution +
+                       "' is not WIDTHxHEIGHT with sizes from 1 to 65536");
+    desc.options.width = w;
+    desc.options.height = h;
+  }
+  if (args.samples != 0) {
+    if (args.samples < 0 || args.samples > 65536)
+      throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
+    desc.options.samples = args.samples;
+  }
+  if (!args.output.empty()) desc.outputs.exr = args.output;
+  if (!args.preview.empty()) desc.outputs.preview = args.preview;
+}
+
+// Output folders are created like a render farm's would be; a path that cannot
+// be a folder (e.g. under a file) is a runtime failure naming it.
+void createParentDirectory(const std::string& file) {
+  fs::path parent = fs::path(file).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec)
+    throw RuntimeError("cannot create the output folder '" + parent.string() +
+                       "': " + ec.message());
+}
+
+std::string previewPath(const OutputDesc& out) {
+  if (out.preview == "none") return "";
+  if (!out.preview.empty()) return out.preview;
+  return fs::path(out.exr).replace_extension(".png").string();
+}
+
+int runRender(const RenderArgs& args) {
+  auto t0 = Clock::now();
+  auto seconds = [](Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  };
+
+  SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders());
+  applyCommandLine(args, desc);
+  ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
+  validateExrWriteOptions(exrOptions);
+  double parseSeconds = seconds(t0);
+
+  auto t1 = Clock::now();
+  BuiltScene built = buildScene(desc, builtinShaders());
+  double buildSeconds = seconds(t1);
+
+  RenderJobOptions options;
+  options.threads = args.threads;
+  options.progress = !args.quiet;
+  if (!args.region.empty())
+    options.region = Region{args.region[0], args.region[1], args.region[2], args.region[3]};
+  RenderJobResult result = renderBuiltScene(desc, built, options);
+  for (const std::string& w : result.warnings) fmt::print(stderr, "passforge: warning: {}\n", w);
+
+  auto t2 = Clock::now();
+  createParentDirectory(desc.outputs.exr);
+  writeExr(desc.outputs.exr, result.image, exrOptions);
+  std::string preview = previewPath(desc.outputs);
+  if (!preview.empty()) {
+    createParentDirectory(preview);
+    writePreview(preview, result.image, *built.color, desc.options.color.display,
+                 desc.options.color.view);
+  }
+
+  RenderStats& stats = result.stats;
+  stats.phases.insert(stats.phases.begin(), {{"parse", parseSeconds}, {"build", buildSeconds}});
+  stats.phases.push_back({"write", seconds(t2)});
+  if (!args.quiet) {
+    fmt::print("{}", stats.format());
+    fmt::print("wrote {}{}\n", desc.outputs.exr, preview.empty() ? "" : " and " + preview);
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandAction setupRenderCommand(CLI::App& sub) {
+  auto args = std::make_shared<RenderArgs>();
+  sub.add_option("scene", args->scene, "Scene file (.json; comments allowed)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub.add_option("-o,--output", args->output, "Output EXR (default: outputs.exr of the scene)");
+  sub.add_option("--preview", args->preview,
+                 "Preview image (.png/.jpg/.tif; 'none' to skip; default: the EXR name with .png)");
+  sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  sub.add_option("--region", args->region,
+                 "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (the EXR data window); "
+                 "the pixels equal those of the full frame")
+      ->expected(4)
+      ->type_name("X0 Y0 X1 Y1");
+  sub.add_option("--resolution", args->resolution, "Override options.width/height, e.g. 1280x720")
+      ->type_name("WxH");
+  sub.add_option("--samples", args->samples, "Override options.samples (camera samples per pixel)");
+  sub.add_option("--set", args->overrides,
+                 "Override any scene value before parsing, e.g. --set options.shadows=false "
+                 "--set shaders.floor.params.exponent=40 (VALUE is JSON, else a string)")
+      ->type_name("KEY=VALUE");
+  sub.add_flag("-q,--quiet", args->quiet, "No progress bar and no statistics");
+  sub.footer(
+      "Renders a scene file (JSON, docs/scene-format.md) to a multilayer OpenEXR with the\n"
+      "requested passes (docs/passes.md) and an 8-bit preview of beauty through the OCIO\n"
+      "display/view (docs/color.md).\n\n"
+      "Examples:\n"
+      "  passforge render examples/cornell.json -o cornell.exr\n"
+      "  passforge render scene.json --resolution 1920x1080 --samples 16 --threads 8\n"
+      "  passforge render scene.json --region 0 0 64 64 -o corner.exr\n"
+      "Exit codes: 0 success, 1 runtime failure, 2 bad scene or arguments.");
+  return [args] { return runRender(*args); };
+}
+
+}  // namespace pf

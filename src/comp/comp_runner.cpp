@@ -1,0 +1,359 @@
+#include "comp/comp_runner.h"
+
+#include <fmt/core.h>
+#include <fmt/format.h>
+#include <tbb/concurrent_queue.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "comp/chunk_rows.h"
+#include "comp/comp_output.h"
+#include "comp/comp_program.h"
+#include "comp/recipe_source.h"
+#include "core/error.h"
+#include "io/color_manager.h"
+#include "io/exr_reader.h"
+
+namespace pf {
+namespace {
+
+// Bad input files are the user's to fix: exit 2, not 1.
+std::unique_ptr<ExrFile> openInputExr(const std::string& path) {
+  try {
+    return ExrFile::open(path);
+  } catch (const RuntimeError& e) {
+    throw InputError(e.what());
+  }
+}
+
+std::string describeLayer(const LayerInfo& layer) {
+  std::vector<std::string> channels;
+  for (const ChannelInfo& c : layer.channels) channels.push_back(c.shortName);
+  return fmt::format("{} ({})", layer.name, fmt::join(channels, ","));
+}
+
+// The layers of the input and of any plate files the recipe names, opened on first use.
+class ExrCatalog final : public LayerCatalog {
+ public:
+  explicit ExrCatalog(const std::string& input) { files_[""] = open(input); }
+
+  const ExrFile& file(const std::string& name) const {
+    auto it = files_.find(name);
+    if (it == files_.end()) it = files_.emplace(name, open(name)).first;
+    return *it->second.file;
+  }
+
+  const std::vector<std::string>* findLayer(const std::string& file,
+                                            const std::string& layer) const override {
+    const Entry& entry = entryOf(file);
+    auto it = entry.channels.find(layer);
+    return it == entry.channels.end() ? nullptr : &it->second;
+  }
+
+  std::vector<std::string> describeLayers(const std::string& name) const override {
+    std::vector<std::string> out;
+    for (const LayerInfo& layer : file(name).layers()) out.push_back(describeLayer(layer));
+    return out;
+  }
+
+  std::string displayName(const std::string& name) const override {
+    return "'" + file(name).path() + "'";
+  }
+
+ private:
+  struct Entry {
+    std::unique_ptr<ExrFile> file;
+    std::map<std::string, std::vector<std::string>> channels;  // layer -> short names
+  };
+
+  static Entry open(const std::string& path) {
+    Entry entry;
+    entry.file = openInputExr(path);
+    for (const LayerInfo& layer : entry.file->layers())
+      for (const ChannelInfo& c : layer.channels) entry.channels[layer.name].push_back(c.shortName);
+    return entry;
+  }
+
+  const Entry& entryOf(const std::string& name) const {
+    file(name);
+    return files_.at(name);
+  }
+
+  mutable std::map<std::string, Entry> files_;
+};
+
+const ChannelInfo* channelInfo(const ExrFile& file, const ChannelRef& ref) {
+  const LayerInfo* layer = file.findLayer(ref.layer);
+  for (const ChannelInfo& c : layer->channels)
+    if (c.shortName == ref.channel) return &c;
+  return nullptr;  // compileRecipe only names channels the catalog listed
+}
+
+struct Window {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+Window dataWindowOf(const PartInfo& part) {
+  return {part.dataX, part.dataY, part.dataWidth, part.dataHeight};
+}
+
+// What to read from one file for every strip, and where its pixels sit against the input.
+struct FileReader {
+  const ExrFile* file = nullptr;
+  std::vector<const ChannelInfo*> channels;
+  Window window;
+  bool sameWindow = true;  // as the input's: read rows straight into the strip
+
+  // Rows [y0, y1) of the input's data window into `out` (zero where this file has no pixels).
+  void read(const Window& input, int y0, int y1, std::vector<float>& scratch,
+            std::vector<float>& out) const {
+    const size_t n = channels.size();
+    try {
+      if (sameWindow) {
+        file->readChannels(channels, y0, y1, out);
+        return;
+      }
+      out.assign(size_t(input.width) * size_t(y1 - y0) * n, 0.f);
+      const int top = std::max(input.y + y0, window.y);
+      const int bottom = std::min(input.y + y1, window.y + window.height);
+      const int left = std::max(input.x, window.x);
+      const int right = std::min(input.x + input.width, window.x + window.width);
+      if (top >= bottom || left >= right) return;
+      file->readChannels(channels, top - window.y, bottom - window.y, scratch);
+      for (int y = top; y < bottom; ++y)
+        for (int x = left; x < right; ++x) {
+          const float* src = &scratch[(size_t(y - top) * window.width + (x - window.x)) * n];
+          float* dst = &out[(size_t(y - input.y - y0) * input.width + (x - input.x)) * n];
+          std::copy(src, src + n, dst);
+        }
+    } catch (const RuntimeError& e) {
+      throw InputError(e.what());  // a truncated or damaged input
+    }
+  }
+};
+
+int chooseStripRows(int requested, int width, size_t channelsPerPixel, int chunk, int alignment) {
+  int unit = std::lcm(std::max(chunk, 1), std::max(alignment, 1));
+  if (requested > 0) return (requested + unit - 1) / unit * unit;
+  // About 8 MiB of input per strip: a few strips in flight stay far below one layer of 4K.
+  const size_t bytesPerRow = std::max<size_t>(1, size_t(width) * channelsPerPixel * sizeof(float));
+  int rows = int(std::clamp<size_t>((8u << 20) / bytesPerRow, 16, 512));
+  return std::max(unit, rows / unit * unit);
+}
+
+PixelType outputType(const ExrFile& input, const std::string& channel,
+                     const std::vector<const ChannelInfo*>& read) {
+  if (const LayerInfo* beauty = input.findLayer("beauty"))
+    for (const ChannelInfo& c : beauty->channels)
+      if (c.shortName == channel) return c.type;
+  for (const ChannelInfo* c : read)
+    if (c->type == PixelType::Float) return PixelType::Float;
+  return read.empty() ? PixelType::Float : PixelType::Half;
+}
+
+// The input's header, minus what no longer describes the output, plus what comp did.
+void describeOutput(const CompOptions& options, const ChosenRecipe& recipe,
+                    const std::vector<std::string>& channels, const std::vector<PixelType>& types,
+                    const PartInfo& source, ExrStripSpec& spec) {
+  spec.metadata = source.metadata;
+  spec.otherAttributes = source.otherAttributes;
+  for (const char* stale : {"name", "passforge/recipe", "passforge/passes", "chunkCount",
+                            "openexr:chunkCount", "type", "version"}) {
+    spec.metadata.strings.erase(stale);
+    spec.metadata.ints.erase(stale);
+    spec.otherAttributes.erase(stale);
+  }
+  bool allFloat =
+      std::all_of(types.begin(), types.end(), [](PixelType t) { return t == PixelType::Float; });
+  nlohmann::json passes = nlohmann::json::array();
+  passes.push_back({{"name", "beauty"},
+                    {"class", "beauty"},
+                    {"channels", channels},
+                    {"type", allFloat ? "float" : "half"}});
+  spec.metadata.strings["passforge/passes"] = passes.dump();
+  spec.metadata.strings["passforge/comp/input"] = options.input;
+  spec.metadata.strings["passforge/comp/recipeOrigin"] = recipe.recipe.origin;
+  spec.metadata.strings["passforge/comp/recipe"] = recipe.json;
+  if (!options.gains.empty())
+    spec.metadata.strings["passforge/comp/gains"] =
+        fmt::format("{}", fmt::join(options.gains, " "));
+  spec.metadata.strings["passforge/comp/software"] = "passforge " PASSFORGE_VERSION;
+}
+
+struct Strip {
+  int y0 = 0, y1 = 0;
+  std::vector<std::vector<float>> fileData;  // per file: its channels for rows [y0, y1)
+  std::vector<float> scratch;
+  std::unique_ptr<StripEvaluator> evaluator;  // per strip, so strips compute in parallel
+  const float* result = nullptr;
+};
+
+// One reader per file of the program; the input's data window is the output's.
+std::vector<FileReader> makeReaders(const CompProgram& program, const ExrCatalog& catalog) {
+  std::vector<FileReader> readers(program.files.size());
+  for (size_t f = 0; f < program.files.size(); ++f) {
+    FileReader& r = readers[f];
+    r.file = &catalog.file(program.files[f]);
+    for (const ChannelRef& ref : program.fileChannels[f])
+      r.channels.push_back(channelInfo(*r.file, ref));
+    const int part = r.channels.empty() ? 0 : r.channels.front()->part;
+    r.window = dataWindowOf(r.file->parts()[part]);
+    for (const ChannelInfo* c : r.channels) {
+      Window w = dataWindowOf(r.file->parts()[c->part]);
+      if (w.x != r.window.x || w.y != r.window.y || w.width != r.window.width ||
+          w.height != r.window.height)
+        throw InputError(
+            fmt::format("'{}': channel '{}' lies in a part with another data window "
+                        "than '{}'",
+                        r.file->path(), c->fullName, r.channels.front()->fullName));
+    }
+  }
+  const Window& input = readers[0].window;
+  for (size_t f = 1; f < readers.size(); ++f) {
+    const Window& w = readers[f].window;
+    readers[f].sameWindow =
+        w.x == input.x && w.y == input.y && w.width == input.width && w.height == input.height;
+  }
+  return readers;
+}
+
+std::unique_ptr<CompOutput> openOutput(const CompOptions& options, int bits,
+                                       const ChosenRecipe& recipe, const CompProgram& program,
+                                       const FileReader& input) {
+  const std::vector<std::string>& channels = program.outputChannels();
+  const Window& window = input.window;
+  if (isExrPath(options.output)) {
+    const PartInfo& part =
+        input.file->parts()[input.channels.empty() ? 0 : input.channels.front()->part];
+    ExrStripSpec spec;
+    spec.dataX = window.x;
+    spec.dataY = window.y;
+    spec.dataWidth = window.width;
+    spec.dataHeight = window.height;
+    spec.fullX = part.fullX;
+    spec.fullY = part.fullY;
+    spec.fullWidth = part.fullWidth;
+    spec.fullHeight = part.fullHeight;
+    spec.channelNames = channels;
+    for (const std::string& c : channels)
+      spec.channelTypes.push_back(outputType(*input.file, c, input.channels));
+    spec.compression = part.compression.empty() ? "zip" : part.compression;
+    describeOutput(options, recipe, channels, spec.channelTypes, part, spec);
+    return openExrOutput(options.output, spec);
+  }
+  ColorSettings settings;
+  settings.configPath = options.colorConfig;
+  settings.display = options.display;
+  settings.view = options.view;
+  std::unique_ptr<ColorManager> cm = ColorManager::load(settings);
+  DisplayOutputSettings display;
+  display.width = window.width;
+  display.height = window.height;
+  display.channels = channels;
+  display.bits = bits;
+  display.displayView = cm->displayView(options.display, options.view);
+  return openDisplayOutput(options.output, display);
+}
+
+int stripRowsFor(const CompOptions& options, const CompProgram& program,
+                 const std::vector<FileReader>& readers, const CompOutput& output) {
+  size_t channelsPerPixel = program.outputChannels().size();
+  for (const auto& refs : program.fileChannels) channelsPerPixel += refs.size();
+  for (const auto& rc : program.resultChannels) channelsPerPixel += rc.size();
+  int chunk = 1;  // chunk heights are 1, 16, 32 or 256: the largest is a multiple of the others
+  for (const FileReader& r : readers)
+    for (const ChannelInfo* c : r.channels)
+      chunk = std::max(chunk, chunkRows(r.file->parts()[c->part].compression));
+  return chooseStripRows(options.stripRows, readers[0].window.width, channelsPerPixel, chunk,
+                         output.rowAlignment());
+}
+
+// Reads, computes and writes every strip; returns the number of strips. Reading is serial:
+// one ImageInput, whose OpenEXR thread pool already decodes a strip's chunks in parallel
+// (parallel reads cost a decoder with its line buffers each: ~30% more memory for no
+// measured gain). Operations run in parallel; strips are written in order.
+int runStrips(const CompProgram& program, const std::vector<FileReader>& readers, int rows,
+              int threads, CompOutput& output) {
+  const Window& window = readers[0].window;
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  const int tokens = arena.max_concurrency() + 1;
+  std::vector<Strip> pool(tokens);
+  tbb::concurrent_queue<Strip*> idle;
+  for (Strip& s : pool) {
+    s.fileData.resize(program.files.size());
+    s.evaluator = std::make_unique<StripEvaluator>(program);
+    idle.push(&s);
+  }
+
+  int nextRow = 0;
+  int strips = 0;
+  auto readNext = [&](tbb::flow_control& fc) -> Strip* {
+    if (nextRow >= window.height) {
+      fc.stop();
+      return nullptr;
+    }
+    Strip* s = nullptr;
+    idle.try_pop(s);  // never empty: the pipeline keeps at most `tokens` strips in flight
+    s->y0 = nextRow;
+    s->y1 = nextRow = std::min(nextRow + rows, window.height);
+    ++strips;
+    for (size_t f = 0; f < readers.size(); ++f)
+      readers[f].read(window, s->y0, s->y1, s->scratch, s->fileData[f]);
+    return s;
+  };
+  auto compute = [&](Strip* s) {
+    std::vector<float*> pointers;
+    for (std::vector<float>& data : s->fileData) pointers.push_back(data.data());
+    s->result = s->evaluator->run(pointers, size_t(window.width) * size_t(s->y1 - s->y0));
+    return s;
+  };
+  auto write = [&](Strip* s) {
+    output.writeRows(s->y0, s->y1, s->result);
+    idle.push(s);
+  };
+  arena.execute([&] {
+    using tbb::filter_mode;
+    tbb::parallel_pipeline(tokens,
+                           tbb::make_filter<void, Strip*>(filter_mode::serial_in_order, readNext) &
+                               tbb::make_filter<Strip*, Strip*>(filter_mode::parallel, compute) &
+                               tbb::make_filter<Strip*, void>(filter_mode::serial_in_order, write));
+  });
+  return strips;
+}
+
+}  // namespace
+
+CompReport runComp(const CompOptions& options) {
+  // Everything that can be wrong with the input is found before the output is created.
+  const int bits = checkCompOutputPath(options.output, options.bits);
+  std::vector<PassGain> gains;
+  for (const std::string& g : options.gains) gains.push_back(parsePassGain(g));
+  ExrCatalog catalog(options.input);
+  const ChosenRecipe recipe = chooseRecipe(catalog.file(""), options.recipeFile);
+  const CompProgram program = compileRecipe(recipe.recipe, catalog, gains);
+  const std::vector<FileReader> readers = makeReaders(program, catalog);
+
+  std::unique_ptr<CompOutput> output = openOutput(options, bits, recipe, program, readers[0]);
+  const int rows = stripRowsFor(options, program, readers, *output);
+  const int strips = runStrips(program, readers, rows, options.threads, *output);
+  output->commit();
+
+  CompReport report;
+  report.width = readers[0].window.width;
+  report.height = readers[0].window.height;
+  report.channels = program.outputChannels();
+  report.recipeOrigin = recipe.recipe.origin;
+  report.strips = strips;
+  for (const SourceRead& s : program.sources)
+    report.layersRead.push_back(fmt::format("{}{} ({})", s.file ? program.files[s.file] + ":" : "",
+                                            s.layer, fmt::join(s.channels, ",")));
+  return report;
+}
+
+}  // namespace pf

@@ -1,0 +1,368 @@
+#include "comp/contact_sheet.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <fmt/core.h>
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+
+#include "comp/chunk_rows.h"
+#include "comp/thumbnail.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "io/color_manager.h"
+#include "io/display_image.h"
+#include "io/exr_reader.h"
+
+namespace pf {
+namespace {
+
+// The canvas is already display-referred: quantizing must not convert it again.
+class Unchanged final : public ColorConversion {
+ public:
+  void apply(float*, size_t) const override {}
+  bool isNoOp() const override { return true; }
+};
+
+enum class TileKind { Color, Range, Ids };
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+TileKind tileKind(const LayerInfo& layer) {
+  switch (layer.passClass) {
+    case PassClass::Beauty:
+    case PassClass::Lighting:
+    case PassClass::LightGroup:
+      return TileKind::Color;
+    case PassClass::Utility:
+      return TileKind::Range;
+    case PassClass::Data:
+      break;
+  }
+  std::string name = lower(layer.name.substr(layer.name.rfind('.') + 1));
+  bool idName = name.size() >= 2 && name.compare(name.size() - 2, 2, "id") == 0;
+  bool idChannel = layer.channels.size() == 1 && lower(layer.channels[0].shortName) == "id";
+  return idName || idChannel || name.find("index") != std::string::npos ? TileKind::Ids
+                                                                        : TileKind::Range;
+}
+
+int channelNamed(const LayerInfo& layer, const char* name) {
+  for (size_t c = 0; c < layer.channels.size(); ++c)
+    if (layer.channels[c].shortName == name) return int(c);
+  return -1;
+}
+
+// Which layer channels become the tile's R, G, B (-1 = black).
+std::array<int, 3> shownChannels(const LayerInfo& layer) {
+  int r = channelNamed(layer, "R"), g = channelNamed(layer, "G"), b = channelNamed(layer, "B");
+  if (r >= 0 && g >= 0 && b >= 0) return {r, g, b};
+  std::vector<int> color;
+  for (size_t c = 0; c < layer.channels.size(); ++c)
+    if (layer.channels[c].shortName != "A") color.push_back(int(c));
+  if (color.empty()) color.push_back(0);
+  if (color.size() == 1) return {color[0], color[0], color[0]};
+  if (color.size() == 2) return {color[0], color[1], -1};
+  return {color[0], color[1], color[2]};
+}
+
+std::string number(float v) {
+  return fmt::format("{:.4g}", v);
+}
+
+struct LayerTile {
+  const LayerInfo* layer = nullptr;
+  TileKind kind = TileKind::Color;
+  std::unique_ptr<ThumbnailAccumulator> thumbnail;
+  size_t stripOffset = 0;  // of its first channel in its group's strips
+  int group = 0;
+  std::vector<float> rgba;  // display-referred tile
+  std::string caption;
+};
+
+struct ReadGroup {  // layers whose parts share one data window, read together
+  int x = 0, y = 0, width = 0, height = 0;
+  std::string compression;
+  std::vector<const ChannelInfo*> channels;
+};
+
+void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTile*>& tiles) {
+  const size_t stride = group.channels.size();
+  const size_t bytesPerRow = std::max<size_t>(1, size_t(group.width) * stride * sizeof(float));
+  const int chunk = chunkRows(group.compression);
+  int rows = int(std::clamp<size_t>((16u << 20) / bytesPerRow, 1, 512));
+  rows = std::max(chunk, rows / chunk * chunk);
+
+  struct Strip {
+    int y0 = 0, y1 = 0;
+    std::vector<float> data;
+  };
+  int next = 0;
+  // Read one strip (OpenEXR decodes its chunks in parallel) while the previous one is
+  // folded into the thumbnails, one layer per task.
+  auto readNext = [&](tbb::flow_control& fc) -> std::shared_ptr<Strip> {
+    if (next >= group.height) {
+      fc.stop();
+      return nullptr;
+    }
+    auto s = std::make_shared<Strip>();
+    s->y0 = next;
+    s->y1 = next = std::min(next + rows, group.height);
+    try {
+      file.readChannels(group.channels, s->y0, s->y1, s->data);
+    } catch (const RuntimeError& e) {
+      throw InputError(e.what());  // a truncated or damaged input
+    }
+    return s;
+  };
+  auto accumulate = [&](std::shared_ptr<Strip> s) {
+    tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
+      tiles[i]->thumbnail->add(s->data.data(), stride, tiles[i]->stripOffset, s->y0, s->y1);
+    });
+  };
+  tbb::parallel_pipeline(2, tbb::make_filter<void, std::shared_ptr<Strip>>(
+                                tbb::filter_mode::serial_in_order, readNext) &
+                                tbb::make_filter<std::shared_ptr<Strip>, void>(
+                                    tbb::filter_mode::serial_in_order, accumulate));
+}
+
+// Fills tile.rgba (display-referred) and tile.caption from the finished thumbnail.
+void finishTile(LayerTile& tile, const ColorConversion& displayView) {
+  const ThumbnailAccumulator& thumb = *tile.thumbnail;
+  const std::vector<float> values = thumb.pixels();
+  const size_t n = size_t(thumb.width()) * thumb.height();
+  const int nch = thumb.channels();
+  const std::array<int, 3> shown = shownChannels(*tile.layer);
+  tile.rgba.assign(n * 4, 1.f);
+
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  size_t nonFinite = 0;
+  for (int c : shown) {
+    if (c < 0) continue;
+    const ValueRange& r = thumb.range(c);
+    nonFinite += r.nonFinite;
+    if (r.empty()) continue;
+    lo = std::min(lo, r.min);
+    hi = std::max(hi, r.max);
+  }
+  const bool empty = !(lo <= hi);
+
+  std::vector<std::string> channelNames;
+  for (const ChannelInfo& c : tile.layer->channels) channelNames.push_back(c.shortName);
+  std::string detail;
+  switch (tile.kind) {
+    case TileKind::Color:
+      for (size_t p = 0; p < n; ++p)
+        for (int k = 0; k < 3; ++k)
+          tile.rgba[p * 4 + k] = shown[k] < 0 ? 0.f : values[p * nch + shown[k]];
+      displayView.apply(tile.rgba.data(), n);
+      detail = fmt::format("{} ({})", fmt::join(channelNames, ","),
+                           tile.layer->channels[0].type == PixelType::Half ? "half" : "float");
+      if (!empty) detail += lo == 0.f && hi == 0.f ? " all 0" : fmt::format(" max {}", number(hi));
+      break;
+    case TileKind::Range: {
+      // A constant layer shows as mid gray; one without finite values as black.
+      const float flat = empty ? 0.f : 0.5f;
+      const float scale = empty || hi == lo ? 0.f : 1.f / (hi - lo);
+      for (size_t p = 0; p < n; ++p)
+        for (int k = 0; k < 3; ++k) {
+          float& out = tile.rgba[p * 4 + k];
+          if (shown[k] < 0)
+            out = 0.f;
+          else
+            out = scale == 0.f ? flat : (values[p * nch + shown[k]] - lo) * scale;
+        }
+      detail =
+          empty ? std::string("no finite values")
+                : fmt::format("{} [{}, {}]", fmt::join(channelNames, ","), number(lo), number(hi));
+      break;
+    }
+    case TileKind::Ids:
+      for (size_t p = 0; p < n; ++p) {
+        const float v = values[p * nch + std::max(shown[0], 0)];
+        const uint64_t h = mixBits(uint64_t(std::llround(v)) + 1);
+        for (int k = 0; k < 3; ++k)
+          tile.rgba[p * 4 + k] =
+              v == 0.f ? 0.f : 0.25f + 0.75f * float((h >> (8 * k)) & 255) / 255.f;
+      }
+      detail = empty ? std::string("no finite values")
+                     : fmt::format("ids {}..{}", number(lo), number(hi));
+      break;
+  }
+  if (nonFinite > 0) detail += fmt::format(", {} NaN/Inf", nonFinite);
+  tile.caption = fmt::format("{} | {}", toString(tile.layer->passClass), detail);
+}
+
+// Draws text with the first font OIIO can load; false when none can.
+class Labeler {
+ public:
+  bool draw(OIIO::ImageBuf& canvas, int x, int y, std::string text, int size, int maxWidth,
+            const std::array<float, 4>& color) {
+    for (size_t f = font_; f < kFonts.size(); ++f) {
+      // Shorten until it fits the cell.
+      std::string shown = text;
+      OIIO::ROI box = OIIO::ImageBufAlgo::text_size(shown, size, kFonts[f]);
+      if (!box.defined()) continue;
+      while (box.width() > maxWidth && shown.size() > 4) {
+        shown = shown.substr(0, shown.size() - 4) + "...";
+        box = OIIO::ImageBufAlgo::text_size(shown, size, kFonts[f]);
+      }
+      if (OIIO::ImageBufAlgo::render_text(canvas, x, y, shown, size, kFonts[f], color)) {
+        font_ = f;
+        return true;
+      }
+      canvas.geterror();  // clear, try the next font
+    }
+    font_ = kFonts.size();
+    return false;
+  }
+
+ private:
+  // DejaVu comes with Debian's fonts-dejavu-core; "" lets OIIO pick a system font.
+  static inline const std::vector<std::string> kFonts = {
+      "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", ""};
+  size_t font_ = 0;
+};
+
+}  // namespace
+
+SheetReport runSheet(const SheetOptions& options) {
+  checkDisplayImagePath(options.output, options.bits);
+  if (options.tileWidth < 16)
+    throw InputError(fmt::format("--tile-width {} is too small (at least 16)", options.tileWidth));
+  std::unique_ptr<ExrFile> file;
+  try {
+    file = ExrFile::open(options.input);
+  } catch (const RuntimeError& e) {
+    throw InputError(e.what());
+  }
+  if (file->layers().empty()) throw InputError(fmt::format("'{}' has no layers", options.input));
+
+  ColorSettings settings;
+  settings.configPath = options.colorConfig;
+  settings.display = options.display;
+  settings.view = options.view;
+  std::unique_ptr<ColorManager> cm = ColorManager::load(settings);
+  std::shared_ptr<const ColorConversion> displayView =
+      cm->displayView(options.display, options.view);
+
+  // Group layers by data window; size each thumbnail from its window.
+  std::vector<LayerTile> tiles;
+  std::vector<ReadGroup> groups;
+  for (const LayerInfo& layer : file->layers()) {
+    const PartInfo& part = file->parts()[layer.channels[0].part];
+    int g = 0;
+    for (; g < int(groups.size()); ++g)
+      if (groups[g].x == part.dataX && groups[g].y == part.dataY &&
+          groups[g].width == part.dataWidth && groups[g].height == part.dataHeight)
+        break;
+    if (g == int(groups.size()))
+      groups.push_back(
+          {part.dataX, part.dataY, part.dataWidth, part.dataHeight, part.compression, {}});
+    LayerTile tile;
+    tile.layer = &layer;
+    tile.kind = tileKind(layer);
+    tile.group = g;
+    tile.stripOffset = groups[g].channels.size();
+    for (const ChannelInfo& c : layer.channels) groups[g].channels.push_back(&c);
+    int w = std::min(options.tileWidth, part.dataWidth);
+    int h = std::max(1, int(std::lround(double(w) * part.dataHeight / part.dataWidth)));
+    const int maxHeight = options.tileWidth * 3 / 2;
+    if (h > maxHeight) {
+      h = maxHeight;
+      w = std::max(1, int(std::lround(double(h) * part.dataWidth / part.dataHeight)));
+    }
+    tile.thumbnail = std::make_unique<ThumbnailAccumulator>(part.dataWidth, part.dataHeight, w, h,
+                                                            int(layer.channels.size()),
+                                                            tile.kind == TileKind::Ids);
+    tiles.push_back(std::move(tile));
+  }
+
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    for (size_t g = 0; g < groups.size(); ++g) {
+      std::vector<LayerTile*> members;
+      for (LayerTile& t : tiles)
+        if (t.group == int(g)) members.push_back(&t);
+      readGroup(*file, groups[g], members);
+    }
+    tbb::parallel_for(size_t(0), tiles.size(),
+                      [&](size_t i) { finishTile(tiles[i], *displayView); });
+  });
+
+  // Layout: a header line, then cells of thumbnail + two caption lines.
+  constexpr int kMargin = 12, kGap = 12, kHeader = 34, kCaption = 40, kNameSize = 15,
+                kTextSize = 12;
+  const int count = int(tiles.size());
+  const int columns = options.columns > 0 ? std::min(options.columns, count) : std::min(count, 4);
+  const int rowsOfCells = (count + columns - 1) / columns;
+  int cellWidth = 0, tileHeight = 0;
+  for (const LayerTile& t : tiles) {
+    cellWidth = std::max(cellWidth, t.thumbnail->width());
+    tileHeight = std::max(tileHeight, t.thumbnail->height());
+  }
+  cellWidth = std::max(cellWidth, 160);
+  const int cellHeight = tileHeight + kCaption;
+  const int width = 2 * kMargin + columns * cellWidth + (columns - 1) * kGap;
+  const int height = kHeader + kMargin + rowsOfCells * cellHeight + (rowsOfCells - 1) * kGap;
+
+  std::vector<float> canvas(size_t(width) * height * 4);
+  for (size_t p = 0; p < canvas.size(); p += 4) {
+    canvas[p] = canvas[p + 1] = canvas[p + 2] = 0.13f;
+    canvas[p + 3] = 1.f;
+  }
+  for (int i = 0; i < count; ++i) {
+    const LayerTile& t = tiles[i];
+    const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
+    const int y0 = kHeader + (i / columns) * (cellHeight + kGap);
+    const int w = t.thumbnail->width(), h = t.thumbnail->height();
+    for (int y = 0; y < h; ++y)
+      std::copy_n(&t.rgba[size_t(y) * w * 4], size_t(w) * 4,
+                  &canvas[(size_t(y0 + y) * width + x0) * 4]);
+  }
+
+  OIIO::ImageBuf buf(OIIO::ImageSpec(width, height, 4, OIIO::TypeFloat), canvas.data());
+  Labeler labeler;
+  const PartInfo& first = file->parts()[0];
+  std::string title =
+      fmt::format("{}  |  {}x{} data window of {}x{}  |  {} layers",
+                  std::filesystem::path(options.input).filename().string(), first.dataWidth,
+                  first.dataHeight, first.fullWidth, first.fullHeight, count);
+  bool labeled =
+      labeler.draw(buf, kMargin, 24, title, 17, width - 2 * kMargin, {1.f, 1.f, 1.f, 1.f});
+  for (int i = 0; labeled && i < count; ++i) {
+    const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
+    const int y0 = kHeader + (i / columns) * (cellHeight + kGap) + tiles[i].thumbnail->height();
+    labeled = labeler.draw(buf, x0, y0 + 17, tiles[i].layer->name, kNameSize, cellWidth,
+                           {1.f, 1.f, 1.f, 1.f}) &&
+              labeler.draw(buf, x0, y0 + 33, tiles[i].caption, kTextSize, cellWidth,
+                           {0.7f, 0.7f, 0.7f, 1.f});
+  }
+
+  QuantizeOptions quantize;
+  quantize.bits = options.bits;
+  quantize.dither = true;
+  writeDisplayImage(options.output,
+                    makeDisplayImage(canvas.data(), width, height, Unchanged(), quantize));
+  SheetReport report{width, height, count, labeled, {}};
+  for (int i = 0; i < count; ++i)
+    report.tiles.push_back({tiles[i].layer->name, tiles[i].caption,
+                            kMargin + (i % columns) * (cellWidth + kGap),
+                            kHeader + (i / columns) * (cellHeight + kGap),
+                            tiles[i].thumbnail->width(), tiles[i].thumbnail->height()});
+  return report;
+}
+
+}  // namespace pf

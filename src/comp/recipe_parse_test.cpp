@@ -1,0 +1,177 @@
+#include "comp/recipe_parse.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "comp/default_recipe.h"
+#include "core/error.h"
+
+namespace pf {
+namespace {
+
+std::string errorOf(const std::string& json) {
+  try {
+    parseRecipe(json, "r.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(RecipeParse, DefaultRecipeSumsPassesInTheGivenOrderThenCopiesAlpha) {
+  Recipe r = parseRecipe(defaultRecipeJson({"ambient", "diffuse", "emission"}), "default");
+  ASSERT_EQ(r.operations.size(), 2u);
+  EXPECT_EQ(r.operations[0].kind, OpKind::Plus);
+  ASSERT_EQ(r.operations[0].inputs.size(), 3u);
+  EXPECT_EQ(r.operations[0].inputs[0].name, "ambient");
+  EXPECT_EQ(r.operations[0].inputs[1].name, "diffuse");
+  EXPECT_EQ(r.operations[0].inputs[2].name, "emission");
+  EXPECT_EQ(r.operations[1].kind, OpKind::CopyAlpha);
+  EXPECT_EQ(r.operations[1].inputs[1].name, "beauty");
+  EXPECT_EQ(r.output, "comp");
+}
+
+TEST(RecipeParse, DefaultRecipeWithoutLightingPassesIsBeautyAsItIs) {
+  Recipe r = parseRecipe(defaultRecipeJson({}), "default");
+  ASSERT_EQ(r.operations.size(), 1u);
+  EXPECT_EQ(r.operations[0].kind, OpKind::Plus);
+  ASSERT_EQ(r.operations[0].inputs.size(), 1u);
+  EXPECT_EQ(r.operations[0].inputs[0].name, "beauty");
+  EXPECT_EQ(r.output, "comp");
+}
+
+TEST(RecipeParse, OperandForms) {
+  Recipe r = parseRecipe(R"({"operations": [
+      {"op": "multiply_add", "a": "diffuse", "b": [1, 0.5, 0.25], "c": 0.1, "out": "x"},
+      {"op": "plus", "inputs": [{"name": "occlusion", "channels": ["R"]}, "x"], "out": "y"}]})",
+                         "r.json");
+  const Operation& mad = r.operations[0];
+  EXPECT_EQ(mad.inputs[0].name, "diffuse");
+  EXPECT_TRUE(mad.inputs[1].isConstant());
+  EXPECT_EQ(mad.inputs[1].constant, (std::vector<float>{1.f, 0.5f, 0.25f}));
+  EXPECT_EQ(mad.inputs[2].constant, std::vector<float>{0.1f});
+  EXPECT_EQ(r.operations[1].inputs[0].channels, std::vector<std::string>{"R"});
+  EXPECT_EQ(r.output, "y");  // defaults to the last result
+}
+
+TEST(RecipeParse, OutDefaultsToTheInputSoOperationsCanWorkInPlace) {
+  Recipe r =
+      parseRecipe(R"({"operations": [{"op": "exposure", "in": "diffuse", "stops": 1}]})", "r.json");
+  EXPECT_EQ(r.operations[0].out, "diffuse");
+  EXPECT_FLOAT_EQ(r.operations[0].stops, 1.f);
+}
+
+TEST(RecipeParse, DefaultsForAoAndCopyAlpha) {
+  Recipe r = parseRecipe(R"({"operations": [{"op": "ao", "in": "indirect", "out": "i"},
+                                            {"op": "copy_alpha", "in": "i", "out": "c"}]})",
+                         "r.json");
+  EXPECT_EQ(r.operations[0].inputs[1].name, "occlusion");
+  EXPECT_FLOAT_EQ(r.operations[0].strength, 1.f);
+  EXPECT_EQ(r.operations[1].inputs[1].name, "beauty");
+}
+
+TEST(RecipeParse, ShuffleChannelForms) {
+  Recipe r = parseRecipe(R"({"operations": [{"op": "shuffle", "in": "diffuse",
+      "channels": ["B", 0.5, {"name": "depth", "channel": "Z"}], "names": ["R", "G", "Z"],
+      "out": "s"}]})",
+                         "r.json");
+  const Operation& op = r.operations[0];
+  ASSERT_EQ(op.shuffle.size(), 3u);
+  EXPECT_EQ(op.shuffle[0].source.name, "diffuse");
+  EXPECT_EQ(op.shuffle[0].source.channels, std::vector<std::string>{"B"});
+  EXPECT_EQ(op.shuffle[1].source.constant, std::vector<float>{0.5f});
+  EXPECT_EQ(op.shuffle[2].source.name, "depth");
+  EXPECT_EQ(op.shuffle[2].source.channels, std::vector<std::string>{"Z"});
+  EXPECT_EQ(op.channelNames, (std::vector<std::string>{"R", "G", "Z"}));
+}
+
+TEST(RecipeParse, RemixTermsAndLayerMap) {
+  Recipe r = parseRecipe(R"({"layers": {"diffuse_key": "ViewLayer.Key"}, "operations": [
+      {"op": "remix", "terms": [{"in": "diffuse_key", "stops": -1},
+                                {"in": "diffuse_fill", "gain": [1, 0.5, 0.5]}, "diffuse_rim"],
+       "out": "diffuse"}]})",
+                         "r.json");
+  EXPECT_EQ(r.layerNames.at("diffuse_key"), "ViewLayer.Key");
+  const Operation& op = r.operations[0];
+  ASSERT_EQ(op.terms.size(), 3u);
+  EXPECT_FLOAT_EQ(op.terms[0].stops, -1.f);
+  EXPECT_EQ(op.terms[1].gain, (std::vector<float>{1.f, 0.5f, 0.5f}));
+  EXPECT_EQ(op.terms[2].source.name, "diffuse_rim");
+}
+
+TEST(RecipeParse, PlateFileResolvesAgainstTheRecipeDirectory) {
+  Recipe r = parseRecipe(R"({"operations": [{"op": "over", "in": "beauty",
+      "plate": {"name": "beauty", "file": "plates/sky.exr"}, "out": "c"}]})",
+                         "/x/r.json", "/x/recipes");
+  EXPECT_EQ(r.operations[0].inputs[1].file, "/x/recipes/plates/sky.exr");
+}
+
+TEST(RecipeParse, ErrorsNameTheJsonPath) {
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "blend", "a": "x"}]})")
+                .find("r.json: at /operations/0/op: unknown operation \"blend\""),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a"], "outt": "x"}]})")
+                .find("/operations/0/outt: unknown key \"outt\""),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a", true]}]})")
+                .find("/operations/0/inputs/1"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "exposure", "in": "a"}]})").find("missing \"stops\""),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"operations": []})").find("/operations: expected a non-empty array"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"passforge_recipe": 2, "operations": [{"op": "plus", "inputs": ["a"]}]})")
+                .find("unsupported recipe version 2"),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"operations": [{"op": "plus", "inputs": [1, 2]}]})").find("missing \"out\""),
+      std::string::npos);
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "shuffle", "channels": ["R"], "out": "s"}]})")
+                .find("needs the operation's \"in\""),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"operations": [{"op": "gain", "in": "a", "gain": 1e39}]})").find("out of range"),
+      std::string::npos);
+}
+
+TEST(RecipeParse, SyntaxErrorsGiveLineAndColumn) {
+  std::string e = errorOf("{\n  \"operations\": [\n    {\"op\": \"plus\",, }\n  ]\n}");
+  EXPECT_NE(e.find("r.json:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("invalid JSON"), std::string::npos) << e;
+}
+
+TEST(RecipeParse, MissingFileIsAnInputError) {
+  EXPECT_THROW(loadRecipeFile("/nonexistent/recipe.json"), InputError);
+}
+
+}  // namespace
+}  // namespace pf
+
+namespace pf {
+namespace {
+
+// Every recipe shown in docs/compositing.md parses (tests run from the repo root).
+TEST(RecipeParse, EveryRecipeInTheDocsParses) {
+  std::ifstream in("docs/compositing.md");
+  ASSERT_TRUE(in) << "run from the repository root";
+  std::string line, block;
+  bool inJson = false;
+  int parsed = 0;
+  while (std::getline(in, line)) {
+    if (!inJson && line == "```json") {
+      inJson = true;
+      block.clear();
+    } else if (inJson && line == "```") {
+      inJson = false;
+      EXPECT_NO_THROW(parseRecipe(block, "docs/compositing.md")) << block;
+      ++parsed;
+    } else if (inJson) {
+      block += line + "\n";
+    }
+  }
+  EXPECT_GE(parsed, 5);
+}
+
+}  // namespace
+}  // namespace pf

@@ -1,0 +1,6 @@
+target_sources(passforge_lib PRIVATE
+  error.cpp
+  sampler.cpp
+  sampling.cpp
+)
+pf_add_test(core_test sampler_test.cpp)

@@ -1,0 +1,137 @@
+// The built `passforge diff` binary: documented exit codes and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "diff/diff_test_support.h"
+
+namespace pf {
+namespace {
+
+using difftest::at;
+
+struct ProcessResult {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class DiffCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    image = difftest::makeRender(24, 16);
+    difftest::write(dir.file("ref.exr"), image);
+  }
+
+  ProcessResult passforge(const std::string& args) {
+    const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+    const int status =
+        std::system((std::string(PASSFORGE_EXE) + " " + args + " >" + out + " 2>" + err).c_str());
+    ProcessResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  ProcessResult diffAgainst(const RenderImage& img, const std::string& extra = "") {
+    difftest::write(dir.file("new.exr"), img);
+    return passforge("diff " + dir.file("ref.exr") + " " + dir.file("new.exr") + " " + extra);
+  }
+
+  difftest::TempDir dir;
+  RenderImage image;
+};
+
+TEST_F(DiffCli, IdenticalFilesExit0) {
+  const ProcessResult r = diffAgainst(image);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("result: pass (exit 0)"), std::string::npos) << r.out;
+}
+
+TEST_F(DiffCli, WarningsExit1OnlyWithWarn) {
+  RenderImage noisy = image;
+  at(noisy, "uv", 3, 4, 0) += 1e-5f;  // below uv's fail level, above its warn level
+  EXPECT_EQ(diffAgainst(noisy).code, 0);
+  const ProcessResult r = diffAgainst(noisy, "--warn");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("WARN uv: 1 pixel"), std::string::npos) << r.out;
+}
+
+TEST_F(DiffCli, FailureExit2NamesLayerAndMetric) {
+  RenderImage changed = image;
+  at(changed, "instance_id", 7, 2, 0) = 42.f;
+  const ProcessResult r = diffAgainst(changed, "-q");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");  // --quiet
+  const ProcessResult loud = diffAgainst(changed);
+  EXPECT_NE(loud.out.find("FAIL instance_id: 1 pixel (0.2604%) over the fail level (exact); max "
+                          "error "),
+            std::string::npos)
+      << loud.out;
+  EXPECT_NE(loud.out.find("at (7, 2) channel id"), std::string::npos) << loud.out;
+  EXPECT_NE(loud.out.find("new 42"), std::string::npos) << loud.out;
+}
+
+TEST_F(DiffCli, LayoutMismatchExit3) {
+  RenderImage fewer = image;
+  fewer.layers.pop_back();
+  const ProcessResult r = diffAgainst(fewer);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.out.find("missing in new: instance_id"), std::string::npos) << r.out;
+}
+
+TEST_F(DiffCli, UnreadableInputExit4) {
+  const std::string bytes = slurp(dir.file("ref.exr"));
+  {
+    std::ofstream out(dir.file("cut.exr"), std::ios::binary);
+    out.write(bytes.data(), std::streamsize(bytes.size() / 2));
+  }
+  const ProcessResult r = passforge("diff " + dir.file("ref.exr") + " " + dir.file("cut.exr"));
+  EXPECT_EQ(r.code, 4);
+  EXPECT_NE(r.err.find("passforge diff: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cut.exr"), std::string::npos) << r.err;
+}
+
+TEST_F(DiffCli, BadConfigAndUsageExit2WithTheReason) {
+  {
+    std::ofstream cfg(dir.file("bad.json"));
+    cfg << R"({"layers": {"N": {"mode": "degrees"}}})";
+  }
+  const ProcessResult r = passforge("diff " + dir.file("ref.exr") + " " + dir.file("ref.exr") +
+                                    " --config " + dir.file("bad.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.json: at /layers/N/mode: unknown mode 'degrees'"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(passforge("diff " + dir.file("ref.exr")).code, 2);  // NEW missing
+}
+
+TEST_F(DiffCli, HelpDocumentsTheExitCodes) {
+  const ProcessResult r = passforge("diff --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("Exit codes: 0 pass, 1 warnings only (with --warn), 2 failure"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("3 size or layout mismatch, 4 unreadable input"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(DiffCli, UpdateAcceptsTheNewRender) {
+  RenderImage changed = image;
+  at(changed, "depth", 1, 1, 0) = 100.f;
+  EXPECT_EQ(diffAgainst(changed).code, 2);
+  EXPECT_EQ(diffAgainst(changed, "--update").code, 0);
+  EXPECT_EQ(slurp(dir.file("ref.exr")), slurp(dir.file("new.exr")));
+  EXPECT_EQ(diffAgainst(changed).code, 0);
+}
+
+}  // namespace
+}  // namespace pf

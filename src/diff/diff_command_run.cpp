@@ -1,0 +1,104 @@
+#include "diff/diff_command_run.h"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "diff/diff_engine.h"
+#include "diff/html_report.h"
+#include "diff/json_report.h"
+#include "diff/reference_update.h"
+#include "diff/text_report.h"
+#include "diff/thresholds.h"
+#include "io/color_manager.h"
+#include "io/exr_writer.h"
+
+namespace pf {
+
+namespace {
+
+void writeOutputs(const DiffCommandOptions& o, const DiffOutputs& d) {
+  if (!o.jsonPath.empty()) writeDiffJson(o.jsonPath, d.result, o.warnIsError);
+  if (!o.diffExrPath.empty() && d.difference)
+    writeExr(o.diffExrPath, *d.difference, ExrWriteOptions{"zip", false});
+  if (!o.htmlDir.empty()) {
+    ColorSettings settings;
+    settings.configPath = o.ocioConfig;
+    settings.display = o.display;
+    settings.view = o.view;
+    std::unique_ptr<ColorManager> cm = ColorManager::load(settings);
+    HtmlReportInputs in;
+    in.result = &d.result;
+    in.warnIsError = o.warnIsError;
+    in.geometry = d.thumbnailGeometry;
+    in.thumbnails = &d.thumbnails;
+    std::shared_ptr<const ColorConversion> view = cm->displayView(o.display, o.view);
+    in.displayView = view.get();
+    in.viewDescription = fmt::format("the OCIO view ({}display {}, view {})",
+                                     o.ocioConfig.empty() ? "" : "config " + o.ocioConfig + ", ",
+                                     o.display.empty() ? "default" : "'" + o.display + "'",
+                                     o.view.empty() ? "default" : "'" + o.view + "'");
+    writeDiffHtml(o.htmlDir, in);
+  }
+}
+
+}  // namespace
+
+int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const DiffThresholds thresholds = loadDiffThresholds(o.configPath);
+
+  std::error_code ec;
+  const bool referenceExists = std::filesystem::exists(o.reference, ec);
+  if (o.update && !referenceExists) {
+    // A new scene: its first render becomes the reference.
+    try {
+      copyOverReference(o.actual, o.reference);
+    } catch (const RuntimeError& e) {
+      err << "passforge diff: error: " << e.what() << "\n";
+      return kDiffUnreadable;
+    }
+    if (!o.quiet) out << fmt::format("created reference {} from {}\n", o.reference, o.actual);
+    return kDiffPass;
+  }
+
+  DiffOptions options;
+  options.referencePath = o.reference;
+  options.newPath = o.actual;
+  options.thresholdsSource = o.configPath.empty() ? "built-in" : o.configPath;
+  options.thumbnails = !o.htmlDir.empty();
+  options.thumbnailSize = o.thumbnailSize;
+  options.differenceImage = !o.diffExrPath.empty();
+  options.stripRows = o.stripRows;
+  const DiffOutputs d = runDiff(options, thresholds);
+  const DiffResult& r = d.result;
+
+  if (!o.quiet) out << diffTextReport(r, o.warnIsError, o.verbose);
+  if (!r.readable) err << "passforge diff: error: " << r.error << "\n";
+
+  try {
+    writeOutputs(o, d);
+  } catch (const RuntimeError& e) {
+    err << "passforge diff: error: " << e.what() << "\n";
+    return kDiffUnreadable;
+  }
+
+  if (o.update) {
+    if (!r.readable) return kDiffUnreadable;
+    if (!referenceNeedsUpdate(r, referenceExists)) {
+      if (!o.quiet) out << fmt::format("reference {} is up to date\n", o.reference);
+      return kDiffPass;
+    }
+    try {
+      copyOverReference(o.actual, o.reference);
+    } catch (const RuntimeError& e) {
+      err << "passforge diff: error: " << e.what() << "\n";
+      return kDiffUnreadable;
+    }
+    if (!o.quiet) out << fmt::format("updated reference {} from {}\n", o.reference, o.actual);
+    return kDiffPass;
+  }
+  return diffExitCode(r, o.warnIsError);
+}
+
+}  // namespace pf

@@ -1,0 +1,452 @@
+#include "diff/diff_engine.h"
+
+#include <fmt/core.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <numeric>
+
+#include "core/error.h"
+#include "diff/layer_match.h"
+#include "diff/metadata_diff.h"
+#include "diff/metrics.h"
+#include "diff/recombination.h"
+#include "diff/verdict.h"
+#include "io/exr_reader.h"
+
+namespace pf {
+
+namespace {
+
+FileSummary summarize(const ExrFile& f) {
+  FileSummary s;
+  s.path = f.path();
+  s.parts = int(f.parts().size());
+  s.layers = int(f.layers().size());
+  if (!f.parts().empty()) {
+    const PartInfo& p = f.parts()[0];
+    s.fullWidth = p.fullWidth;
+    s.fullHeight = p.fullHeight;
+    s.dataX = p.dataX;
+    s.dataY = p.dataY;
+    s.dataWidth = p.dataWidth;
+    s.dataHeight = p.dataHeight;
+  }
+  return s;
+}
+
+std::string windowText(const PartInfo& p) {
+  return fmt::format("data window {}x{} at ({}, {}) in a {}x{} display window", p.dataWidth,
+                     p.dataHeight, p.dataX, p.dataY, p.fullWidth, p.fullHeight);
+}
+
+bool sameWindows(const PartInfo& a, const PartInfo& b) {
+  return a.dataX == b.dataX && a.dataY == b.dataY && a.dataWidth == b.dataWidth &&
+         a.dataHeight == b.dataHeight && a.fullX == b.fullX && a.fullY == b.fullY &&
+         a.fullWidth == b.fullWidth && a.fullHeight == b.fullHeight;
+}
+
+// "" when every part has the first part's windows.
+std::string partWindowProblem(const ExrFile& f) {
+  for (size_t p = 1; p < f.parts().size(); ++p)
+    if (!sameWindows(f.parts()[p], f.parts()[0]))
+      return fmt::format("{}: part {} ('{}') has a {}, part 0 a {}", f.path(), p, f.parts()[p].name,
+                         windowText(f.parts()[p]), windowText(f.parts()[0]));
+  return "";
+}
+
+// The part layout as metadata lines, so single- vs multi-part shows up in the listing.
+void addLayoutMetadata(const ExrFile& ref, const ExrFile& act, const MetadataRules& rules,
+                       std::vector<MetadataDifference>& out) {
+  auto describe = [](const ExrFile& f, bool compression) {
+    std::string s;
+    for (const PartInfo& p : f.parts())
+      s += (s.empty() ? "" : ", ") + (compression ? p.compression : p.name);
+    return compression ? s
+                       : fmt::format("{} part{}{}{}", f.parts().size(),
+                                     f.parts().size() == 1 ? "" : "s", s.empty() ? "" : ": ", s);
+  };
+  for (auto [key, compression] : {std::pair{"compression", true}, std::pair{"parts", false}}) {
+    if (std::find(rules.ignore.begin(), rules.ignore.end(), key) != rules.ignore.end()) continue;
+    std::string a = describe(ref, compression), b = describe(act, compression);
+    if (a == b) continue;
+    MetadataDifference d;
+    d.key = key;
+    d.reference = a;
+    d.actual = b;
+    d.failing = std::find(rules.failOn.begin(), rules.failOn.end(), key) != rules.failOn.end();
+    out.push_back(std::move(d));
+  }
+}
+
+// The channels read from one file per strip; a channel needed twice is read once.
+struct ReadList {
+  std::vector<const ChannelInfo*> channels;
+  std::map<const ChannelInfo*, size_t> slots;
+  size_t add(const ChannelInfo* c) {
+    auto [it, inserted] = slots.emplace(c, channels.size());
+    if (inserted) channels.push_back(c);
+    return it->second;
+  }
+};
+
+StripChannels view(const std::vector<float>& buffer, size_t slotCount,
+                   const std::vector<size_t>& slots) {
+  StripChannels v;
+  for (size_t s : slots) {
+    v.channel.push_back(buffer.data() + s);
+    v.stride.push_back(slotCount);
+  }
+  return v;
+}
+
+struct LayerJob {
+  size_t result = 0;  // index in DiffResult::layers
+  LayerThreshold threshold;
+  std::vector<std::string> channelNames;
+  std::vector<size_t> refSlots, newSlots;
+  int thumbnail = -1;   // index in DiffOutputs::thumbnails
+  int difference = -1;  // layer index in DiffOutputs::difference
+};
+
+struct RecombinationJob {
+  size_t result = 0;  // index in DiffResult::recombination
+  bool onReference = true;
+  std::vector<size_t> beautySlots;
+  std::vector<std::vector<size_t>> termSlots;
+};
+
+const char* typeName(const LayerInfo& l) {
+  return l.channels.empty() ? "" : toString(l.channels.front().type);
+}
+
+// Rows per strip: whole chunks of every part (a strip never decodes a chunk another strip
+// also needs), about 4 MiB of floats for both files together so strips stay in cache.
+int autoStripRows(const ExrFile& ref, const ExrFile& act, int width, size_t channels) {
+  int chunk = 1;
+  for (const ExrFile* f : {&ref, &act})
+    for (const PartInfo& p : f->parts()) {
+      const std::string c = p.compression.substr(0, p.compression.find(':'));
+      int lines = 1;
+      if (p.tiled)
+        lines = 64;
+      else if (c == "zip" || c == "pxr24")
+        lines = 16;
+      else if (c == "piz" || c == "b44" || c == "b44a" || c == "dwaa")
+        lines = 32;
+      else if (c == "dwab")
+        lines = 256;
+      chunk = std::max(chunk, lines);
+    }
+  const size_t rowBytes = std::max<size_t>(1, size_t(width) * channels * sizeof(float));
+  const int fit = int(std::min<size_t>(256, (size_t(4) << 20) / rowBytes));
+  return std::max(chunk, fit / chunk * chunk);
+}
+
+DiffStatus worse(DiffStatus a, DiffStatus b) {
+  auto rank = [](DiffStatus s) {
+    return s == DiffStatus::Fail ? 2 : s == DiffStatus::Warn ? 1 : 0;
+  };
+  return rank(b) > rank(a) ? b : a;
+}
+
+}  // namespace
+
+DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds) {
+  DiffOutputs out;
+  DiffResult& result = out.result;
+  result.thresholdsSource = options.thresholdsSource;
+  result.allowAddedLayers = thresholds.allowAddedLayers;
+  result.reference.path = options.referencePath;
+  result.actual.path = options.newPath;
+
+  std::unique_ptr<ExrFile> ref, act;
+  try {
+    ref = ExrFile::open(options.referencePath);
+    act = ExrFile::open(options.newPath);
+  } catch (const RuntimeError& e) {
+    result.readable = false;
+    result.error = e.what();
+    return out;
+  }
+  result.reference = summarize(*ref);
+  result.actual = summarize(*act);
+  if (ref->parts().empty() || act->parts().empty()) {
+    result.readable = false;
+    result.error = fmt::format("{} has no parts", ref->parts().empty() ? ref->path() : act->path());
+    return out;
+  }
+  const PartInfo& window = ref->parts()[0];
+
+  // Layout: windows, then layers by name.
+  LayoutReport& layout = result.layout;
+  if (!sameWindows(window, act->parts()[0])) {
+    layout.sizeMatch = false;
+    layout.sizeMessage = fmt::format("reference has a {}, new a {}", windowText(window),
+                                     windowText(act->parts()[0]));
+  } else if (std::string p = partWindowProblem(*ref); !p.empty()) {
+    layout.sizeMatch = false;
+    layout.sizeMessage = p;
+  } else if (std::string q = partWindowProblem(*act); !q.empty()) {
+    layout.sizeMatch = false;
+    layout.sizeMessage = q;
+  }
+  LayerMatching matching = matchLayers(ref->layers(), act->layers());
+  layout.missingLayers = matching.missing;
+  layout.addedLayers = matching.added;
+  layout.channelMismatches = matching.channelMismatches;
+
+  result.metadata =
+      diffMetadata(ref->parts()[0].metadata, act->parts()[0].metadata, thresholds.metadata);
+  addLayoutMetadata(*ref, *act, thresholds.metadata, result.metadata);
+  for (const MetadataDifference& d : result.metadata)
+    if (d.failing) result.status = DiffStatus::Fail;
+  if (!layout.sizeMatch) return out;
+
+  const int width = window.dataWidth, height = window.dataHeight;
+  if (options.thumbnails)
+    out.thumbnailGeometry = thumbnailGeometry(width, height, options.thumbnailSize);
+  if (options.differenceImage) {
+    RenderImage& d = out.difference.emplace();
+    d.fullWidth = window.fullWidth;
+    d.fullHeight = window.fullHeight;
+    d.dataX = window.dataX;
+    d.dataY = window.dataY;
+    d.dataWidth = width;
+    d.dataHeight = height;
+    d.metadata.strings["software"] = "passforge " PASSFORGE_VERSION " diff";
+    d.metadata.strings["passforge/diff/reference"] = ref->path();
+    d.metadata.strings["passforge/diff/new"] = act->path();
+  }
+
+  // What to read and compare.
+  ReadList refList, newList;
+  std::vector<LayerJob> jobs;
+  for (const LayerPair& pair : matching.pairs) {
+    LayerResult layer;
+    layer.name = pair.name;
+    layer.passClass = pair.reference->passClass;
+    layer.refType = typeName(*pair.reference);
+    layer.newType = typeName(*pair.actual);
+    layer.threshold = thresholds.forLayer(pair.name, layer.passClass);
+    if (layer.refType != layer.newType)
+      layer.notes.push_back(fmt::format("stored as {} in the reference, {} in the new file",
+                                        layer.refType, layer.newType));
+    if (pair.actual->passClass != pair.reference->passClass)
+      layer.notes.push_back(fmt::format("class {} in the reference, {} in the new file",
+                                        toString(pair.reference->passClass),
+                                        toString(pair.actual->passClass)));
+    const size_t index = result.layers.size();
+    if (layer.threshold.skip) {
+      layer.status = DiffStatus::Skipped;
+      result.layers.push_back(std::move(layer));
+      continue;
+    }
+    LayerJob job;
+    job.result = index;
+    job.threshold = layer.threshold;
+    for (auto [rc, ac] : pair.channels) {
+      job.channelNames.push_back(rc->shortName);
+      job.refSlots.push_back(refList.add(rc));
+      job.newSlots.push_back(newList.add(ac));
+    }
+    if (options.thumbnails) {
+      job.thumbnail = int(out.thumbnails.size());
+      out.thumbnails.push_back(makeLayerThumbnail(pair.name, layer.passClass, pair.channels.size(),
+                                                  out.thumbnailGeometry));
+    }
+    if (out.difference) {
+      job.difference = int(out.difference->layers.size());
+      ImageLayer d;
+      d.name = pair.name;
+      d.channels = job.channelNames;
+      d.type = PixelType::Float;
+      d.passClass = layer.passClass;
+      d.pixels.assign(size_t(width) * size_t(height) * job.channelNames.size(), 0.f);
+      out.difference->layers.push_back(std::move(d));
+    }
+    jobs.push_back(std::move(job));
+    result.layers.push_back(std::move(layer));
+  }
+  // Both lists hold the same channels in the same order so far: whole strips can be
+  // scanned slot by slot unless the recombination check adds channels below.
+  const bool slotsCorrespond = refList.channels.size() == newList.channels.size();
+
+  std::vector<RecombinationJob> recombinationJobs;
+  if (thresholds.recombination.enabled) {
+    LayerThreshold residualThreshold{CompareMode::Tolerance, thresholds.recombination.fail,
+                                     thresholds.recombination.warn, false};
+    for (bool onReference : {true, false}) {
+      const ExrFile& file = onReference ? *ref : *act;
+      ReadList& list = onReference ? refList : newList;
+      RecombinationResult r;
+      r.file = onReference ? "reference" : "new";
+      RecombinationPlan plan = planRecombination(file);
+      r.note = plan.note;
+      r.residual.name = "recombination";
+      r.residual.passClass = PassClass::Beauty;
+      r.residual.threshold = residualThreshold;
+      r.residual.referenceLabel = "beauty";
+      r.residual.actualLabel = "sum";
+      if (plan.possible) {
+        r.checked = true;
+        r.lightingLayers = plan.terms;
+        RecombinationJob job;
+        job.result = result.recombination.size();
+        job.onReference = onReference;
+        for (const ChannelInfo* c : plan.beauty) job.beautySlots.push_back(list.add(c));
+        for (const auto& term : plan.termChannels) {
+          job.termSlots.emplace_back();
+          for (const ChannelInfo* c : term) job.termSlots.back().push_back(list.add(c));
+        }
+        recombinationJobs.push_back(std::move(job));
+      }
+      result.recombination.push_back(std::move(r));
+    }
+  }
+  const bool wholeStripShortcut =
+      slotsCorrespond && refList.channels.size() == newList.channels.size();
+
+  // Strips: each box of a thumbnail must lie in one strip.
+  int stripRows =
+      options.stripRows > 0
+          ? options.stripRows
+          : autoStripRows(*ref, *act, width, refList.channels.size() + newList.channels.size());
+  if (options.thumbnails) {
+    const int f = out.thumbnailGeometry.factor;
+    stripRows = std::lcm(stripRows, f);  // whole chunks and whole thumbnail boxes
+  }
+  const int stripCount = height > 0 ? (height + stripRows - 1) / stripRows : 0;
+  std::vector<std::vector<LayerAccumulator>> layerStrips(static_cast<size_t>(stripCount));
+  std::vector<std::vector<LayerAccumulator>> residualStrips(static_cast<size_t>(stripCount));
+  const LayerThreshold residualThreshold{CompareMode::Tolerance, thresholds.recombination.fail,
+                                         thresholds.recombination.warn, false};
+  const bool anythingToRead = !refList.channels.empty() || !newList.channels.empty();
+
+  // Per-thread buffers, reused from strip to strip.
+  struct Scratch {
+    std::vector<float> ref, actual, sum, pixelError;
+    std::vector<IdenticalStats> stats;
+    std::vector<uint8_t> same;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+
+  auto processStrip = [&](int s) {
+    const int y0 = s * stripRows, y1 = std::min(height, y0 + stripRows);
+    const int rows = y1 - y0;
+    const size_t pixelCount = size_t(width) * size_t(rows);
+    Scratch& local = scratch.local();
+    std::vector<float>& refBuffer = local.ref;
+    std::vector<float>& newBuffer = local.actual;
+    ref->readChannels(refList.channels, y0, y1, refBuffer);
+    act->readChannels(newList.channels, y0, y1, newBuffer);
+    // One pass finds the channels that are bit-identical in this strip (the usual case
+    // in a regression run): their layers skip the metrics.
+    const bool scanned = wholeStripShortcut && refBuffer.size() == newBuffer.size();
+    if (scanned)
+      scanStrip(refBuffer.data(), newBuffer.data(), pixelCount, refList.channels.size(),
+                local.stats, local.same);
+    const bool identical =
+        scanned && std::all_of(local.same.begin(), local.same.end(), [](uint8_t v) { return v; });
+    const StripGeometry g{window.dataX, window.dataY + y0, width, rows};
+    local.pixelError.resize(options.thumbnails ? pixelCount : 0);
+    float* errorOut = options.thumbnails ? local.pixelError.data() : nullptr;
+
+    std::vector<LayerAccumulator>& accumulators = layerStrips[size_t(s)];
+    for (const LayerJob& job : jobs) {
+      LayerAccumulator acc(job.threshold, job.channelNames.size());
+      const StripChannels r = view(refBuffer, refList.channels.size(), job.refSlots);
+      const StripChannels a = view(newBuffer, newList.channels.size(), job.newSlots);
+      const bool layerIdentical =
+          scanned && std::all_of(job.refSlots.begin(), job.refSlots.end(),
+                                 [&](size_t slot) { return local.same[slot] != 0; });
+      if (layerIdentical) {
+        std::vector<const IdenticalStats*> stats;
+        for (size_t slot : job.refSlots) stats.push_back(&local.stats[slot]);
+        acc.addIdentical(stats, g, errorOut);
+      } else {
+        acc.add(r, a, g, errorOut);
+      }
+      if (job.thumbnail >= 0)
+        accumulateThumbnail(out.thumbnails[size_t(job.thumbnail)], out.thumbnailGeometry, r, a,
+                            errorOut, y0, rows, width);
+      if (job.difference >= 0) {
+        ImageLayer& d = out.difference->layers[size_t(job.difference)];
+        const size_t nc = job.channelNames.size();
+        float* dst = d.pixels.data() + size_t(y0) * size_t(width) * nc;
+        for (size_t i = 0; i < pixelCount; ++i)
+          for (size_t c = 0; c < nc; ++c)
+            dst[i * nc + c] = a.channel[c][i * a.stride[c]] - r.channel[c][i * r.stride[c]];
+      }
+      accumulators.push_back(std::move(acc));
+    }
+
+    std::vector<float>& sum = local.sum;
+    sum.resize(pixelCount * 3);
+    std::vector<LayerAccumulator>& residuals = residualStrips[size_t(s)];
+    for (const RecombinationJob& job : recombinationJobs) {
+      // In identical strips the new file's residual is the reference's when both read
+      // the same channels.
+      if (identical && !job.onReference && !residuals.empty() &&
+          recombinationJobs.front().beautySlots == job.beautySlots &&
+          recombinationJobs.front().termSlots == job.termSlots) {
+        residuals.push_back(residuals.front());
+        continue;
+      }
+      const std::vector<float>& buffer = job.onReference ? refBuffer : newBuffer;
+      const size_t slotCount = job.onReference ? refList.channels.size() : newList.channels.size();
+      std::vector<StripChannels> terms;
+      for (const auto& slots : job.termSlots) terms.push_back(view(buffer, slotCount, slots));
+      sumTerms(terms, pixelCount, sum.data());
+      StripChannels summed;
+      for (int c = 0; c < 3; ++c) {
+        summed.channel.push_back(sum.data() + c);
+        summed.stride.push_back(3);
+      }
+      LayerAccumulator acc(residualThreshold, 3);
+      acc.add(view(buffer, slotCount, job.beautySlots), summed, g, nullptr);
+      residuals.push_back(std::move(acc));
+    }
+  };
+
+  try {
+    if (anythingToRead) tbb::parallel_for(0, stripCount, processStrip);
+  } catch (const RuntimeError& e) {
+    result.readable = false;
+    result.error = e.what();
+    return out;
+  }
+
+  // Merge strips in order, so the figures do not depend on thread scheduling.
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const LayerJob& job = jobs[j];
+    LayerAccumulator total(job.threshold, job.channelNames.size());
+    for (const auto& strip : layerStrips) total.merge(strip[j]);
+    LayerResult& layer = result.layers[job.result];
+    total.finish(job.channelNames, layer);
+    if (total.angularFallback())
+      layer.notes.push_back(
+          fmt::format("angular mode needs 3 channels, not {}; compared in "
+                      "tolerance mode",
+                      job.channelNames.size()));
+    evaluateLayer(layer);
+  }
+  for (size_t j = 0; j < recombinationJobs.size(); ++j) {
+    const RecombinationJob& job = recombinationJobs[j];
+    LayerAccumulator total(residualThreshold, 3);
+    for (const auto& strip : residualStrips) total.merge(strip[j]);
+    LayerResult& residual = result.recombination[job.result].residual;
+    total.finish({"R", "G", "B"}, residual);
+    evaluateLayer(residual);
+  }
+
+  for (const LayerResult& l : result.layers) result.status = worse(result.status, l.status);
+  for (const RecombinationResult& r : result.recombination)
+    if (r.checked) result.status = worse(result.status, r.residual.status);
+  return out;
+}
+
+}  // namespace pf

@@ -1,0 +1,170 @@
+#include "diff/thumbnail.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace pf {
+
+namespace {
+
+// Display-referred already: quantize as is.
+class Identity final : public ColorConversion {
+ public:
+  void apply(float*, size_t) const override {}
+  bool isNoOp() const override { return true; }
+};
+
+void idColor(float id, float rgb[3]) {
+  if (id == 0.f || !std::isfinite(id)) {
+    rgb[0] = rgb[1] = rgb[2] = 0.f;
+    return;
+  }
+  uint32_t h = std::bit_cast<uint32_t>(id) * 2654435761u;
+  h ^= h >> 15;
+  h *= 2246822519u;
+  h ^= h >> 13;
+  for (int c = 0; c < 3; ++c) rgb[c] = 0.25f + 0.75f * float((h >> (8 * c)) & 255u) / 255.f;
+}
+
+}  // namespace
+
+ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize) {
+  ThumbnailGeometry g;
+  const int longest = std::max(dataWidth, dataHeight);
+  g.factor = std::max(1, (longest + maxSize - 1) / std::max(1, maxSize));
+  g.width = (dataWidth + g.factor - 1) / g.factor;
+  g.height = (dataHeight + g.factor - 1) / g.factor;
+  return g;
+}
+
+ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass) {
+  switch (passClass) {
+    case PassClass::Lighting:
+    case PassClass::LightGroup:
+    case PassClass::Beauty:
+      return ThumbnailStyle::Display;
+    case PassClass::Utility:
+      return ThumbnailStyle::Unit;
+    case PassClass::Data:
+      break;
+  }
+  if (layer == "N") return ThumbnailStyle::Normal;
+  if (layer == "uv") return ThumbnailStyle::Unit;
+  if (layer.size() >= 2 && layer.compare(layer.size() - 2, 2, "id") == 0) return ThumbnailStyle::Id;
+  return ThumbnailStyle::Range;
+}
+
+LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
+                                  size_t channelCount, const ThumbnailGeometry& g) {
+  LayerThumbnail t;
+  t.layer = layer;
+  t.style = thumbnailStyle(layer, passClass);
+  t.channels = int(std::min<size_t>(channelCount, 3));
+  const size_t n = size_t(g.width) * size_t(g.height);
+  t.reference.assign(n * 4, 0.f);
+  t.actual.assign(n * 4, 0.f);
+  t.error.assign(n, 0.f);
+  return t;
+}
+
+void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const StripChannels& ref,
+                         const StripChannels& actual, const float* pixelError, int row0, int rows,
+                         int width) {
+  const int f = g.factor;
+  const bool pointSample = t.style == ThumbnailStyle::Id;
+  for (int ty = row0 / f; ty * f < row0 + rows; ++ty) {
+    const int y0 = ty * f - row0, y1 = std::min(y0 + f, rows);
+    for (int tx = 0; tx < g.width; ++tx) {
+      const int x0 = tx * f, x1 = std::min(x0 + f, width);
+      const size_t out = size_t(ty) * size_t(g.width) + size_t(tx);
+      float sumRef[3] = {0, 0, 0}, sumNew[3] = {0, 0, 0}, maxError = 0;
+      int count = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const size_t i = size_t(y) * size_t(width) + size_t(x);
+          if (!pointSample || count == 0) {
+            for (int c = 0; c < t.channels; ++c) {
+              sumRef[c] += ref.channel[c][i * ref.stride[c]];
+              sumNew[c] += actual.channel[c][i * actual.stride[c]];
+            }
+            ++count;
+          }
+          if (pixelError) maxError = std::max(maxError, pixelError[i]);
+        }
+      if (count == 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int src = t.channels == 1 ? 0 : c;  // one channel shows as grey
+        const bool present = src < t.channels;
+        t.reference[out * 4 + c] = present ? sumRef[src] / float(count) : 0.f;
+        t.actual[out * 4 + c] = present ? sumNew[src] / float(count) : 0.f;
+      }
+      t.reference[out * 4 + 3] = t.actual[out * 4 + 3] = 1.f;
+      t.error[out] = maxError;
+    }
+  }
+}
+
+void heatColor(float e, float rgb[3]) {
+  if (std::isinf(e) || std::isnan(e)) {
+    rgb[0] = 1.f, rgb[1] = 0.f, rgb[2] = 1.f;
+    return;
+  }
+  if (e <= 0.f) {
+    rgb[0] = rgb[1] = rgb[2] = 0.f;
+  } else if (e < 1.f) {
+    const float t = std::sqrt(e);
+    rgb[0] = 0.f, rgb[1] = 0.8f * t, rgb[2] = 0.3f + 0.7f * t;
+  } else {
+    const float u = std::min(std::log10(e) / 2.f, 1.f);  // 1x .. 100x
+    rgb[0] = 1.f;
+    rgb[1] = std::min(1.f, 2.f * u);
+    rgb[2] = std::max(0.f, 2.f * u - 1.f);
+  }
+}
+
+DisplayImage renderThumbnail(const LayerThumbnail& t, const ThumbnailGeometry& g, bool reference,
+                             const ColorConversion& displayView) {
+  const std::vector<float>& src = reference ? t.reference : t.actual;
+  const size_t n = size_t(g.width) * size_t(g.height);
+  std::vector<float> rgba(src);
+  const Identity identity;
+  switch (t.style) {
+    case ThumbnailStyle::Display:
+      return makeDisplayImage(rgba.data(), g.width, g.height, displayView);
+    case ThumbnailStyle::Unit:
+      break;
+    case ThumbnailStyle::Normal:
+      for (size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) rgba[i * 4 + c] = 0.5f * rgba[i * 4 + c] + 0.5f;
+      break;
+    case ThumbnailStyle::Range: {
+      // The same range for both files, so their thumbnails compare.
+      float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+      for (const std::vector<float>* v : {&t.reference, &t.actual})
+        for (size_t i = 0; i < n; ++i)
+          for (int c = 0; c < t.channels; ++c) {
+            const float x = (*v)[i * 4 + c];
+            if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+          }
+      const float scale = hi > lo ? 1.f / (hi - lo) : 0.f;
+      for (size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) rgba[i * 4 + c] = (rgba[i * 4 + c] - lo) * scale;
+      break;
+    }
+    case ThumbnailStyle::Id:
+      for (size_t i = 0; i < n; ++i) idColor(src[i * 4], &rgba[i * 4]);
+      break;
+  }
+  return makeDisplayImage(rgba.data(), g.width, g.height, identity);
+}
+
+DisplayImage renderHeatMap(const LayerThumbnail& t, const ThumbnailGeometry& g) {
+  const size_t n = size_t(g.width) * size_t(g.height);
+  std::vector<float> rgba(n * 4, 1.f);
+  for (size_t i = 0; i < n; ++i) heatColor(t.error[i], &rgba[i * 4]);
+  return makeDisplayImage(rgba.data(), g.width, g.height, Identity());
+}
+
+}  // namespace pf

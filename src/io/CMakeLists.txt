@@ -1,0 +1,26 @@
+target_sources(passforge_lib PRIVATE
+  image_types.cpp
+  color_manager.cpp
+  display_image.cpp
+  preview_writer.cpp
+  exr_writer.cpp
+  exr_reader.cpp
+  exr_describe.cpp
+  texture_cache.cpp
+  exr_strip_writer.cpp
+)
+
+pf_add_test(color_test color_test.cpp)
+# The bundled OCIO config must pass OCIO's own checker (exit code, and no ERROR lines).
+find_program(OCIOCHECK_EXECUTABLE ociocheck)
+if(PASSFORGE_BUILD_TESTS AND OCIOCHECK_EXECUTABLE)
+  add_test(NAME ociocheck_bundled_config
+    COMMAND ${OCIOCHECK_EXECUTABLE} --iconfig ${CMAKE_SOURCE_DIR}/config/passforge.ocio)
+  set_tests_properties(ociocheck_bundled_config PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+endif()
+install(FILES ${CMAKE_SOURCE_DIR}/config/passforge.ocio DESTINATION share/passforge/config)
+pf_add_test(exr_io_test exr_writer_test.cpp exr_reader_test.cpp exr_describe_test.cpp)
+if(TARGET exr_io_test)
+  target_link_libraries(exr_io_test PRIVATE GTest::gmock)  # matchers (HasSubstr, ElementsAre)
+endif()
+pf_add_test(exr_strip_writer_test exr_strip_writer_test.cpp)

@@ -1,0 +1,140 @@
+#include "io/display_image.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include "core/error.h"
+
+namespace fs = std::filesystem;
+
+namespace pf {
+
+namespace {
+
+// 8x8 Bayer matrix: each threshold (b + 0.5) / 64 appears once per tile, so a flat value
+// dithers to the right average and exactly representable values are left unchanged.
+constexpr int kBayer8[8][8] = {
+    {0, 32, 8, 40, 2, 34, 10, 42},  {48, 16, 56, 24, 50, 18, 58, 26},
+    {12, 44, 4, 36, 14, 46, 6, 38}, {60, 28, 52, 20, 62, 30, 54, 22},
+    {3, 35, 11, 43, 1, 33, 9, 41},  {51, 19, 59, 27, 49, 17, 57, 25},
+    {15, 47, 7, 39, 13, 45, 5, 37}, {63, 31, 55, 23, 61, 29, 53, 21},
+};
+
+uint16_t quantize(float v, float maxValue, float threshold) {
+  if (!(v > 0.f)) v = 0.f;  // also NaN
+  if (v > 1.f) v = 1.f;
+  return static_cast<uint16_t>(std::min(std::floor(v * maxValue + threshold), maxValue));
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool isJpeg(const std::string& ext) {
+  return ext == ".jpg" || ext == ".jpeg";
+}
+
+}  // namespace
+
+DisplayImage makeDisplayImage(const float* rgba, int width, int height,
+                              const ColorConversion& displayView, const QuantizeOptions& options) {
+  if (options.bits != 8 && options.bits != 16) {
+    throw InputError(fmt::format("display image bit depth must be 8 or 16, not {}", options.bits));
+  }
+  const size_t pixelCount = static_cast<size_t>(width) * static_cast<size_t>(height);
+  std::vector<float> display(rgba, rgba + pixelCount * 4);
+  displayView.apply(display.data(), pixelCount);
+
+  DisplayImage image;
+  image.width = width;
+  image.height = height;
+  image.channels = options.keepAlpha ? 4 : 3;
+  image.bits = options.bits;
+  image.values.resize(pixelCount * image.channels);
+  const float maxValue = options.bits == 8 ? 255.f : 65535.f;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const float threshold = options.dither ? (kBayer8[y % 8][x % 8] + 0.5f) / 64.f : 0.5f;
+      const size_t p = static_cast<size_t>(y) * width + x;
+      for (int c = 0; c < image.channels; ++c) {
+        image.values[p * image.channels + c] = quantize(display[p * 4 + c], maxValue, threshold);
+      }
+    }
+  }
+  return image;
+}
+
+void checkDisplayImagePath(const std::string& path, int bits) {
+  const std::string ext = lowerExtension(path);
+  if (!isJpeg(ext) && ext != ".png" && ext != ".tif" && ext != ".tiff") {
+    throw InputError(fmt::format(
+        "'{}': unsupported display image extension '{}' (use .png, .jpg, .jpeg, .tif or .tiff)",
+        path, ext));
+  }
+  if (bits != 8 && bits != 16) {
+    throw InputError(fmt::format("'{}': bit depth must be 8 or 16, not {}", path, bits));
+  }
+  if (isJpeg(ext) && bits != 8) {
+    throw InputError(fmt::format("'{}': JPEG is 8-bit only; use .png or .tif for 16 bits", path));
+  }
+}
+
+void writeDisplayImage(const std::string& path, const DisplayImage& image) {
+  checkDisplayImagePath(path, image.bits);
+  const bool jpeg = isJpeg(lowerExtension(path));
+  const int channels = jpeg ? 3 : image.channels;
+
+  // The writer is chosen from the real name; the data goes to a hidden temp name beside it.
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw RuntimeError(fmt::format("'{}': {}", path, OIIO::geterror()));
+  const fs::path target(path);
+  const fs::path temp =
+      target.parent_path() / fmt::format(".{}.tmp-{}-{}", target.filename().string(),
+                                         static_cast<long>(getpid()),
+                                         std::hash<std::thread::id>()(std::this_thread::get_id()));
+
+  const OIIO::TypeDesc format = image.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(image.width, image.height, channels, format);
+  spec.attribute("Software", "passforge " PASSFORGE_VERSION);
+  if (jpeg) spec.attribute("Compression", "jpeg:95");
+  // Values are written exactly as given: stop OIIO from un-premultiplying PNG RGBA.
+  if (channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
+
+  // OIIO converts between integer types by rescaling, so hand it the exact type.
+  std::vector<uint8_t> bytes;
+  const void* data = image.values.data();
+  if (image.bits == 8) {
+    bytes.assign(image.values.begin(), image.values.end());
+    data = bytes.data();
+  }
+  const OIIO::stride_t xstride = static_cast<OIIO::stride_t>(image.channels) * format.size();
+
+  const bool ok =
+      out->open(temp.string(), spec) && out->write_image(format, data, xstride) && out->close();
+  std::error_code ec;
+  if (!ok) {
+    const std::string error = out->geterror();
+    out.reset();
+    fs::remove(temp, ec);
+    throw RuntimeError(fmt::format("cannot write '{}': {}", path, error));
+  }
+  out.reset();
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw RuntimeError(fmt::format("cannot write '{}': {}", path, ec.message()));
+  }
+}
+
+}  // namespace pf

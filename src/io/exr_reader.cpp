@@ -1,0 +1,406 @@
+// Reads multilayer EXRs through OIIO: parts, layers grouped by the last dot, and
+// strips of chosen channels as float. Layout rules: docs/exr-layout.md.
+#include "io/exr_reader.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/error.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kBeautyLayerName = "beauty";
+
+// Older OIIO versions renamed these EXR attributes on read; report the EXR names.
+std::string exrAttributeName(const std::string& oiioName) {
+  if (oiioName == "worldtocamera") return "worldToCamera";
+  if (oiioName == "worldtoscreen") return "worldToNDC";
+  return oiioName;
+}
+
+// "oiio:*" attributes are synthesized by OIIO; compression has its own PartInfo field.
+bool isHeaderAttribute(const std::string& name) {
+  return name.rfind("oiio:", 0) != 0 && name != "compression";
+}
+
+ImageMetadata readMetadata(const OIIO::ImageSpec& spec,
+                           std::map<std::string, AttributeText>& other) {
+  ImageMetadata meta;
+  for (const OIIO::ParamValue& param : spec.extra_attribs) {
+    std::string name = exrAttributeName(param.name().string());
+    if (!isHeaderAttribute(name)) continue;
+    const OIIO::TypeDesc type = param.type();
+    if (type == OIIO::TypeString) {
+      meta.strings[name] = param.get_string();
+    } else if (type == OIIO::TypeInt) {
+      meta.ints[name] = param.get_int();
+    } else if (type == OIIO::TypeFloat) {
+      meta.floats[name] = param.get_float();
+    } else if (type == OIIO::TypeMatrix44) {
+      Mat4 m;
+      std::memcpy(m.getValue(), param.data(), sizeof(float) * 16);
+      meta.matrices[name] = m;
+    } else {
+      other[name] = AttributeText{type.c_str(), param.get_string()};
+    }
+  }
+  return meta;
+}
+
+// Splits "ObjectID", "instance_id", "IndexOB" into lower-case words.
+std::vector<std::string> nameWords(const std::string& name) {
+  std::vector<std::string> words;
+  std::string word;
+  for (size_t i = 0; i < name.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(name[i]);
+    bool camelBreak =
+        i > 0 && std::isupper(c) && std::islower(static_cast<unsigned char>(name[i - 1]));
+    if (!std::isalnum(c) || camelBreak) {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    }
+    if (std::isalnum(c)) word += char(std::tolower(c));
+  }
+  if (!word.empty()) words.push_back(word);
+  return words;
+}
+
+// For files without passforge metadata: Blender, Nuke, Arnold naming conventions.
+PassClass guessPassClass(const std::string& layerName) {
+  std::string last = layerName.substr(layerName.rfind('.') + 1);  // ViewLayer.Depth -> Depth
+  std::string lower;
+  for (char c : last) lower += char(std::tolower(static_cast<unsigned char>(c)));
+  static const std::set<std::string> kUtility = {"ao", "occlusion", "reflection_occlusion",
+                                                 "bent_normal", "bentnormal"};
+  if (lower == "combined" || lower == "rgba" || lower == "beauty") return PassClass::Beauty;
+  if (kUtility.count(lower)) return PassClass::Utility;
+  if (lower.rfind("crypto", 0) == 0) return PassClass::Data;
+  static const std::set<std::string> kDataWords = {
+      "depth",   "z",      "n",      "p",    "uv", "position", "normal",
+      "normals", "vector", "motion", "mist", "id", "index"};
+  for (const std::string& word : nameWords(last))
+    if (kDataWords.count(word)) return PassClass::Data;
+  return PassClass::Lighting;
+}
+
+struct PassEntry {
+  size_t order = 0;
+  PassClass passClass = PassClass::Lighting;
+  std::vector<std::string> channels;
+};
+
+// The writer's `passforge/passes` attribute; a malformed one is ignored (classes are guessed).
+std::map<std::string, PassEntry> readPassesAttribute(const std::vector<PartInfo>& parts) {
+  std::map<std::string, PassEntry> entries;
+  for (const PartInfo& part : parts) {
+    auto it = part.metadata.strings.find("passforge/passes");
+    if (it == part.metadata.strings.end()) continue;
+    nlohmann::json passes = nlohmann::json::parse(it->second, nullptr, false);
+    if (!passes.is_array()) return entries;
+    for (const nlohmann::json& pass : passes) {
+      try {
+        PassEntry entry;
+        entry.order = entries.size();
+        entry.passClass = passClassFromString(pass.at("class").get<std::string>());
+        entry.channels = pass.at("channels").get<std::vector<std::string>>();
+        entries.emplace(pass.at("name").get<std::string>(), std::move(entry));
+      } catch (const std::exception&) {
+        // skip the bad entry, keep the others
+      }
+    }
+    return entries;
+  }
+  return entries;
+}
+
+size_t indexIn(const std::vector<std::string>& names, const std::string& name) {
+  return size_t(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
+  auto in = OIIO::ImageInput::create("openexr");
+  if (!in) throw RuntimeError(fmt::format("cannot open EXR '{}': {}", path, OIIO::geterror()));
+  OIIO::ImageSpec spec;
+  if (!in->open(path, spec))
+    throw RuntimeError(fmt::format("cannot open EXR '{}': {}", path, in->geterror()));
+  return in;
+}
+
+// The channels of a part and what readChannels needs beyond PartInfo.
+struct PartLayout {
+  std::vector<std::string> channelNames;
+  std::vector<PixelType> channelTypes;
+  int tileHeight = 0;  // 0 = scanline part
+  int nchannels() const { return int(channelNames.size()); }
+};
+
+class ExrFileImpl final : public ExrFile {
+ public:
+  ExrFileImpl(std::string path, std::unique_ptr<OIIO::ImageInput> in) : path_(std::move(path)) {
+    readParts(*in);
+    buildLayers();
+    idleInputs_.push_back(std::move(in));
+  }
+
+  const std::string& path() const override { return path_; }
+  const std::vector<PartInfo>& parts() const override { return parts_; }
+  const std::vector<LayerInfo>& layers() const override { return layers_; }
+  const LayerInfo* findLayer(const std::string& name) const override {
+    for (const LayerInfo& layer : layers_)
+      if (layer.name == name) return &layer;
+    return nullptr;
+  }
+
+  void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
+                    std::vector<float>& out) const override;
+
+ private:
+  void readParts(OIIO::ImageInput& in);
+  void buildLayers();
+  // Reads rows [y0, y1) of channels [chBegin, chEnd) of one part into `buffer`.
+  void readPartRows(OIIO::ImageInput& in, int part, int chBegin, int chEnd, int y0, int y1,
+                    std::vector<float>& buffer) const;
+
+  // One ImageInput per concurrent readChannels call: OIIO serializes calls on one input.
+  std::unique_ptr<OIIO::ImageInput> takeInput() const;
+  void returnInput(std::unique_ptr<OIIO::ImageInput> in) const;
+
+  std::string path_;
+  std::vector<PartInfo> parts_;
+  std::vector<PartLayout> layouts_;
+  std::vector<LayerInfo> layers_;
+  mutable std::mutex inputsMutex_;
+  mutable std::vector<std::unique_ptr<OIIO::ImageInput>> idleInputs_;
+};
+
+void ExrFileImpl::readParts(OIIO::ImageInput& in) {
+  const int expected = std::max(1, in.spec().get_int_attribute("oiio:subimages", 1));
+  for (int s = 0; s < expected; ++s) {
+    if (!in.seek_subimage(s, 0))
+      throw RuntimeError(
+          fmt::format("cannot read part {} of EXR '{}': {}", s, path_, in.geterror()));
+    const OIIO::ImageSpec& spec = in.spec();
+    if (spec.deep)
+      throw RuntimeError(
+          fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, s));
+    PartInfo part;
+    part.name = spec.get_string_attribute("name");
+    part.compression = spec.get_string_attribute("compression");
+    part.dataX = spec.x;
+    part.dataY = spec.y;
+    part.dataWidth = spec.width;
+    part.dataHeight = spec.height;
+    part.fullX = spec.full_x;
+    part.fullY = spec.full_y;
+    part.fullWidth = spec.full_width;
+    part.fullHeight = spec.full_height;
+    part.tiled = spec.tile_width > 0;
+    part.metadata = readMetadata(spec, part.otherAttributes);
+    parts_.push_back(std::move(part));
+
+    PartLayout layout;
+    layout.tileHeight = spec.tile_width > 0 ? spec.tile_height : 0;
+    for (int c = 0; c < spec.nchannels; ++c) {
+      layout.channelNames.push_back(spec.channelnames[c]);
+      // Non-float EXR types (uint ids) are read as float like everything else.
+      layout.channelTypes.push_back(spec.channelformat(c) == OIIO::TypeHalf ? PixelType::Half
+                                                                            : PixelType::Float);
+    }
+    layouts_.push_back(std::move(layout));
+  }
+}
+
+void ExrFileImpl::buildLayers() {
+  std::map<std::string, size_t> byName;
+  for (size_t p = 0; p < layouts_.size(); ++p) {
+    const PartLayout& layout = layouts_[p];
+    for (int c = 0; c < layout.nchannels(); ++c) {
+      const std::string& fullName = layout.channelNames[c];
+      const size_t dot = fullName.rfind('.');
+      std::string layerName;
+      if (dot != std::string::npos)
+        layerName = fullName.substr(0, dot);
+      else if (p == 0)
+        layerName = kBeautyLayerName;
+      else
+        layerName = parts_[p].name.empty() ? fmt::format("part{}", p) : parts_[p].name;
+
+      auto [it, added] = byName.emplace(layerName, layers_.size());
+      if (added) {
+        LayerInfo layer;
+        layer.name = layerName;
+        layer.passClass =
+            dot == std::string::npos && p == 0 ? PassClass::Beauty : guessPassClass(layerName);
+        layers_.push_back(std::move(layer));
+      }
+      ChannelInfo channel;
+      channel.fullName = fullName;
+      channel.shortName = dot == std::string::npos ? fullName : fullName.substr(dot + 1);
+      channel.type = layout.channelTypes[c];
+      channel.part = int(p);
+      channel.indexInPart = c;
+      layers_[it->second].channels.push_back(std::move(channel));
+    }
+  }
+
+  // A passforge file says what each layer is and in which order it was written.
+  const std::map<std::string, PassEntry> passes = readPassesAttribute(parts_);
+  if (passes.empty()) return;
+  auto entryOf = [&](const LayerInfo& layer) -> const PassEntry* {
+    auto it = passes.find(layer.name);
+    if (it != passes.end()) return &it->second;
+    if (layer.passClass == PassClass::Beauty)  // the writer's beauty layer may not be "beauty"
+      for (const auto& [name, entry] : passes)
+        if (entry.passClass == PassClass::Beauty) return &entry;
+    return nullptr;
+  };
+  for (LayerInfo& layer : layers_) {
+    const PassEntry* entry = entryOf(layer);
+    if (!entry) continue;
+    layer.passClass = entry->passClass;
+    std::stable_sort(layer.channels.begin(), layer.channels.end(),
+                     [&](const ChannelInfo& a, const ChannelInfo& b) {
+                       return indexIn(entry->channels, a.shortName) <
+                              indexIn(entry->channels, b.shortName);
+                     });
+  }
+  std::stable_sort(layers_.begin(), layers_.end(), [&](const LayerInfo& a, const LayerInfo& b) {
+    const PassEntry* ea = entryOf(a);
+    const PassEntry* eb = entryOf(b);
+    return (ea ? ea->order : passes.size()) < (eb ? eb->order : passes.size());
+  });
+}
+
+std::unique_ptr<OIIO::ImageInput> ExrFileImpl::takeInput() const {
+  {
+    std::lock_guard<std::mutex> lock(inputsMutex_);
+    if (!idleInputs_.empty()) {
+      auto in = std::move(idleInputs_.back());
+      idleInputs_.pop_back();
+      return in;
+    }
+  }
+  return openInput(path_);  // all busy: open another one, outside the lock
+}
+
+void ExrFileImpl::returnInput(std::unique_ptr<OIIO::ImageInput> in) const {
+  std::lock_guard<std::mutex> lock(inputsMutex_);
+  idleInputs_.push_back(std::move(in));
+}
+
+void ExrFileImpl::readPartRows(OIIO::ImageInput& in, int part, int chBegin, int chEnd, int y0,
+                               int y1, std::vector<float>& buffer) const {
+  const PartInfo& info = parts_[part];
+  const size_t span = size_t(chEnd - chBegin);
+  const size_t rowValues = size_t(info.dataWidth) * span;
+  const int tileHeight = layouts_[part].tileHeight;
+  bool ok = true;
+  if (tileHeight == 0) {
+    buffer.resize(rowValues * size_t(y1 - y0));
+    ok = in.read_scanlines(part, 0, info.dataY + y0, info.dataY + y1, 0, chBegin, chEnd,
+                           OIIO::TypeFloat, buffer.data());
+  } else {
+    // Tiles must be read whole: cover [y0, y1) with tile rows, then drop the extra rows.
+    const int t0 = y0 / tileHeight * tileHeight;
+    const int t1 = std::min((y1 + tileHeight - 1) / tileHeight * tileHeight, info.dataHeight);
+    std::vector<float> tiles(rowValues * size_t(t1 - t0));
+    ok = in.read_tiles(part, 0, info.dataX, info.dataX + info.dataWidth, info.dataY + t0,
+                       info.dataY + t1, 0, 1, chBegin, chEnd, OIIO::TypeFloat, tiles.data());
+    if (ok) {
+      auto first = tiles.begin() + std::ptrdiff_t(rowValues * size_t(y0 - t0));
+      buffer.assign(first, first + std::ptrdiff_t(rowValues * size_t(y1 - y0)));
+    }
+  }
+  if (!ok || in.has_error()) {
+    std::string error = in.geterror();
+    throw RuntimeError(fmt::format("cannot read pixels of EXR '{}' (part {}, rows {}-{}): {}",
+                                   path_, part, y0, y1,
+                                   error.empty() ? "unknown OpenImageIO error" : error));
+  }
+}
+
+void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
+                               std::vector<float>& out) const {
+  // Output slots per part, so each part is read once per call.
+  std::map<int, std::vector<size_t>> slotsByPart;
+  const PartInfo* window = nullptr;
+  for (size_t i = 0; i < channels.size(); ++i) {
+    const ChannelInfo* channel = channels[i];
+    if (!channel || channel->part < 0 || channel->part >= int(parts_.size()) ||
+        channel->indexInPart < 0 || channel->indexInPart >= layouts_[channel->part].nchannels())
+      throw RuntimeError(fmt::format("EXR '{}' has no channel '{}'", path_,
+                                     channel ? channel->fullName : "<null>"));
+    const PartInfo& part = parts_[channel->part];
+    if (!window) window = &part;
+    if (part.dataWidth != window->dataWidth || part.dataHeight != window->dataHeight)
+      throw RuntimeError(fmt::format(
+          "EXR '{}': channel '{}' lies in a part with another data window ({}x{} vs {}x{})", path_,
+          channel->fullName, part.dataWidth, part.dataHeight, window->dataWidth,
+          window->dataHeight));
+    slotsByPart[channel->part].push_back(i);
+  }
+  out.clear();
+  if (!window) return;
+  if (y0 < 0 || y1 > window->dataHeight || y0 > y1)
+    throw RuntimeError(fmt::format("EXR '{}': rows {}-{} are outside the data window (0-{})", path_,
+                                   y0, y1, window->dataHeight));
+  const size_t n = channels.size();
+  const size_t pixels = size_t(window->dataWidth) * size_t(y1 - y0);
+  out.assign(pixels * n, 0.f);
+  if (pixels == 0) return;
+
+  std::unique_ptr<OIIO::ImageInput> in = takeInput();
+  std::vector<float> buffer;
+  for (const auto& [part, slots] : slotsByPart) {
+    // One read per part, covering the span of the channels asked for.
+    int chBegin = channels[slots.front()]->indexInPart;
+    int chEnd = chBegin + 1;
+    for (size_t slot : slots) {
+      chBegin = std::min(chBegin, channels[slot]->indexInPart);
+      chEnd = std::max(chEnd, channels[slot]->indexInPart + 1);
+    }
+    const size_t span = size_t(chEnd - chBegin);
+    std::vector<size_t> offsets;  // per slot, into a pixel of `buffer`
+    for (size_t slot : slots) offsets.push_back(size_t(channels[slot]->indexInPart - chBegin));
+
+    // On failure the input is dropped, not returned to the pool.
+    readPartRows(*in, part, chBegin, chEnd, y0, y1, buffer);
+    bool identity = span == n && slots.size() == n;
+    for (size_t i = 0; identity && i < n; ++i) identity = slots[i] == i && offsets[i] == i;
+    if (identity) {
+      out.swap(buffer);  // already interleaved in the requested order
+      continue;
+    }
+    for (size_t p = 0; p < pixels; ++p) {
+      const float* src = &buffer[p * span];
+      float* dst = &out[p * n];
+      for (size_t k = 0; k < slots.size(); ++k) dst[slots[k]] = src[offsets[k]];
+    }
+  }
+  returnInput(std::move(in));
+}
+
+}  // namespace
+
+std::unique_ptr<ExrFile> ExrFile::open(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw RuntimeError(fmt::format("cannot open EXR '{}': no such file", path));
+  if (!fs::is_regular_file(path, ec))
+    throw RuntimeError(fmt::format("cannot open EXR '{}': not a regular file", path));
+  return std::make_unique<ExrFileImpl>(path, openInput(path));
+}
+
+}  // namespace pf

@@ -1,0 +1,65 @@
+// Reads multilayer EXRs (single- or multi-part, any writer) by layer name.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/image_types.h"
+
+namespace pf {
+
+struct ChannelInfo {
+  std::string fullName;   // as in the file, e.g. "diffuse.R" or "ViewLayer.Combined.R"
+  std::string shortName;  // after the last dot: "R"
+  PixelType type = PixelType::Float;
+  int part = 0;
+  int indexInPart = 0;
+};
+
+struct LayerInfo {
+  // Everything before the last dot. Bare channels (R,G,B,A,Z...) form "beauty" in the
+  // first part and a layer named after the part in later parts of a multi-part file.
+  std::string name;
+  std::vector<ChannelInfo> channels;
+  PassClass passClass = PassClass::Lighting;  // from passforge metadata, else guessed
+};
+
+// An attribute whose type ImageMetadata has no slot for (v2f, box2i, double, ...).
+struct AttributeText {
+  std::string type;   // OIIO's type name, e.g. "float2"
+  std::string value;  // as OIIO prints it, e.g. "0, 0"
+};
+
+struct PartInfo {
+  std::string name;  // the part's "name" attribute ("" when absent)
+  std::string compression;
+  int dataX = 0, dataY = 0, dataWidth = 0, dataHeight = 0;
+  int fullX = 0, fullY = 0, fullWidth = 0, fullHeight = 0;  // display window
+  bool tiled = false;
+  ImageMetadata metadata;  // attributes of this part (string, int, float, m44f)
+  std::map<std::string, AttributeText> otherAttributes;
+};
+
+class ExrFile {
+ public:
+  // Throws RuntimeError naming the file when it is missing, truncated or not an EXR.
+  static std::unique_ptr<ExrFile> open(const std::string& path);
+  virtual ~ExrFile() = default;
+
+  virtual const std::string& path() const = 0;
+  virtual const std::vector<PartInfo>& parts() const = 0;
+  virtual const std::vector<LayerInfo>& layers() const = 0;
+  virtual const LayerInfo* findLayer(const std::string& name) const = 0;
+
+  // Reads scanlines [y0, y1) (data-window coordinates relative to dataY) of the
+  // given channels as float, interleaved in the given order. All channels must come from
+  // parts with the same data window. Safe to call from several threads at once (each call
+  // uses its own ImageInput). Throws RuntimeError naming the file on read errors
+  // (e.g. a truncated file).
+  virtual void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
+                            std::vector<float>& out) const = 0;
+};
+
+}  // namespace pf

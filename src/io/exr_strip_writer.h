@@ -1,0 +1,46 @@
+// A single-part scanline OpenEXR written strip by strip, for outputs too large to hold
+// whole (the compositor's). Atomic like writeExr: rows go to a temporary file in the
+// destination's directory, renamed over it by commit(), removed if never committed.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/exr_reader.h"
+#include "io/image_types.h"
+
+namespace pf {
+
+struct ExrStripSpec {
+  int dataX = 0, dataY = 0, dataWidth = 0, dataHeight = 0;
+  int fullX = 0, fullY = 0, fullWidth = 0, fullHeight = 0;  // display window
+  std::vector<std::string> channelNames;                    // EXR channel names, e.g. R, G, B, A
+  std::vector<PixelType> channelTypes;                      // one per channel
+  std::string compression = "zip";                          // any name OIIO's EXR writer takes
+  ImageMetadata metadata;
+  std::map<std::string, AttributeText> otherAttributes;  // re-parsed by OIIO from the text
+};
+
+class ExrStripWriter {
+ public:
+  // Opens the temporary file. InputError for an empty window or no channels,
+  // RuntimeError when the file cannot be created.
+  ExrStripWriter(const std::string& path, const ExrStripSpec& spec);
+  ~ExrStripWriter();  // removes the temporary file unless committed
+  ExrStripWriter(const ExrStripWriter&) = delete;
+  ExrStripWriter& operator=(const ExrStripWriter&) = delete;
+
+  // Rows [y0, y1) of the data window (relative to dataY), in increasing order, all channels
+  // interleaved as float. RuntimeError on I/O failure.
+  void writeRows(int y0, int y1, const float* pixels);
+  // Closes and renames into place; every row must have been written.
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pf

@@ -1,0 +1,92 @@
+#include "io/exr_strip_writer.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "io/exr_reader.h"
+#include "io/exr_test_support.h"
+
+namespace pf {
+namespace {
+
+using exr_test::halfRounded;
+using exr_test::TempDir;
+namespace fs = std::filesystem;
+
+ExrStripSpec smallSpec() {
+  ExrStripSpec spec;
+  spec.dataX = 1;
+  spec.dataY = 2;
+  spec.dataWidth = 5;
+  spec.dataHeight = 7;
+  spec.fullWidth = 8;
+  spec.fullHeight = 10;
+  spec.channelNames = {"R", "G", "B", "A"};
+  spec.channelTypes = {PixelType::Half, PixelType::Half, PixelType::Half, PixelType::Float};
+  spec.metadata.strings["passforge/comp/input"] = "in.exr";
+  spec.metadata.ints["passforge/nonFinite"] = 4;
+  spec.otherAttributes["screenWindowCenter"] = AttributeText{"float2", "0.5, 0.25"};
+  return spec;
+}
+
+TEST(ExrStripWriter, WritesStripsWithTypesWindowsAndMetadata) {
+  TempDir dir;
+  const std::string path = dir.file("out.exr");
+  ExrStripSpec spec = smallSpec();
+  std::vector<float> pixels(5 * 7 * 4);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = 0.1f * float(i) + 0.013f;
+  {
+    ExrStripWriter writer(path, spec);
+    writer.writeRows(0, 3, pixels.data());
+    writer.writeRows(3, 7, pixels.data() + 3 * 5 * 4);
+    EXPECT_FALSE(fs::exists(path));  // nothing visible before commit
+    writer.commit();
+  }
+  auto file = ExrFile::open(path);
+  const PartInfo& part = file->parts()[0];
+  EXPECT_EQ(part.dataX, 1);
+  EXPECT_EQ(part.dataY, 2);
+  EXPECT_EQ(part.dataWidth, 5);
+  EXPECT_EQ(part.fullWidth, 8);
+  EXPECT_EQ(part.fullHeight, 10);
+  EXPECT_EQ(part.compression, "zip");
+  EXPECT_EQ(part.metadata.strings.at("passforge/comp/input"), "in.exr");
+  EXPECT_EQ(part.metadata.ints.at("passforge/nonFinite"), 4);
+  EXPECT_EQ(part.otherAttributes.at("screenWindowCenter").value, "0.5, 0.25");
+  const LayerInfo* beauty = file->findLayer("beauty");
+  ASSERT_NE(beauty, nullptr);
+  std::vector<const ChannelInfo*> channels;
+  for (const char* name : {"R", "G", "B", "A"})
+    for (const ChannelInfo& c : beauty->channels)
+      if (c.shortName == name) channels.push_back(&c);
+  ASSERT_EQ(channels.size(), 4u);
+  EXPECT_EQ(channels[0]->type, PixelType::Half);
+  EXPECT_EQ(channels[3]->type, PixelType::Float);
+  std::vector<float> back;
+  file->readChannels(channels, 0, 7, back);
+  ASSERT_EQ(back.size(), pixels.size());
+  for (size_t i = 0; i < pixels.size(); ++i)
+    EXPECT_EQ(back[i], i % 4 == 3 ? pixels[i] : halfRounded(pixels[i])) << i;
+}
+
+TEST(ExrStripWriter, UncommittedOrIncompleteLeavesNoFile) {
+  TempDir dir;
+  const std::string path = dir.file("out.exr");
+  std::vector<float> row(5 * 4, 1.f);
+  {
+    ExrStripWriter writer(path, smallSpec());
+    writer.writeRows(0, 1, row.data());
+    EXPECT_THROW(writer.writeRows(2, 3, row.data()), RuntimeError);  // skipped row 1
+    EXPECT_THROW(writer.commit(), RuntimeError);                     // rows missing
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_TRUE(fs::is_empty(dir.path()));  // the temporary file is gone too
+  EXPECT_THROW(ExrStripWriter(dir.file("missing/out.exr"), smallSpec()), RuntimeError);
+  ExrStripSpec empty = smallSpec();
+  empty.channelNames.clear();
+  empty.channelTypes.clear();
+  EXPECT_THROW(ExrStripWriter(path, empty), InputError);
+}
+
+}  // namespace
+}  // namespace pf

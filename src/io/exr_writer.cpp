@@ -1,0 +1,319 @@
+// Writes a RenderImage as a multilayer (optionally multi-part) OpenEXR through OIIO.
+// The layout rules are documented in docs/exr-layout.md.
+#include "io/exr_writer.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "core/error.h"
+#include "io/exr_writer_internal.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every compression OpenEXR 3.1 offers, by the names OIIO uses.
+const std::vector<std::string> kCompressions = {"none",  "rle", "zip",  "zips", "piz",
+                                                "pxr24", "b44", "b44a", "dwaa", "dwab"};
+// pxr24 rounds float to 24 bits, b44 and dwa quantize: none of them is lossless.
+const std::set<std::string> kLossy = {"pxr24", "b44", "b44a", "dwaa", "dwab"};
+// Compressions whose strength OIIO takes as "name:level".
+const std::set<std::string> kWithLevel = {"zip", "zips", "dwaa", "dwab"};
+
+// Data passes must survive bit-exactly; this is what they get next to a lossy compression.
+constexpr const char* kLosslessForData = "zip";
+constexpr const char* kBeautyPartName = "rgba";
+constexpr const char* kDataPartName = "data";
+
+// Rows converted and handed to OIIO at once: bounds the extra memory per part.
+constexpr int kStripRows = 64;
+
+std::string baseCompression(const std::string& compression) {
+  return compression.substr(0, compression.find(':'));
+}
+
+// Throws InputError listing the valid names, or for a bad ":<level>" suffix.
+void validateCompression(const std::string& compression) {
+  std::string base = baseCompression(compression);
+  if (std::find(kCompressions.begin(), kCompressions.end(), base) == kCompressions.end())
+    throw InputError(fmt::format(
+        "unknown EXR compression '{}' (valid: {}; zip, zips, dwaa and dwab accept ':<level>')",
+        compression, fmt::join(kCompressions, ", ")));
+  if (base.size() == compression.size()) return;
+
+  std::string levelText = compression.substr(base.size() + 1);
+  int level = 0;
+  auto [end, ec] = std::from_chars(levelText.data(), levelText.data() + levelText.size(), level);
+  bool numeric = ec == std::errc() && end == levelText.data() + levelText.size();
+  if (!kWithLevel.count(base) || !numeric || level < 1 ||
+      ((base == "zip" || base == "zips") && level > 9))
+    throw InputError(fmt::format(
+        "bad EXR compression level in '{}' (zip and zips take 1-9, dwaa and dwab a positive "
+        "integer such as dwaa:45; the other compressions take no level)",
+        compression));
+}
+
+// Data passes are float whatever the layer asks for (the contract keeps them lossless).
+PixelType writtenType(const ImageLayer& layer) {
+  return layer.passClass == PassClass::Data ? PixelType::Float : layer.type;
+}
+
+void validateImage(const RenderImage& image) {
+  if (image.fullWidth <= 0 || image.fullHeight <= 0)
+    throw InputError(
+        fmt::format("EXR display window {}x{} is empty", image.fullWidth, image.fullHeight));
+  if (image.dataWidth <= 0 || image.dataHeight <= 0)
+    throw InputError(
+        fmt::format("EXR data window {}x{} is empty", image.dataWidth, image.dataHeight));
+  if (image.layers.empty()) throw InputError("EXR image has no layers");
+
+  const size_t pixelCount = size_t(image.dataWidth) * size_t(image.dataHeight);
+  std::set<std::string> exrNames;
+  for (const ImageLayer& layer : image.layers) {
+    if (layer.name.empty()) throw InputError("EXR layer without a name");
+    if (layer.channels.empty())
+      throw InputError(fmt::format("EXR layer '{}' has no channels", layer.name));
+    if (layer.pixels.size() != pixelCount * layer.channels.size())
+      throw InputError(
+          fmt::format("EXR layer '{}' holds {} values, expected {} ({}x{} pixels x {} channels)",
+                      layer.name, layer.pixels.size(), pixelCount * layer.channels.size(),
+                      image.dataWidth, image.dataHeight, layer.channels.size()));
+    for (size_t c = 0; c < layer.channels.size(); ++c) {
+      const std::string& channel = layer.channels[c];
+      // The reader splits layer and channel at the last dot.
+      if (channel.empty() || channel.find('.') != std::string::npos)
+        throw InputError(
+            fmt::format("EXR layer '{}' has a bad channel name '{}'", layer.name, channel));
+      if (!exrNames.insert(layer.exrChannelName(c)).second)
+        throw InputError(fmt::format("EXR channel '{}' appears twice (layer '{}')",
+                                     layer.exrChannelName(c), layer.name));
+    }
+  }
+}
+
+struct PartPlan {
+  std::string name;  // "" for the only part of a single-part file
+  std::vector<const ImageLayer*> layers;
+  std::string compression;
+  std::string colorInteropId;
+};
+
+// Beauty first (its part is "rgba"), then the other layers in the image's order.
+std::vector<const ImageLayer*> orderedLayers(const RenderImage& image) {
+  std::vector<const ImageLayer*> ordered;
+  for (const ImageLayer& layer : image.layers)
+    if (layer.passClass == PassClass::Beauty) ordered.push_back(&layer);
+  for (const ImageLayer& layer : image.layers)
+    if (layer.passClass != PassClass::Beauty) ordered.push_back(&layer);
+  return ordered;
+}
+
+std::vector<PartPlan> planParts(const RenderImage& image, const ExrWriteOptions& options) {
+  const bool lossy = isLossyCompression(options.compression);
+  std::vector<PartPlan> parts;
+  if (options.multipart) {
+    // One part per pass; with a lossy compression data passes keep their own part, zip'ed.
+    std::set<std::string> names;
+    for (const ImageLayer* layer : orderedLayers(image)) {
+      bool data = layer->passClass == PassClass::Data;
+      PartPlan part;
+      part.name = layer->passClass == PassClass::Beauty ? kBeautyPartName : layer->name;
+      part.layers = {layer};
+      part.compression = lossy && data ? kLosslessForData : options.compression;
+      part.colorInteropId = data ? kDataPartName : image.colorInteropId;
+      if (!names.insert(part.name).second)
+        throw InputError(
+            fmt::format("two EXR parts would be named '{}' (layer '{}')", part.name, layer->name));
+      parts.push_back(std::move(part));
+    }
+    return parts;
+  }
+
+  PartPlan main{"", {}, options.compression, image.colorInteropId};
+  PartPlan data{kDataPartName, {}, kLosslessForData, kDataPartName};
+  for (const ImageLayer* layer : orderedLayers(image))
+    (lossy && layer->passClass == PassClass::Data ? data : main).layers.push_back(layer);
+  bool onlyData = std::all_of(main.layers.begin(), main.layers.end(),
+                              [](const ImageLayer* l) { return l->passClass == PassClass::Data; });
+  if (onlyData) main.colorInteropId = kDataPartName;
+  if (!main.layers.empty()) parts.push_back(std::move(main));
+  if (!data.layers.empty()) parts.push_back(std::move(data));
+  // A multi-part file needs a name on every part.
+  if (parts.size() > 1 && parts.front().name.empty()) parts.front().name = kBeautyPartName;
+  return parts;
+}
+
+// The `passforge/passes` attribute: one entry per layer, in the image's order.
+std::string passesJson(const RenderImage& image) {
+  nlohmann::json passes = nlohmann::json::array();
+  for (const ImageLayer& layer : image.layers)
+    passes.push_back({{"name", layer.name},
+                      {"class", toString(layer.passClass)},
+                      {"channels", layer.channels},
+                      {"type", toString(writtenType(layer))}});
+  return passes.dump();
+}
+
+OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
+                         const std::string& passes) {
+  OIIO::ImageSpec spec;
+  spec.x = image.dataX;
+  spec.y = image.dataY;
+  spec.width = image.dataWidth;
+  spec.height = image.dataHeight;
+  spec.full_x = 0;
+  spec.full_y = 0;
+  spec.full_width = image.fullWidth;
+  spec.full_height = image.fullHeight;
+  spec.alpha_channel = -1;
+  spec.z_channel = -1;
+
+  bool anyFloat = false;
+  for (const ImageLayer* layer : part.layers) {
+    bool isFloat = writtenType(*layer) == PixelType::Float;
+    anyFloat |= isFloat;
+    for (size_t c = 0; c < layer->channels.size(); ++c) {
+      if (layer->passClass == PassClass::Beauty && layer->channels[c] == "A")
+        spec.alpha_channel = int(spec.channelnames.size());
+      spec.channelnames.push_back(layer->exrChannelName(c));
+      spec.channelformats.push_back(isFloat ? OIIO::TypeFloat : OIIO::TypeHalf);
+    }
+  }
+  spec.nchannels = int(spec.channelnames.size());
+  spec.format = anyFloat ? OIIO::TypeFloat : OIIO::TypeHalf;
+
+  const ImageMetadata& meta = image.metadata;
+  for (const auto& [name, value] : meta.strings) spec.attribute(name, value);
+  for (const auto& [name, value] : meta.ints) spec.attribute(name, value);
+  for (const auto& [name, value] : meta.floats) spec.attribute(name, value);
+  for (const auto& [name, value] : meta.matrices)
+    spec.attribute(name, OIIO::TypeMatrix44, value.getValue());
+  // The writer's own attributes win over same-named caller metadata.
+  spec.attribute("passforge/passes", passes);
+  if (!part.colorInteropId.empty()) spec.attribute("colorInteropID", part.colorInteropId);
+  if (!part.name.empty()) spec.attribute("name", part.name);
+  spec.attribute("compression", part.compression);
+  return spec;
+}
+
+// Interleaves the part's layers for rows [y0, y1) of the data window.
+void fillStrip(const RenderImage& image, const PartPlan& part, int nchannels, int y0, int y1,
+               std::vector<float>& strip) {
+  const size_t width = size_t(image.dataWidth);
+  strip.resize(width * size_t(y1 - y0) * size_t(nchannels));
+  size_t channelOffset = 0;
+  for (const ImageLayer* layer : part.layers) {
+    const size_t n = layer->channels.size();
+    for (int y = y0; y < y1; ++y)
+      for (size_t x = 0; x < width; ++x) {
+        const float* src = &layer->pixels[(size_t(y) * width + x) * n];
+        float* dst = &strip[((size_t(y - y0) * width + x) * size_t(nchannels)) + channelOffset];
+        std::copy(src, src + n, dst);
+      }
+    channelOffset += n;
+  }
+}
+
+std::string tempPathFor(const fs::path& destination) {
+  std::random_device random;
+  std::string name =
+      fmt::format(".{}.tmp-{}-{:08x}.exr", destination.filename().string(), ::getpid(), random());
+  return (destination.parent_path() / name).string();
+}
+
+// Writes every part to `tempPath`; returns "" or the OIIO error.
+std::string writeParts(const std::string& tempPath, const RenderImage& image,
+                       const std::vector<PartPlan>& plans,
+                       const detail::ExrPartWrittenHook& afterPart) {
+  const std::string passes = passesJson(image);
+  std::vector<OIIO::ImageSpec> specs;
+  for (const PartPlan& part : plans) specs.push_back(partSpec(image, part, passes));
+
+  auto out = OIIO::ImageOutput::create("openexr");
+  if (!out) return OIIO::geterror();
+  if (specs.size() > 1 && !out->supports("multiimage"))
+    return "this OpenImageIO cannot write multi-part OpenEXR";
+
+  std::vector<float> strip;
+  for (size_t p = 0; p < plans.size(); ++p) {
+    bool opened = p == 0 ? out->open(tempPath, int(specs.size()), specs.data())
+                         : out->open(tempPath, specs[p], OIIO::ImageOutput::AppendSubimage);
+    if (!opened) return out->geterror();
+    for (int y0 = 0; y0 < image.dataHeight; y0 += kStripRows) {
+      int y1 = std::min(y0 + kStripRows, image.dataHeight);
+      fillStrip(image, plans[p], specs[p].nchannels, y0, y1, strip);
+      if (!out->write_scanlines(image.dataY + y0, image.dataY + y1, 0, OIIO::TypeFloat,
+                                strip.data()))
+        return out->geterror();
+    }
+    if (afterPart) afterPart(tempPath, int(p));
+  }
+  if (!out->close()) return out->geterror();
+  if (out->has_error()) return out->geterror();
+  return "";
+}
+
+}  // namespace
+
+bool isLossyCompression(const std::string& compression) {
+  return kLossy.count(baseCompression(compression)) > 0;
+}
+
+void validateExrWriteOptions(const ExrWriteOptions& options) {
+  validateCompression(options.compression);
+}
+
+namespace detail {
+
+void writeExrAtomically(const std::string& path, const RenderImage& image,
+                        const ExrWriteOptions& options, const ExrPartWrittenHook& afterPart) {
+  validateCompression(options.compression);
+  validateImage(image);
+  std::vector<PartPlan> plans = planParts(image, options);
+
+  const std::string tempPath = tempPathFor(fs::path(path));
+  auto discardTemp = [&] {
+    std::error_code ignored;
+    fs::remove(tempPath, ignored);
+  };
+  std::string error;
+  try {
+    error = writeParts(tempPath, image, plans, afterPart);
+  } catch (...) {
+    discardTemp();
+    throw;
+  }
+  if (!error.empty()) {
+    discardTemp();
+    throw RuntimeError(fmt::format("cannot write EXR '{}': {}", path, error));
+  }
+  std::error_code ec;
+  fs::rename(tempPath, path, ec);
+  if (ec) {
+    discardTemp();
+    throw RuntimeError(
+        fmt::format("cannot write EXR '{}': renaming the temporary file '{}' "
+                    "failed: {}",
+                    path, tempPath, ec.message()));
+  }
+}
+
+}  // namespace detail
+
+void writeExr(const std::string& path, const RenderImage& image, const ExrWriteOptions& options) {
+  detail::writeExrAtomically(path, image, options, {});
+}
+
+}  // namespace pf

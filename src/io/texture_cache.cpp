@@ -1,0 +1,264 @@
+#include "io/texture_cache.h"
+
+#include <OpenImageIO/hash.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/texture.h>
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <functional>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "core/error.h"
+#include "io/color_manager.h"
+
+namespace pf {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bump when the conversion changes, so old cache files are not reused.
+constexpr const char* kCacheVersion = "pf-texture-v1";
+
+fs::path defaultCacheDirectory() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return fs::path(xdg) / "passforge" / "textures";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return fs::path(home) / ".cache" / "passforge" / "textures";
+  return fs::temp_directory_path() / "passforge-textures";
+}
+
+bool equalsIgnoreCase(const std::string& a, const char* b) {
+  return OIIO::Strutil::iequals(a, b);
+}
+
+OIIO::TextureOpt::Wrap toOiio(TextureWrap w) {
+  switch (w) {
+    case TextureWrap::Periodic:
+      return OIIO::TextureOpt::WrapPeriodic;
+    case TextureWrap::Clamp:
+      return OIIO::TextureOpt::WrapClamp;
+    case TextureWrap::Black:
+      return OIIO::TextureOpt::WrapBlack;
+    case TextureWrap::Mirror:
+      return OIIO::TextureOpt::WrapMirror;
+  }
+  return OIIO::TextureOpt::WrapPeriodic;
+}
+
+OIIO::TextureOpt::InterpMode toOiio(TextureFilter f) {
+  switch (f) {
+    case TextureFilter::SmartCubic:
+      return OIIO::TextureOpt::InterpSmartBicubic;
+    case TextureFilter::Bicubic:
+      return OIIO::TextureOpt::InterpBicubic;
+    case TextureFilter::Bilinear:
+      return OIIO::TextureOpt::InterpBilinear;
+    case TextureFilter::Closest:
+      return OIIO::TextureOpt::InterpClosest;
+  }
+  return OIIO::TextureOpt::InterpSmartBicubic;
+}
+
+// The image as RGBA float (gray replicated, alpha 1 when absent).
+OIIO::ImageBuf toRgba(const OIIO::ImageBuf& src) {
+  const int n = src.nchannels();
+  std::vector<int> order;
+  if (n == 1)
+    order = {0, 0, 0, -1};
+  else if (n == 2)
+    order = {0, 0, 0, 1};
+  else if (n == 3)
+    order = {0, 1, 2, -1};
+  else
+    order = {0, 1, 2, 3};
+  const float values[4] = {0.f, 0.f, 0.f, 1.f};
+  const std::string names[4] = {"R", "G", "B", "A"};
+  OIIO::ImageBuf rgba = OIIO::ImageBufAlgo::channels(src, 4, order, values, names);
+  rgba.specmod().alpha_channel = 3;
+  return rgba;
+}
+
+}  // namespace
+
+struct TextureCache::Impl {
+  struct Entry {
+    std::string key;
+    std::string source, space, cached;
+    OIIO::TextureSystem::TextureHandle* handle = nullptr;
+  };
+
+  Impl(const ColorManager& c, fs::path dir) : color(c), cacheDir(std::move(dir)) {
+    system = OIIO::TextureSystem::create(/*shared=*/false);
+    system->attribute("gray_to_rgb", 1);  // one-channel data textures read as gray
+    system->attribute("automip", 0);      // our files are mip-mapped already
+  }
+  ~Impl() { OIIO::TextureSystem::destroy(system); }
+
+  // Writes `buf` as a tiled, mip-mapped EXR at `target` (via a temp file, so a
+  // crash or a concurrent render never leaves a half-written cache entry).
+  void writeTexture(const OIIO::ImageBuf& buf, const fs::path& target, bool half,
+                    const std::string& source) const {
+    OIIO::ImageSpec config;
+    config.tile_width = config.tile_height = 64;
+    if (half) config.set_format(OIIO::TypeDesc::HALF);
+    config.attribute("compression", "zip");
+    const size_t unique =
+        std::hash<std::thread::id>()(std::this_thread::get_id()) ^ reinterpret_cast<size_t>(this);
+    const fs::path temp =
+        target.parent_path() /
+        fmt::format("{}.{}-{:x}.tmp.exr", target.stem().string(), getpid(), unique);
+    if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, buf, temp.string(),
+                                          config)) {
+      std::error_code ignored;
+      fs::remove(temp, ignored);
+      throw RuntimeError(fmt::format("cannot write the texture cache file '{}' for '{}': {}",
+                                     target.string(), source, OIIO::geterror()));
+    }
+    std::error_code ec;
+    fs::rename(temp, target, ec);
+    if (ec) {
+      fs::remove(temp, ec);
+      if (!fs::exists(target))
+        throw RuntimeError(fmt::format("cannot write the texture cache file '{}': {}",
+                                       target.string(), ec.message()));
+    }
+  }
+
+  // Reads `source`, converts it (unless `conversion` is null) and caches it.
+  void prepare(const std::string& source, const ColorConversion* conversion,
+               const std::string& workingSpace, const fs::path& target) const {
+    OIIO::ImageBuf src(source);
+    if (!src.read(0, 0, true, conversion ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UNKNOWN))
+      throw InputError(fmt::format("cannot read texture '{}': {}", source, src.geterror()));
+    if (!conversion) {
+      writeTexture(src, target, false, source);
+      return;
+    }
+    OIIO::ImageBuf rgba = toRgba(src);
+    // Color spaces apply to unpremultiplied color.
+    OIIO::ImageBufAlgo::unpremult(rgba, rgba);
+    const OIIO::ROI roi = rgba.roi();
+    std::vector<float> pixels(roi.npixels() * 4);
+    rgba.get_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
+    conversion->apply(pixels.data(), roi.npixels());
+    rgba.set_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
+    OIIO::ImageBufAlgo::premult(rgba, rgba);
+    // For people inspecting the cache (OIIO's EXR reader reports any EXR as "Linear").
+    rgba.specmod().attribute("passforge/colorSpace", workingSpace);
+    writeTexture(rgba, target, true, source);
+  }
+
+  const ColorManager& color;
+  fs::path cacheDir;
+  OIIO::TextureSystem* system = nullptr;
+  std::mutex mutex;
+  std::vector<Entry> entries;
+};
+
+TextureCache::TextureCache(const ColorManager& color, fs::path cacheDir) {
+  if (cacheDir.empty()) cacheDir = defaultCacheDirectory();
+  std::error_code ec;
+  fs::create_directories(cacheDir, ec);
+  if (ec) {
+    fs::path fallback = fs::temp_directory_path() / "passforge-textures";
+    std::error_code ec2;
+    fs::create_directories(fallback, ec2);
+    if (ec2)
+      throw RuntimeError(fmt::format("cannot create the texture cache directory '{}': {}",
+                                     cacheDir.string(), ec.message()));
+    cacheDir = fallback;
+  }
+  impl_ = std::make_unique<Impl>(color, std::move(cacheDir));
+}
+
+TextureCache::~TextureCache() = default;
+
+int TextureCache::acquire(const std::string& path, const std::string& colorSpace, bool data) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status))
+    throw InputError(fmt::format("texture file '{}' does not exist", path));
+  if (!fs::is_regular_file(status))
+    throw InputError(fmt::format("texture '{}' is not a regular file", path));
+  const ColorManager& color = impl_->color;
+
+  // The space the pixels are in; raw textures keep their values.
+  std::string space = data ? std::string() : colorSpace;
+  bool raw = data;
+  std::shared_ptr<const ColorConversion> conversion;
+  try {
+    if (!raw && space.empty()) space = color.colorSpaceForFile(path);
+    raw = raw || equalsIgnoreCase(space, "raw") || color.isDataSpace(space);
+    if (!raw) conversion = color.toWorking(space);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("texture '{}': {}", path, e.what()));
+  }
+  if (raw) space.clear();
+
+  const std::string canonical = fs::weakly_canonical(path, ec).string();
+  const auto mtime = fs::last_write_time(path, ec).time_since_epoch().count();
+  const auto size = fs::file_size(path, ec);
+  const std::string key =
+      fmt::format("{}|{}|{}|{}|{}|{}|{}", kCacheVersion, canonical, mtime, size,
+                  raw ? "raw" : space, color.configPath(), raw ? "" : color.workingSpace());
+  for (size_t i = 0; i < impl_->entries.size(); ++i)
+    if (impl_->entries[i].key == key) return static_cast<int>(i);
+
+  const uint64_t hash = OIIO::farmhash::Fingerprint64(key.data(), key.size());
+  const fs::path cached = impl_->cacheDir / fmt::format("{:016x}.exr", hash);
+  if (!fs::exists(cached))
+    impl_->prepare(path, conversion ? conversion.get() : nullptr, color.workingSpace(), cached);
+
+  OIIO::TextureSystem::TextureHandle* handle =
+      impl_->system->get_texture_handle(OIIO::ustring(cached.string()));
+  if (!handle || !impl_->system->good(handle))
+    throw RuntimeError(fmt::format("cannot open the texture cache file '{}' for '{}': {}",
+                                   cached.string(), path, impl_->system->geterror()));
+  Impl::Entry entry;
+  entry.key = key;
+  entry.source = path;
+  entry.space = space;
+  entry.cached = cached.string();
+  entry.handle = handle;
+  impl_->entries.push_back(std::move(entry));
+  return static_cast<int>(impl_->entries.size() - 1);
+}
+
+Color TextureCache::lookup(int handle, Vec2 st, const TextureLookupOptions& options, float dsdx,
+                           float dtdx, float dsdy, float dtdy) const {
+  const Impl::Entry& entry = impl_->entries[static_cast<size_t>(handle)];
+  OIIO::TextureOpt opt;
+  opt.swrap = opt.twrap = toOiio(options.wrap);
+  opt.interpmode = toOiio(options.filter);
+  opt.fill = 1.f;  // a missing alpha channel reads as opaque
+  float result[4] = {0.f, 0.f, 0.f, 1.f};
+  OIIO::TextureSystem* ts = impl_->system;
+  if (!ts->texture(entry.handle, ts->get_perthread_info(), opt, st.x, st.y, dsdx, dtdx, dsdy, dtdy,
+                   4, result)) {
+    (void)ts->geterror();  // acquire() opened the file; keep the error queue empty
+    return Color(0.f, 0.f, 0.f, 1.f);
+  }
+  return Color(result[0], result[1], result[2], result[3]);
+}
+
+const std::string& TextureCache::sourcePath(int handle) const {
+  return impl_->entries[static_cast<size_t>(handle)].source;
+}
+const std::string& TextureCache::sourceColorSpace(int handle) const {
+  return impl_->entries[static_cast<size_t>(handle)].space;
+}
+const std::string& TextureCache::cachedFile(int handle) const {
+  return impl_->entries[static_cast<size_t>(handle)].cached;
+}
+const fs::path& TextureCache::cacheDirectory() const {
+  return impl_->cacheDir;
+}
+
+}  // namespace pf

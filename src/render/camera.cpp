@@ -1,0 +1,47 @@
+#include "render/camera.h"
+
+namespace pf {
+
+Mat4 lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
+  Vec3 back = normalize(eye - target);  // camera +Z points away from the target
+  Vec3 right = normalize(cross(up, back));
+  Vec3 trueUp = cross(back, right);
+  return Mat4(right.x, right.y, right.z, 0.f, trueUp.x, trueUp.y, trueUp.z, 0.f, back.x, back.y,
+              back.z, 0.f, eye.x, eye.y, eye.z, 1.f);
+}
+
+Camera::Camera(const CameraDesc& desc, int width, int height) : width_(width), height_(height) {
+  cameraToWorld_ =
+      desc.cameraToWorld ? *desc.cameraToWorld : lookAt(desc.eye, desc.target, desc.up);
+  worldToCamera_ = cameraToWorld_.inverse();
+  orthographic_ = desc.projection == "orthographic";
+  aspect_ = static_cast<float>(width) / static_cast<float>(height);
+  halfHeight_ = orthographic_ ? desc.orthoHeight / 2.f : std::tan(desc.fovDegrees * kPi / 360.f);
+
+  // Camera space -> NDC. Perspective: x_ndc = x / (-z * halfHeight * aspect).
+  Mat4 projection;
+  if (orthographic_) {
+    projection = Mat4(1.f / (halfHeight_ * aspect_), 0, 0, 0, 0, 1.f / halfHeight_, 0, 0, 0, 0, 1,
+                      0, 0, 0, 0, 1);
+  } else {
+    projection = Mat4(1.f / (halfHeight_ * aspect_), 0, 0, 0, 0, 1.f / halfHeight_, 0, 0, 0, 0, -1,
+                      -1, 0, 0, -1, 0);
+  }
+  worldToNdc_ = worldToCamera_ * projection;
+}
+
+CameraRay Camera::generate(float x, float y) const {
+  float sx = (2.f * x / static_cast<float>(width_) - 1.f) * halfHeight_ * aspect_;
+  float sy = (1.f - 2.f * y / static_cast<float>(height_)) * halfHeight_;
+  CameraRay ray;
+  if (orthographic_) {
+    ray.origin = transformPoint(cameraToWorld_, Vec3(sx, sy, 0.f));
+    ray.direction = normalize(transformDir(cameraToWorld_, Vec3(0.f, 0.f, -1.f)));
+  } else {
+    ray.origin = transformPoint(cameraToWorld_, Vec3(0.f));
+    ray.direction = normalize(transformDir(cameraToWorld_, Vec3(sx, sy, -1.f)));
+  }
+  return ray;
+}
+
+}  // namespace pf

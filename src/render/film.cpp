@@ -1,0 +1,102 @@
+#include "render/film.h"
+
+namespace pf {
+namespace {
+
+void putRgb(float* dst, const Color& c) {
+  dst[0] = c.r;
+  dst[1] = c.g;
+  dst[2] = c.b;
+}
+
+void putColor(float* dst, const Color& c, size_t channels) {
+  putRgb(dst, c);
+  if (channels > 3) dst[3] = c.a;
+}
+
+void putData(float* dst, DataField field, const DataSample& d) {
+  switch (field) {
+    case DataField::Depth:
+      dst[0] = d.depth;
+      break;
+    case DataField::Normal:
+      dst[0] = d.normal.x;
+      dst[1] = d.normal.y;
+      dst[2] = d.normal.z;
+      break;
+    case DataField::Position:
+      dst[0] = d.position.x;
+      dst[1] = d.position.y;
+      dst[2] = d.position.z;
+      break;
+    case DataField::Uv:
+      dst[0] = d.uv.x;
+      dst[1] = d.uv.y;
+      break;
+    case DataField::InstanceId:
+      dst[0] = static_cast<float>(d.instanceId);
+      break;
+    case DataField::MaterialId:
+      dst[0] = static_cast<float>(d.materialId);
+      break;
+  }
+}
+
+}  // namespace
+
+Film::Film(const PassLayout& layout, int x0, int y0, int width, int height)
+    : layout_(layout), x0_(x0), y0_(y0), width_(width), height_(height) {
+  for (const PassDef& p : layout.passes())
+    buffers_.emplace_back(static_cast<size_t>(width) * height * p.channels.size(), 0.f);
+}
+
+void Film::store(int x, int y, const TermSink& terms, float alpha, const DataSample& data) {
+  size_t pixel = static_cast<size_t>(y - y0_) * width_ + (x - x0_);
+  for (int t = 0; t < kLightingTermCount; ++t)
+    if (!terms.get(static_cast<Term>(t)).isBlack() && !nonzero_[t].load(std::memory_order_relaxed))
+      nonzero_[t].store(true, std::memory_order_relaxed);
+
+  const std::vector<PassDef>& passes = layout_.passes();
+  for (size_t i = 0; i < passes.size(); ++i) {
+    const PassDef& p = passes[i];
+    float* dst = buffers_[i].data() + pixel * p.channels.size();
+    switch (p.source) {
+      case PassDef::Source::Beauty: {
+        // Summed in the registry's lighting order: comp's default recipe adds
+        // the same float passes in the same order and gets the same bits.
+        Color sum = terms.get(static_cast<Term>(0));
+        for (int t = 1; t < kLightingTermCount; ++t) sum += terms.get(static_cast<Term>(t));
+        sum.a = alpha;
+        putColor(dst, sum, p.channels.size());
+        break;
+      }
+      case PassDef::Source::Term:
+        putColor(dst, terms.get(p.term), p.channels.size());
+        break;
+      case PassDef::Source::GroupTerm:
+        putRgb(dst, terms.groupTerms(p.term)[p.group]);
+        break;
+      case PassDef::Source::Data:
+        putData(dst, p.field, data);
+        break;
+    }
+  }
+}
+
+std::vector<ImageLayer> Film::takeLayers() {
+  std::vector<ImageLayer> layers;
+  const std::vector<PassDef>& passes = layout_.passes();
+  for (size_t i = 0; i < passes.size(); ++i) {
+    ImageLayer layer;
+    layer.name = passes[i].name;
+    layer.channels = passes[i].channels;
+    layer.type = passes[i].defaultType;
+    layer.passClass = passes[i].passClass;
+    layer.pixels = std::move(buffers_[i]);
+    layers.push_back(std::move(layer));
+  }
+  buffers_.clear();
+  return layers;
+}
+
+}  // namespace pf

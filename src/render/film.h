@@ -1,0 +1,47 @@
+// Pass buffers for the data window. Tiles write disjoint pixels, so stores
+// need no locking; the result does not depend on which thread wrote what.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <vector>
+
+#include "io/image_types.h"
+#include "render/pass_layout.h"
+#include "shading/terms.h"
+
+namespace pf {
+
+// What the pixel-center ray found, for the data passes.
+struct DataSample {
+  bool hit = false;
+  float depth = 0.f;
+  Vec3 normal{0.f}, position{0.f};
+  Vec2 uv{0.f, 0.f};
+  int instanceId = 0;  // 1-based, 0 = none
+  int materialId = 0;
+};
+
+class Film {
+ public:
+  Film(const PassLayout& layout, int x0, int y0, int width, int height);
+
+  // `terms` are already averaged over the pixel's samples; alpha is coverage.
+  void store(int x, int y, const TermSink& terms, float alpha, const DataSample& data);
+
+  // Moves the buffers into image layers (the film is empty afterwards).
+  std::vector<ImageLayer> takeLayers();
+  // Lighting terms that were nonzero somewhere (to warn about unwritten ones).
+  bool termWasNonzero(Term t) const { return nonzero_[static_cast<int>(t)].load(); }
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  const PassLayout& layout_;
+  int x0_, y0_, width_, height_;
+  std::vector<std::vector<float>> buffers_;  // one per layout pass
+  std::array<std::atomic<bool>, kTermCount> nonzero_{};
+};
+
+}  // namespace pf

@@ -1,0 +1,37 @@
+// The passes one render writes: requested names and groups resolved against
+// the registry once, before rendering (unrequested passes cost nothing).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "render/pass_registry.h"
+
+namespace pf {
+
+struct PassLayoutRequest {
+  std::vector<std::string>
+      passes;  // names, or the groups "lighting", "utility", "data", "light_groups"
+  std::map<std::string, PixelType> pixelTypes;
+  std::vector<std::string> lightGroups;  // group names in index order
+};
+
+class PassLayout {
+ public:
+  // Throws InputError naming an unknown pass and listing the valid ones.
+  static PassLayout resolve(const PassLayoutRequest& request);
+
+  const std::vector<PassDef>& passes() const { return passes_; }
+  bool needsDataRay() const { return needsDataRay_; }
+  // Names of the written lighting passes, in beauty's summation order.
+  std::vector<std::string> lightingPassNames() const;
+  // Lighting terms that contribute to beauty but are not written (a warning).
+  std::vector<std::string> unwrittenLightingPasses() const;
+
+ private:
+  std::vector<PassDef> passes_;
+  bool needsDataRay_ = false;
+};
+
+}  // namespace pf

@@ -1,0 +1,96 @@
+#include "render/pixel_renderer.h"
+
+#include <cmath>
+
+namespace pf {
+namespace {
+
+// Replaces non-finite channels by 0 so no NaN/Inf reaches a pass; counts them.
+uint64_t sanitize(Color& c) {
+  uint64_t bad = 0;
+  for (int i = 0; i < 4; ++i)
+    if (!std::isfinite(c[i])) {
+      c[i] = 0.f;
+      ++bad;
+    }
+  return bad;
+}
+
+void accumulate(TermSink& into, TermSink& sample, PixelStats& stats) {
+  for (int t = 0; t < kTermCount; ++t) {
+    Color c = sample.get(static_cast<Term>(t));
+    stats.nonFiniteSamples += sanitize(c);
+    into.add(static_cast<Term>(t), c);
+  }
+  for (Term t : {Term::Diffuse, Term::Specular})
+    for (int g = 0; g < sample.lightGroupCount(); ++g) {
+      Color c = sample.groupTerms(t)[g];
+      stats.nonFiniteSamples += sanitize(c);
+      into.addGroup(t, g, c);
+    }
+}
+
+}  // namespace
+
+PixelRenderer::PixelRenderer(const RenderScene& scene, const PassLayout& layout, Film& film)
+    : scene_(scene), layout_(layout), film_(film) {}
+
+float PixelRenderer::renderSample(int x, int y, uint32_t s, TermSink& sample,
+                                  PixelStats& /*stats*/) const {
+  SampleKey pixelKey = SampleKey::forPixel(x, y);
+  Vec2 jitter = sample2D(pixelKey.with(SamplePurpose::PixelFilter), s);
+  CameraRay ray =
+      scene_.camera().generate(static_cast<float>(x) + jitter.x, static_cast<float>(y) + jitter.y);
+  ShadingContext ctx(scene_, pixelKey, s);
+  ctx.setTermSink(&sample);
+  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, RayKind::Camera, ctx.hit)) {
+    ctx.hit.I = ray.direction;
+    Color env = scene_.cameraEnvironment(ctx, ray.direction);
+    sample.add(Term::Background, Color(env.r, env.g, env.b, 0.f));
+    return 0.f;
+  }
+  bool decomposed = false;
+  Color result = scene_.shadeSurface(ctx, &decomposed);
+  if (!decomposed) sample.add(Term::Emission, Color(result.r, result.g, result.b, 1.f));
+  return 1.f;
+}
+
+DataSample PixelRenderer::dataSample(int x, int y) const {
+  DataSample d;
+  CameraRay ray =
+      scene_.camera().generate(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+  SurfacePoint hit;
+  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, RayKind::Data, hit)) return d;
+  d.hit = true;
+  d.depth = -transformPoint(scene_.camera().worldToCamera(), hit.P).z;
+  d.normal = hit.N;
+  d.position = hit.P;
+  d.uv = hit.uv;
+  d.instanceId = hit.instance + 1;
+  d.materialId = hit.material + 1;
+  return d;
+}
+
+void PixelRenderer::render(int x, int y, PixelStats& stats) const {
+  const int groups = static_cast<int>(scene_.lightGroups().size());
+  const uint32_t samples = static_cast<uint32_t>(scene_.options().samples);
+  TermSink sum(groups), sample(groups);
+  float coverage = 0.f;
+  for (uint32_t s = 0; s < samples; ++s) {
+    sample.clear();
+    coverage += renderSample(x, y, s, sample, stats);
+    accumulate(sum, sample, stats);
+  }
+  // Average: scale every term (and group term) by 1/samples.
+  TermSink mean(groups);
+  float inv = 1.f / static_cast<float>(samples);
+  for (int t = 0; t < kTermCount; ++t)
+    mean.add(static_cast<Term>(t), sum.get(static_cast<Term>(t)) * inv);
+  for (Term t : {Term::Diffuse, Term::Specular})
+    for (int g = 0; g < groups; ++g) mean.addGroup(t, g, sum.groupTerms(t)[g] * inv);
+
+  DataSample data = layout_.needsDataRay() ? dataSample(x, y) : DataSample{};
+  film_.store(x, y, mean, coverage * inv, data);
+}
+
+}  // namespace pf

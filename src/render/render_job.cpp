@@ -1,0 +1,123 @@
+#include "render/render_job.h"
+
+#include <fmt/core.h>
+#include <tbb/info.h>
+
+#include <chrono>
+
+#include "comp/default_recipe.h"
+#include "core/error.h"
+#include "render/pass_layout.h"
+#include "render/progress.h"
+
+namespace pf {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+Region validRegion(const SceneDesc& desc, const std::optional<Region>& requested) {
+  Region full{0, 0, desc.options.width, desc.options.height};
+  if (!requested) return full;
+  const Region& r = *requested;
+  if (r.x0 < 0 || r.y0 < 0 || r.x1 > full.x1 || r.y1 > full.y1 || r.x0 >= r.x1 || r.y0 >= r.y1)
+    throw InputError(
+        fmt::format("region {} {} {} {} is not inside the {}x{} frame (X0 Y0 X1 Y1, "
+                    "exclusive upper bounds)",
+                    r.x0, r.y0, r.x1, r.y1, full.x1, full.y1));
+  return r;
+}
+
+void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& built,
+                 const PassLayout& layout, const RenderStats& stats) {
+  ImageMetadata& md = image.metadata;
+  const Camera& cam = built.scene->camera();
+  md.strings["software"] = "passforge " PASSFORGE_VERSION;
+  md.matrices["worldToCamera"] = cam.worldToCamera();
+  md.matrices["worldToNDC"] = cam.worldToNdc();
+  md.strings["passforge/scene"] = desc.file;
+  md.strings["passforge/camera/projection"] = desc.camera.projection;
+  md.floats["passforge/camera/fov"] = desc.camera.fovDegrees;
+  md.ints["passforge/samples"] = desc.options.samples;
+  md.ints["passforge/maxReflectionDepth"] = desc.options.maxReflectionDepth;
+  md.ints["passforge/maxRefractionDepth"] = desc.options.maxRefractionDepth;
+  md.ints["passforge/shadows"] = desc.options.shadows ? 1 : 0;
+  md.ints["passforge/finalGather"] = desc.options.finalGather.enabled ? 1 : 0;
+  md.strings["passforge/ocioConfig"] = built.color->configPath();
+  md.strings["passforge/workingSpace"] = built.color->workingSpace();
+  md.strings["passforge/recipe"] = defaultRecipeJson(layout.lightingPassNames());
+  md.ints["passforge/nonFinite"] = static_cast<int>(stats.nonFiniteSamples);
+  md.floats["passforge/renderSeconds"] = static_cast<float>(stats.renderSeconds());
+}
+
+}  // namespace
+
+RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
+                                 const RenderJobOptions& options) {
+  RenderJobResult result;
+  const RenderScene& scene = *built.scene;
+  Region region = validRegion(desc, options.region);
+
+  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, scene.lightGroups()};
+  PassLayout layout = PassLayout::resolve(request);
+  Film film(layout, region.x0, region.y0, region.width(), region.height());
+  PixelRenderer pixels(scene, layout, film);
+
+  TileRenderSettings tiles{options.threads, desc.options.tileSize, options.reverseTileOrder};
+  size_t tileCount = static_cast<size_t>((region.width() + tiles.tileSize - 1) / tiles.tileSize) *
+                     static_cast<size_t>((region.height() + tiles.tileSize - 1) / tiles.tileSize);
+  ProgressReporter progress("render", tileCount, options.progress);
+  // The scene counts rays over its lifetime; report only this render's.
+  const RayCounts raysBefore = scene.rayCounts();
+  auto start = Clock::now();
+  TileRenderResult rendered = renderTiles(pixels, region, tiles, [&] { progress.advance(); });
+  progress.finish();
+
+  RenderStats& stats = result.stats;
+  stats.phases.push_back({"render", secondsSince(start)});
+  stats.rays = scene.rayCounts();
+  for (size_t k = 0; k < stats.rays.size(); ++k) stats.rays[k] -= raysBefore[k];
+  stats.nonFiniteSamples = rendered.nonFiniteSamples;
+  stats.triangles = built.triangles;
+  stats.instances = scene.instances().size();
+  stats.lights = scene.lights().size();
+  stats.tiles = rendered.tiles;
+  stats.width = region.width();
+  stats.height = region.height();
+  stats.samples = desc.options.samples;
+  stats.threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+
+  for (const std::string& name : layout.unwrittenLightingPasses()) {
+    const PassDef* def = findBuiltinPass(name);
+    if (def && film.termWasNonzero(def->term))
+      result.warnings.push_back("pass '" + name +
+                                "' contributes to beauty but is not written: the written "
+                                "lighting passes will not add up to beauty");
+  }
+
+  RenderImage& image = result.image;
+  image.fullWidth = desc.options.width;
+  image.fullHeight = desc.options.height;
+  image.dataX = region.x0;
+  image.dataY = region.y0;
+  image.dataWidth = region.width();
+  image.dataHeight = region.height();
+  image.layers = film.takeLayers();
+  image.colorInteropId = built.color->colorInteropId();
+  addMetadata(image, desc, built, layout, stats);
+  return result;
+}
+
+RenderJobResult runRenderJob(const SceneDesc& desc, const RenderJobOptions& options) {
+  auto start = Clock::now();
+  BuiltScene built = buildScene(desc, builtinShaders());
+  double buildSeconds = secondsSince(start);
+  RenderJobResult result = renderBuiltScene(desc, built, options);
+  result.stats.phases.insert(result.stats.phases.begin(), {"build", buildSeconds});
+  return result;
+}
+
+}  // namespace pf

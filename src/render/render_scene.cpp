@@ -1,0 +1,230 @@
+#include "render/render_scene.h"
+
+#include <cmath>
+
+#include "render/final_gather.h"
+
+namespace pf {
+namespace {
+
+// Surface attributes of a triangle hit in object space.
+void triangleAttributes(const TriangleMesh& m, unsigned prim, float u, float v, Vec3& P, Vec3& Ns,
+                        Vec2& uv, Vec3& dPdu, Vec3& dPdv) {
+  const uint32_t* idx = &m.indices[3 * prim];
+  const Vec3 &p0 = m.positions[idx[0]], &p1 = m.positions[idx[1]], &p2 = m.positions[idx[2]];
+  float w = 1.f - u - v;
+  // Interpolate from the vertices: more precise than origin + t * dir.
+  P = w * p0 + u * p1 + v * p2;
+  Ns = m.cornerNormals.empty() ? Vec3(0.f)
+                               : w * m.cornerNormals[3 * prim] + u * m.cornerNormals[3 * prim + 1] +
+                                     v * m.cornerNormals[3 * prim + 2];
+  Vec2 t0(0, 0), t1(1, 0), t2(0, 1);
+  if (!m.cornerUvs.empty()) {
+    t0 = m.cornerUvs[3 * prim];
+    t1 = m.cornerUvs[3 * prim + 1];
+    t2 = m.cornerUvs[3 * prim + 2];
+  }
+  uv = w * t0 + u * t1 + v * t2;
+  // dP/du, dP/dv from the uv layout (the tangents ward_deriv and glossy use).
+  Vec2 d1 = t1 - t0, d2 = t2 - t0;
+  Vec3 e1 = p1 - p0, e2 = p2 - p0;
+  float det = d1.x * d2.y - d1.y * d2.x;
+  if (std::abs(det) > 1e-12f) {
+    float inv = 1.f / det;
+    dPdu = (e1 * d2.y - e2 * d1.y) * inv;
+    dPdv = (e2 * d1.x - e1 * d2.x) * inv;
+  } else {
+    dPdu = dPdv = Vec3(0.f);
+  }
+}
+
+// A sphere parameterized by longitude phi = 2 pi u around +Y (from +X toward
+// -Z) and colatitude theta = pi v from +Y: P = r (sin t cos p, cos t, -sin t sin p).
+void sphereAttributes(float radius, const Vec3& Pobj, Vec3& Ns, Vec2& uv, Vec3& dPdu, Vec3& dPdv) {
+  Ns = normalize(Pobj);
+  float theta = std::acos(std::clamp(Ns.y, -1.f, 1.f));
+  float phi = std::atan2(-Ns.z, Ns.x);
+  if (phi < 0.f) phi += 2.f * kPi;
+  uv = Vec2(phi / (2.f * kPi), theta / kPi);
+  float st = std::sin(theta), ct = std::cos(theta);
+  dPdu = 2.f * kPi * radius * Vec3(-st * std::sin(phi), 0.f, -st * std::cos(phi));
+  dPdv = kPi * radius * Vec3(ct * std::cos(phi), -st, -ct * std::sin(phi));
+}
+
+}  // namespace
+
+RenderScene::RenderScene(OptionsDesc options, Camera camera)
+    : options_(std::move(options)), camera_(std::move(camera)) {}
+
+RenderScene::~RenderScene() = default;
+
+int RenderScene::addObject(std::unique_ptr<Geometry> geometry) {
+  int id = embree_.addObject(*geometry);
+  objects_.push_back(std::move(geometry));
+  return id;
+}
+
+int RenderScene::addInstance(RenderInstance instance) {
+  instance.worldToObject = instance.objectToWorld.inverse();
+  embree_.addInstance(instance.object, instance.objectToWorld);
+  instances_.push_back(std::move(instance));
+  return static_cast<int>(instances_.size() - 1);
+}
+
+int RenderScene::addMaterial(RenderMaterial material) {
+  materials_.push_back(std::move(material));
+  return static_cast<int>(materials_.size() - 1);
+}
+
+const Shader* RenderScene::addShader(std::unique_ptr<Shader> shader) {
+  shaders_.push_back(std::move(shader));
+  return shaders_.back().get();
+}
+
+void RenderScene::addLight(std::unique_ptr<Light> light) {
+  lightViews_.push_back(light.get());
+  lights_.push_back(std::move(light));
+}
+
+void RenderScene::commit() {
+  embree_.commit();
+}
+
+bool RenderScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+                            RayKind kind, SurfacePoint& out) const {
+  countRay(kind);
+  RayHitRecord rec;
+  if (!embree_.intersect(origin, dir, tnear, tfar, rec)) return false;
+
+  const RenderInstance& inst = instances_[rec.instance];
+  const Geometry& geom = *objects_[inst.object];
+  Vec3 Pobj, Ns, dPdu, dPdv;
+  Vec2 uv;
+  if (geom.kind == Geometry::Kind::Sphere) {
+    Pobj = transformPoint(inst.worldToObject, origin + rec.t * dir);
+    sphereAttributes(geom.radius, Pobj, Ns, uv, dPdu, dPdv);
+    Pobj = Ns * geom.radius;  // back onto the surface
+  } else {
+    triangleAttributes(geom.mesh, rec.prim, rec.u, rec.v, Pobj, Ns, uv, dPdu, dPdv);
+  }
+
+  out.P = transformPoint(inst.objectToWorld, Pobj);
+  out.Ng = normalize(transformNormal(inst.worldToObject, rec.NgObject));
+  out.N = Ns.length2() > 0.f ? normalize(transformNormal(inst.worldToObject, Ns)) : out.Ng;
+  out.dPdu = transformDir(inst.objectToWorld, dPdu);
+  out.dPdv = transformDir(inst.objectToWorld, dPdv);
+  out.uv = uv;
+  out.I = dir;
+  out.t = rec.t;
+  out.backside = dot(out.Ng, dir) > 0.f;
+  if (out.backside) {
+    out.Ng = -out.Ng;
+    out.N = -out.N;
+  }
+  // An interpolated normal may still point away from the viewer at
+  // silhouettes; keep it on the geometric normal's side.
+  if (dot(out.N, dir) > 0.f) out.N = normalize(out.N - 2.f * dot(out.N, dir) * dir);
+  out.dotNd = dot(dir, out.N);
+  out.instance = rec.instance;
+  out.label = inst.label;
+  out.objectToWorld = &inst.objectToWorld;
+  out.worldToObject = &inst.worldToObject;
+  if (inst.material >= 0) {
+    out.material = inst.material;
+  } else {
+    int slot = geom.kind == Geometry::Kind::Mesh ? geom.mesh.materialSlots[rec.prim] : -1;
+    out.material = slot >= 0 ? inst.slotMaterials[slot] : inst.defaultMaterial;
+  }
+  return true;
+}
+
+const RenderMaterial& RenderScene::materialAt(const SurfacePoint& p) const {
+  return materials_[p.material];
+}
+
+Color RenderScene::shadeSurface(ShadingContext& ctx, bool* writesTerms) const {
+  const RenderMaterial& m = materialAt(ctx.hit);
+  ctx.materialEnvironment = m.environment;
+  if (writesTerms) *writesTerms = m.surface->writesLightingTerms();
+  return m.surface->eval(ctx);
+}
+
+Color RenderScene::cameraEnvironment(const ShadingContext& ctx, const Vec3& dir) const {
+  if (!cameraEnvironment_) return Color(0.f, 0.f, 0.f, 0.f);
+  ShadingContext envCtx = ctx;
+  envCtx.hit.I = dir;
+  envCtx.setTermSink(nullptr);
+  return cameraEnvironment_->eval(envCtx);
+}
+
+TraceResult RenderScene::trace(const ShadingContext& from, const Vec3& dir, RayKind kind,
+                               float maxDistance, uint64_t sampleId) const {
+  ShadingContext c = from.child(sampleId);
+  if (kind == RayKind::Reflection) ++c.reflectionDepth;
+  if (kind == RayKind::Refraction) ++c.refractionDepth;
+  // Past the trace depth the environment ends the recursion.
+  if (c.reflectionDepth > options_.maxReflectionDepth ||
+      c.refractionDepth > options_.maxRefractionDepth)
+    return TraceResult{false, 0.f, environment(from, dir, nullptr)};
+
+  if (!intersect(from.spawnOrigin(dir), dir, 0.f, maxDistance, kind, c.hit))
+    return TraceResult{false, 0.f, environment(from, dir, nullptr)};
+  Color color = shadeSurface(c);
+  return TraceResult{true, c.hit.t, color};
+}
+
+bool RenderScene::probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
+                        ProbeHit& out) const {
+  countRay(kind);
+  RayHitRecord rec;
+  if (!embree_.intersect(origin, dir, tnear, tfar, rec)) return false;
+  out.distance = rec.t;
+  out.instance = rec.instance;
+  out.label = instances_[rec.instance].label;
+  return true;
+}
+
+bool RenderScene::occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const {
+  countRay(RayKind::Shadow);
+  return embree_.occluded(origin, dir, 0.f, maxDistance);
+}
+
+bool RenderScene::anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+                         RayKind kind) const {
+  countRay(kind);
+  return embree_.occluded(origin, dir, tnear, tfar);
+}
+
+FinalGatherResult RenderScene::finalGather(const ShadingContext& ctx) const {
+  return gatherFinal(*this, ctx);
+}
+
+const Shader* RenderScene::shaderNamed(const std::string& name) const {
+  for (const std::unique_ptr<Shader>& s : shaders_)
+    if (s->name() == name) return s.get();
+  return nullptr;
+}
+
+Color RenderScene::environment(const ShadingContext& ctx, const Vec3& dir,
+                               const Shader* shader) const {
+  const Shader* env = shader ? shader : ctx.materialEnvironment;
+  if (!env) return cameraEnvironment(ctx, dir);
+  ShadingContext envCtx = ctx;
+  envCtx.hit.I = dir;
+  envCtx.setTermSink(nullptr);
+  return env->eval(envCtx);
+}
+
+const std::vector<int>& RenderScene::instanceLights(int instance) const {
+  static const std::vector<int> kNone;
+  return instance >= 0 ? instances_[instance].lights : kNone;
+}
+
+RayCounts RenderScene::rayCounts() const {
+  RayCounts total{};
+  for (const RayCounts& local : rayCounters_)
+    for (size_t k = 0; k < total.size(); ++k) total[k] += local[k];
+  return total;
+}
+
+}  // namespace pf

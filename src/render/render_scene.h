@@ -1,0 +1,118 @@
+// The render-ready scene: Embree BVHs, instances, materials, built shader
+// nodes, lights and the camera. Implements what shaders may ask of the scene.
+#pragma once
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/embree_scene.h"
+#include "scene/geometry.h"
+#include "scene/scene_desc.h"
+#include "shading/light.h"
+#include "shading/shader.h"
+#include "shading/shading_context.h"
+
+namespace pf {
+
+class TextureCache;
+
+struct RenderMaterial {
+  std::string name;
+  const Shader* surface = nullptr;
+  const Shader* environment = nullptr;
+};
+
+struct RenderInstance {
+  std::string name;
+  int object = -1;
+  Mat4 objectToWorld, worldToObject;
+  int material = -1;               // instance override, -1 = per-slot materials
+  std::vector<int> slotMaterials;  // OBJ material slot -> material index
+  int defaultMaterial = -1;        // for triangles without a slot
+  int label = 0;
+  std::vector<int> lights;  // empty = every light
+};
+
+using RayCounts = std::array<uint64_t, static_cast<size_t>(RayKind::Count)>;
+
+class RenderScene : public SceneServices {
+ public:
+  RenderScene(OptionsDesc options, Camera camera);
+  ~RenderScene() override;
+
+  // --- construction (scene_builder) ---
+  int addObject(std::unique_ptr<Geometry> geometry);
+  int addInstance(RenderInstance instance);
+  int addMaterial(RenderMaterial material);
+  const Shader* addShader(std::unique_ptr<Shader> shader);
+  void addLight(std::unique_ptr<Light> light);
+  void setCameraEnvironment(const Shader* environment) { cameraEnvironment_ = environment; }
+  // Shared so this header needs only a declaration of the cache type.
+  void setTextureCache(std::shared_ptr<TextureCache> cache) { textures_ = std::move(cache); }
+  void setLightGroups(std::vector<std::string> groups) { lightGroups_ = std::move(groups); }
+  void commit();
+
+  // --- rendering ---
+  const OptionsDesc& options() const { return options_; }
+  const Camera& camera() const { return camera_; }
+  const std::vector<std::string>& lightGroups() const { return lightGroups_; }
+  const std::vector<RenderInstance>& instances() const { return instances_; }
+  const std::vector<RenderMaterial>& materials() const { return materials_; }
+  const EmbreeScene& embree() const { return embree_; }
+  const Geometry& object(int index) const { return *objects_[static_cast<size_t>(index)]; }
+  // A built shader node by its scene name (nullptr when there is none).
+  const Shader* shaderNamed(const std::string& name) const;
+
+  // Nearest surface along a ray, as a shading point (N, Ng flipped to face it).
+  bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
+                 SurfacePoint& out) const;
+  // The material that shades a surface point (never null: a default exists).
+  const RenderMaterial& materialAt(const SurfacePoint& p) const;
+  // Evaluates the surface shader at ctx.hit (sets the material environment).
+  Color shadeSurface(ShadingContext& ctx, bool* writesTerms = nullptr) const;
+  Color cameraEnvironment(const ShadingContext& ctx, const Vec3& dir) const;
+
+  RayCounts rayCounts() const;
+  void countRay(RayKind kind) const { ++rayCounters_.local()[static_cast<size_t>(kind)]; }
+
+  // --- SceneServices ---
+  TraceResult trace(const ShadingContext& from, const Vec3& dir, RayKind kind, float maxDistance,
+                    uint64_t sampleId) const override;
+  bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
+             ProbeHit& out) const override;
+  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const override;
+  bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+              RayKind kind) const override;
+  Color environment(const ShadingContext& ctx, const Vec3& dir,
+                    const Shader* shader) const override;
+  const std::vector<const Light*>& lights() const override { return lightViews_; }
+  const std::vector<int>& instanceLights(int instance) const override;
+  bool shadowsEnabled() const override { return options_.shadows; }
+  const Mat4& worldToCamera() const override { return camera_.worldToCamera(); }
+  int maxReflectionDepth() const override { return options_.maxReflectionDepth; }
+  int maxRefractionDepth() const override { return options_.maxRefractionDepth; }
+  bool finalGatherEnabled() const override { return options_.finalGather.enabled; }
+  FinalGatherResult finalGather(const ShadingContext& ctx) const override;
+
+ private:
+  OptionsDesc options_;
+  Camera camera_;
+  EmbreeScene embree_;
+  std::vector<std::unique_ptr<Geometry>> objects_;
+  std::vector<RenderInstance> instances_;
+  std::vector<RenderMaterial> materials_;
+  std::vector<std::unique_ptr<Shader>> shaders_;
+  std::vector<std::unique_ptr<Light>> lights_;
+  std::vector<const Light*> lightViews_;
+  std::vector<std::string> lightGroups_;
+  const Shader* cameraEnvironment_ = nullptr;
+  std::shared_ptr<TextureCache> textures_;
+  mutable tbb::enumerable_thread_specific<RayCounts> rayCounters_;
+};
+
+}  // namespace pf

@@ -1,0 +1,9 @@
+target_sources(passforge_lib PRIVATE
+  obj_loader.cpp
+  primitives.cpp
+  scene_builder.cpp
+  json_source.cpp
+  scene_parser.cpp
+  shader_params_parser.cpp
+)
+pf_add_test(scene_parser_test scene_parser_test.cpp)

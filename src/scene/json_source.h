@@ -1,0 +1,116 @@
+// A JSON document that remembers where each value came from: line:column in the
+// source text (a small position index keyed by JSON pointer) or the `--set`
+// override that replaced it. JsonNode reads typed values and fails with that location.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/color.h"
+#include "core/error.h"
+#include "core/math.h"
+
+namespace pf {
+
+// The candidate closest to `word` by edit distance, or "" when none is close.
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+// ` (did you mean "x"?)` for the closest candidate, or "".
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+// One segment of a JSON pointer, escaped (RFC 6901).
+std::string escapeJsonPointer(const std::string& segment);
+
+class JsonSource {
+ public:
+  // Parses `text` (comments allowed). Syntax errors and duplicate keys throw
+  // InputError with line:column in `fileName`.
+  JsonSource(std::string text, std::string fileName);
+
+  // Applies `KEY=VALUE`: KEY a dot path (array items by index or by "name"),
+  // VALUE JSON or else a string. Throws InputError naming the override.
+  void applyOverride(const std::string& assignment);
+
+  const nlohmann::json& root() const { return root_; }
+  const std::string& fileName() const { return fileName_; }
+  // The override that set `pointer` (or created it), else file:line:column.
+  SourceLocation locate(const std::string& pointer) const;
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const;
+
+ private:
+  struct Position {
+    size_t key = 0;    // member: where its key starts; array item: where it starts
+    size_t value = 0;  // where the value starts
+  };
+  struct Override {
+    std::string pointer;
+    std::string assignment;
+  };
+
+  std::optional<std::string> indexPositions();  // returns the first duplicate key's pointer
+  void lineColumn(size_t offset, int& line, int& column) const;
+  [[noreturn]] void failParse(const nlohmann::json::exception& e);
+
+  std::string text_;
+  std::string fileName_;
+  nlohmann::json root_;
+  std::map<std::string, Position> positions_;
+  std::vector<size_t> lineStarts_;
+  std::vector<Override> overrides_;
+};
+
+// A value in a JsonSource with its JSON pointer. Readers fail with InputError at
+// the value's location, naming what was expected.
+class JsonNode {
+ public:
+  JsonNode(const JsonSource& source, const nlohmann::json& value, std::string path)
+      : source_(&source), value_(&value), path_(std::move(path)) {}
+
+  const nlohmann::json& json() const { return *value_; }
+  const std::string& path() const { return path_; }
+  SourceLocation where() const { return source_->locate(path_); }
+  [[noreturn]] void fail(const std::string& what) const { source_->fail(path_, what); }
+
+  // Fails unless this is an object whose keys are all in `allowed` ("what" names it).
+  void expectObject(const std::string& what, const std::vector<std::string>& allowed) const;
+  void expectArray(const std::string& what) const;
+  bool has(const std::string& key) const { return value_->is_object() && value_->contains(key); }
+  JsonNode operator[](const std::string& key) const;  // a present member
+  JsonNode operator[](size_t index) const;
+  JsonNode require(const std::string& key) const;  // fails when the member is missing
+  size_t size() const { return value_->size(); }
+
+  float number() const;  // finite, in float range
+  int integer() const;   // integral
+  bool boolean() const;
+  std::string string() const;
+  std::string name() const;  // a non-empty string
+  std::string choice(const std::vector<std::string>& choices) const;
+  Vec2 vec2() const;
+  Vec3 vec3() const;
+  Color color() const;                     // 3 numbers (alpha 1) or 4
+  Mat4 matrix() const;                     // 16 numbers, row by row (Imath layout, p' = p * M)
+  std::vector<std::string> names() const;  // an array of non-empty strings
+
+  // Optional members: `out` keeps its default when `key` is absent.
+  void read(const std::string& key, float& out) const;
+  void read(const std::string& key, int& out) const;
+  void read(const std::string& key, bool& out) const;
+  void read(const std::string& key, std::string& out) const;
+  void read(const std::string& key, Vec2& out) const;
+  void read(const std::string& key, Vec3& out) const;
+  void read(const std::string& key, Color& out) const;
+
+ private:
+  std::vector<float> numbers(size_t count, const char* what) const;
+  std::string shown() const;  // the value, shortened, for messages
+
+  const JsonSource* source_;
+  const nlohmann::json* value_;
+  std::string path_;
+};
+
+}  // namespace pf

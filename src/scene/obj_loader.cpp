@@ -1,0 +1,107 @@
+#include "scene/obj_loader.h"
+
+#include <tiny_obj_loader.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Resolves mtllib relative to the OBJ, falling back to the bare file name.
+class BesideObjMaterialReader : public tinyobj::MaterialReader {
+ public:
+  explicit BesideObjMaterialReader(fs::path dir) : dir_(std::move(dir)) {}
+
+  bool operator()(const std::string& matId, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* matMap, std::string* warn,
+                  std::string* err) override {
+    for (const fs::path& candidate : {dir_ / matId, dir_ / fs::path(matId).filename()}) {
+      std::ifstream in(candidate);
+      if (!in) continue;
+      tinyobj::LoadMtl(matMap, materials, &in, warn, err);
+      return true;
+    }
+    if (warn) *warn += "material library '" + matId + "' not found beside the OBJ\n";
+    return false;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+Color toColor(const tinyobj::real_t c[3]) {
+  return Color(c[0], c[1], c[2], 1.f);
+}
+
+}  // namespace
+
+TriangleMesh loadObj(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceLocation{path, "", 0, 0}, "cannot open OBJ file");
+
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  BesideObjMaterialReader reader(fs::path(path).parent_path());
+  bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &reader,
+                             /*triangulate=*/true);
+  if (!ok || !err.empty()) throw InputError(SourceLocation{path, "", 0, 0}, "invalid OBJ: " + err);
+
+  TriangleMesh mesh;
+  mesh.positions.reserve(attrib.vertices.size() / 3);
+  for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
+    mesh.positions.emplace_back(attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]);
+
+  for (const tinyobj::material_t& m : materials) {
+    ObjMaterial om;
+    om.name = m.name;
+    om.ambient = toColor(m.ambient);
+    om.diffuse = toColor(m.diffuse);
+    om.specular = toColor(m.specular);
+    om.exponent = m.shininess > 0.f ? m.shininess : 1.f;
+    mesh.materials.push_back(om);
+  }
+
+  bool allNormals = !attrib.normals.empty(), allUvs = !attrib.texcoords.empty();
+  for (const auto& shape : shapes)
+    for (const auto& idx : shape.mesh.indices) {
+      allNormals = allNormals && idx.normal_index >= 0;
+      allUvs = allUvs && idx.texcoord_index >= 0;
+    }
+
+  for (const auto& shape : shapes) {
+    const auto& sm = shape.mesh;
+    for (size_t f = 0; f < sm.num_face_vertices.size(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const tinyobj::index_t& idx = sm.indices[3 * f + k];
+        if (idx.vertex_index < 0 || static_cast<size_t>(idx.vertex_index) >= mesh.positions.size())
+          throw InputError(SourceLocation{path, "", 0, 0},
+                           "face refers to vertex " + std::to_string(idx.vertex_index + 1) +
+                               " of " + std::to_string(mesh.positions.size()));
+        mesh.indices.push_back(static_cast<uint32_t>(idx.vertex_index));
+        if (allNormals) {
+          const float* n = &attrib.normals[3 * idx.normal_index];
+          mesh.cornerNormals.emplace_back(n[0], n[1], n[2]);
+        }
+        if (allUvs) {
+          const float* t = &attrib.texcoords[2 * idx.texcoord_index];
+          mesh.cornerUvs.emplace_back(t[0], t[1]);
+        }
+      }
+      int slot = f < sm.material_ids.size() ? sm.material_ids[f] : -1;
+      mesh.materialSlots.push_back(slot >= 0 && slot < static_cast<int>(materials.size()) ? slot
+                                                                                          : -1);
+    }
+  }
+  if (mesh.indices.empty())
+    throw InputError(SourceLocation{path, "", 0, 0}, "OBJ file has no faces");
+  return mesh;
+}
+
+}  // namespace pf

@@ -1,0 +1,266 @@
+#include "scene/scene_builder.h"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+
+#include "core/hash.h"
+#include "io/texture_cache.h"
+#include "render/environment.h"
+#include "render/lights/light_factory.h"
+#include "scene/obj_loader.h"
+#include "scene/primitives.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Colors in MTL files are linear with Rec.709 primaries.
+constexpr const char* kMtlColorSpace = "Linear Rec.709 (sRGB)";
+
+uint64_t nodeIdOf(const std::string& name) {
+  return mixBits(std::hash<std::string>{}(name) ^ 0x6a09e667f3bcc908ull);
+}
+
+std::string resolvePath(const SceneDesc& desc, const std::string& file) {
+  fs::path p(file);
+  return p.is_absolute() ? file : (fs::path(desc.directory) / p).lexically_normal().string();
+}
+
+class Builder {
+ public:
+  Builder(const SceneDesc& desc, const ShaderRegistry& registry)
+      : desc_(desc), registry_(registry) {}
+
+  BuiltScene build() {
+    BuiltScene out;
+    out.color = ColorManager::load(desc_.options.color);
+    color_ = out.color.get();
+    out.scene = std::make_unique<RenderScene>(
+        desc_.options, Camera(desc_.camera, desc_.options.width, desc_.options.height));
+    scene_ = out.scene.get();
+
+    for (size_t i = 0; i < desc_.lights.size(); ++i) lightIndex_[desc_.lights[i].name] = int(i);
+    buildContext_.scene = &desc_;
+    buildContext_.color = color_;
+    buildContext_.lightCount = static_cast<int>(desc_.lights.size());
+    // Textures are converted to the working space once, at build time; the
+    // cache must outlive the shaders that look them up.
+    auto textures = std::make_shared<TextureCache>(*color_);
+    buildContext_.textures = textures.get();
+    scene_->setTextureCache(textures);
+
+    buildShaders();
+    buildLights();
+    scene_->setCameraEnvironment(scene_->addShader(
+        makeEnvironmentShader(desc_.environment, *color_, desc_.directory, textures.get())));
+    buildMaterials();
+    buildObjectsAndInstances(out.triangles);
+    scene_->commit();
+    return out;
+  }
+
+ private:
+  // Shader nodes in dependency order (the parser has rejected cycles).
+  void buildShaders() {
+    std::map<std::string, const ShaderDesc*> byName;
+    for (const ShaderDesc& s : desc_.shaders) byName[s.name] = &s;
+    std::function<const Shader*(const ShaderDesc&)> build = [&](const ShaderDesc& s) {
+      auto it = shaders_.find(s.name);
+      if (it != shaders_.end()) return it->second;
+      const ShaderType* type = registry_.find(s.type);
+      if (!type) throw InputError(s.where, "unknown shader type '" + s.type + "'");
+      std::vector<Input> inputs;
+      for (const ParamDecl& decl : type->params) {
+        Input in;
+        in.value = decl.defaultValue;
+        auto b = s.params.find(decl.name);
+        if (b != s.params.end()) {
+          in.isSet = true;
+          if (!b->second.connection.empty()) {
+            auto dep = byName.find(b->second.connection);
+            if (dep == byName.end())
+              throw InputError(b->second.where,
+                               "unknown shader node '" + b->second.connection + "'");
+            in.link = build(*dep->second);
+          } else {
+            in.value = b->second.value;
+            convertSceneColors(in.value);
+          }
+          for (const std::string& light : in.value.lights) {
+            auto li = lightIndex_.find(light);
+            if (li == lightIndex_.end())
+              throw InputError(b->second.where, "unknown light '" + light + "'");
+            in.lightIndices.push_back(li->second);
+          }
+        }
+        inputs.push_back(std::move(in));
+      }
+      std::unique_ptr<Shader> shader;
+      try {
+        shader = type->create(ShaderInputs(s.name, type->params, std::move(inputs)), buildContext_);
+      } catch (const InputError& e) {
+        throw InputError(s.where, std::string("shader '") + s.name + "': " + e.what());
+      }
+      shader->setIdentity(s.name, nodeIdOf(s.name));
+      const Shader* built = scene_->addShader(std::move(shader));
+      shaders_[s.name] = built;
+      return built;
+    };
+    for (const ShaderDesc& s : desc_.shaders) build(s);
+  }
+
+  void convertSceneColors(ParamValue& v) const {
+    if (v.type == ParamType::Color) v.color = color_->sceneColorToWorking(v.color);
+    for (Color& c : v.colors) c = color_->sceneColorToWorking(c);
+  }
+
+  void buildLights();
+
+  const Shader* shaderNamed(const std::string& name) const {
+    auto it = shaders_.find(name);
+    return it == shaders_.end() ? nullptr : it->second;
+  }
+
+  // A generated mib_illum_phong (OBJ materials and the default material).
+  const Shader* makePhong(const std::string& name, const Color& ambient, const Color& diffuse,
+                          const Color& specular, float exponent) {
+    const ShaderType* type = registry_.find("mib_illum_phong");
+    if (!type) throw RuntimeError("built-in shader mib_illum_phong is missing");
+    std::vector<Input> inputs;
+    for (const ParamDecl& decl : type->params) {
+      Input in;
+      in.value = decl.defaultValue;
+      if (decl.name == "ambient") in.value.color = ambient;
+      if (decl.name == "diffuse") in.value.color = diffuse;
+      if (decl.name == "specular") in.value.color = specular;
+      if (decl.name == "exponent") in.value.scalar = exponent;
+      if (decl.name == "mode") in.value.integer = 4;  // the instance's (or every) light
+      inputs.push_back(std::move(in));
+    }
+    auto shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
+    shader->setIdentity(name, nodeIdOf(name));
+    return scene_->addShader(std::move(shader));
+  }
+
+  void buildMaterials() {
+    for (const MaterialDesc& m : desc_.materials) {
+      RenderMaterial rm{m.name, shaderNamed(m.surface), shaderNamed(m.environment)};
+      if (!rm.surface) throw InputError(m.where, "unknown surface shader '" + m.surface + "'");
+      materialIndex_[m.name] = scene_->addMaterial(rm);
+    }
+  }
+
+  int defaultMaterial() {
+    if (defaultMaterial_ < 0) {
+      const Shader* phong = makePhong("passforge_default", Color(0, 0, 0, 1),
+                                      Color(0.7f, 0.7f, 0.7f, 1.f), Color(0, 0, 0, 1), 10.f);
+      defaultMaterial_ = scene_->addMaterial(RenderMaterial{"passforge_default", phong, nullptr});
+    }
+    return defaultMaterial_;
+  }
+
+  void buildObjectsAndInstances(size_t& triangles) {
+    auto mtlToWorking = color_->toWorking(kMtlColorSpace);
+    std::map<std::string, int> objectIndex;
+    std::vector<std::vector<int>> objectMaterials;
+    for (const ObjectDesc& o : desc_.objects) {
+      auto g = std::make_unique<Geometry>();
+      if (o.type == "mesh") {
+        g->mesh = loadObj(resolvePath(desc_, o.file));
+      } else if (o.type == "sphere") {
+        g->kind = Geometry::Kind::Sphere;
+        g->radius = o.radius;
+      } else if (o.type == "quad") {
+        g->mesh = makeQuad(o.size.x, o.size.y);
+      } else if (o.type == "box") {
+        g->mesh = makeBox(o.boxSize);
+      } else {
+        throw InputError(o.where, "unknown object type '" + o.type + "'");
+      }
+      std::vector<int> mats;
+      for (const ObjMaterial& om : g->mesh.materials) {
+        std::string name = o.name + "/" + om.name;
+        const Shader* phong =
+            makePhong(name, mtlToWorking->apply(om.ambient), mtlToWorking->apply(om.diffuse),
+                      mtlToWorking->apply(om.specular), om.exponent);
+        mats.push_back(scene_->addMaterial(RenderMaterial{name, phong, nullptr}));
+      }
+      triangles += g->kind == Geometry::Kind::Mesh ? g->mesh.triangleCount() : 0;
+      objectIndex[o.name] = scene_->addObject(std::move(g));
+      objectMaterials.push_back(std::move(mats));
+    }
+
+    for (const InstanceDesc& i : desc_.instances) {
+      auto obj = objectIndex.find(i.object);
+      if (obj == objectIndex.end()) throw InputError(i.where, "unknown object '" + i.object + "'");
+      RenderInstance ri;
+      ri.name = i.name;
+      ri.object = obj->second;
+      ri.objectToWorld = i.transform;
+      ri.label = i.label;
+      if (!i.material.empty()) {
+        auto m = materialIndex_.find(i.material);
+        if (m == materialIndex_.end())
+          throw InputError(i.where, "unknown material '" + i.material + "'");
+        ri.material = m->second;
+      }
+      ri.slotMaterials = objectMaterials[obj->second];
+      if (ri.material < 0) ri.defaultMaterial = defaultMaterial();
+      if (i.lights)
+        for (const std::string& l : *i.lights) {
+          auto li = lightIndex_.find(l);
+          if (li == lightIndex_.end()) throw InputError(i.where, "unknown light '" + l + "'");
+          ri.lights.push_back(li->second);
+        }
+      scene_->addInstance(std::move(ri));
+    }
+  }
+
+  const SceneDesc& desc_;
+  const ShaderRegistry& registry_;
+  const ColorManager* color_ = nullptr;
+  RenderScene* scene_ = nullptr;
+  ShaderBuildContext buildContext_;
+  std::map<std::string, const Shader*> shaders_;
+  std::map<std::string, int> lightIndex_;
+  std::map<std::string, int> materialIndex_;
+  int defaultMaterial_ = -1;
+};
+
+void Builder::buildLights() {
+  std::vector<std::string> groups = lightGroupNames(desc_);
+  LightBuildContext ctx;
+  ctx.color = color_;
+  ctx.findShader = [this](const std::string& name) { return shaderNamed(name); };
+  for (const LightDesc& l : desc_.lights) {
+    std::string group = l.group.empty() ? "default" : l.group;
+    auto it = std::find(groups.begin(), groups.end(), group);
+    ctx.group = it == groups.end() ? -1 : static_cast<int>(it - groups.begin());
+    scene_->addLight(createLight(l, ctx));
+  }
+  scene_->setLightGroups(std::move(groups));
+}
+
+}  // namespace
+
+std::vector<std::string> lightGroupNames(const SceneDesc& desc) {
+  if (!desc.outputs.lightGroups.empty()) return desc.outputs.lightGroups;
+  std::vector<std::string> groups;
+  bool ungrouped = false;
+  for (const LightDesc& l : desc.lights) {
+    if (l.group.empty())
+      ungrouped = true;
+    else if (std::find(groups.begin(), groups.end(), l.group) == groups.end())
+      groups.push_back(l.group);
+  }
+  if (!groups.empty() && ungrouped) groups.push_back("default");
+  return groups;
+}
+
+BuiltScene buildScene(const SceneDesc& desc, const ShaderRegistry& shaders) {
+  return Builder(desc, shaders).build();
+}
+
+}  // namespace pf

@@ -1,0 +1,44 @@
+// Pieces of the scene parser shared by its source files (not a public interface).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/json_source.h"
+#include "scene/scene_desc.h"
+#include "shading/shader.h"
+
+namespace pf {
+
+// The names one section declares, for reference checks ("unknown light ...").
+struct NameList {
+  std::string what;  // "light", "shader node", ...
+  std::vector<std::string> names;
+  bool contains(const std::string& name) const;
+};
+
+// What a part of the scene may refer to, and how to resolve its files.
+struct SceneRefs {
+  NameList lights{"light", {}};
+  NameList shaders{"shader node", {}};
+  NameList materials{"material", {}};
+  NameList objects{"object", {}};
+  std::string directory;  // absolute; relative file names resolve against it
+};
+
+// A name that must be in `list`; fails with the closest one otherwise.
+std::string readReference(const JsonNode& node, const NameList& list);
+
+// A file name resolved against `directory`; fails (showing the resolved path) when
+// no such file exists.
+std::string readExistingFile(const JsonNode& node, const std::string& directory);
+
+// The "params" object of a shader node of `type`, checked against its table.
+std::map<std::string, ParamBinding> readShaderParams(const JsonNode& params, const ShaderType& type,
+                                                     const SceneRefs& refs);
+
+// Throws InputError at the closing connection of the first cycle: "a -> b -> a".
+void checkConnectionCycles(const std::vector<ShaderDesc>& shaders);
+
+}  // namespace pf

@@ -1,0 +1,559 @@
+// The scene sections: JSON -> SceneDesc, with every value range and reference
+// checked where it is read, so each error points at the offending key.
+#include "scene/scene_parser.h"
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scene/scene_parse_internal.h"
+
+namespace pf {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+bool NameList::contains(const std::string& name) const {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string readReference(const JsonNode& node, const NameList& list) {
+  std::string name = node.name();
+  if (!list.contains(name))
+    node.fail(fmt::format(
+        "unknown {} \"{}\"{}", list.what, name,
+        list.names.empty() ? " (the scene declares none)" : didYouMean(name, list.names)));
+  return name;
+}
+
+std::string readExistingFile(const JsonNode& node, const std::string& directory) {
+  std::string file = node.string();
+  if (file.empty()) node.fail("a file name must not be empty");
+  fs::path path(file);
+  if (path.is_relative()) path = fs::path(directory) / path;
+  path = path.lexically_normal();
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    node.fail(fmt::format("file not found: {}{}", path.string(),
+                          fs::path(file).is_relative() ? " (relative to the scene file)" : ""));
+  if (!fs::is_regular_file(path, ec)) node.fail("not a regular file: " + path.string());
+  return path.string();
+}
+
+namespace {
+
+// Sizes beyond these are typos (or would exhaust memory), not requests.
+constexpr int kMaxResolution = 65536;
+constexpr long long kMaxPixels = 1LL << 28;
+constexpr int kMaxSamples = 65536;
+constexpr int kMaxTileSize = 4096;
+constexpr int kMaxTraceDepth = 64;
+constexpr int kMaxGatherRays = 65536;
+constexpr int kMaxLightSamples = 4096;
+
+const std::vector<std::string> kSections = {"options", "camera",    "environment",
+                                            "lights",  "shaders",   "materials",
+                                            "objects", "instances", "outputs"};
+
+// Light keys by type; kLightCommonKeys apply to every type, falloff to lights at a position.
+const std::vector<std::string> kLightCommonKeys = {"name",      "type",    "color",
+                                                   "intensity", "shadows", "group"};
+const std::vector<std::pair<std::string, std::vector<std::string>>> kLightTypeKeys = {
+    {"point", {"position", "falloff", "falloff_start", "falloff_stop"}},
+    {"spot",
+     {"position", "direction", "cone", "penumbra", "falloff", "falloff_start", "falloff_stop"}},
+    {"directional", {"direction"}},
+    {"rect",
+     {"position", "direction", "u_axis", "v_axis", "samples", "falloff", "falloff_start",
+      "falloff_stop"}},
+    {"disc",
+     {"position", "direction", "radius", "samples", "falloff", "falloff_start", "falloff_stop"}},
+    {"sphere", {"position", "radius", "samples", "falloff", "falloff_start", "falloff_stop"}},
+    {"user", {"shader"}},
+};
+
+const std::vector<std::pair<std::string, std::vector<std::string>>> kObjectTypeKeys = {
+    {"mesh", {"file"}}, {"sphere", {"radius"}}, {"quad", {"size"}}, {"box", {"box_size"}}};
+
+std::vector<std::string> typeNames(
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& table) {
+  std::vector<std::string> out;
+  for (const auto& [type, keys] : table) out.push_back(type);
+  return out;
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  for (const std::string& s : b)
+    if (std::find(a.begin(), a.end(), s) == a.end()) a.push_back(s);
+  return a;
+}
+
+// An item with typed keys: unknown keys first (typos), then keys of another type.
+std::string readTypedItem(
+    const JsonNode& item, const std::string& what, const std::vector<std::string>& commonKeys,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& table) {
+  std::vector<std::string> all = commonKeys;
+  for (const auto& [type, keys] : table) all = concat(all, keys);
+  item.expectObject(std::string(std::strchr("aeiou", what[0]) ? "an " : "a ") + what, all);
+  std::string type = item.require("type").choice(typeNames(table));
+  std::vector<std::string> allowed = commonKeys;
+  for (const auto& [t, keys] : table)
+    if (t == type) allowed = concat(allowed, keys);
+  for (const auto& member : item.json().items())
+    if (std::find(allowed.begin(), allowed.end(), member.key()) == allowed.end())
+      item[member.key()].fail(fmt::format("\"{}\" does not apply to a {} {} (its keys: {})",
+                                          member.key(), type, what, fmt::join(allowed, ", ")));
+  return type;
+}
+
+void readInt(const JsonNode& obj, const std::string& key, int lo, int hi, int& out) {
+  if (!obj.has(key)) return;
+  JsonNode node = obj[key];
+  int v = node.integer();
+  if (v < lo) node.fail(fmt::format("{} must be at least {}, got {}", key, lo, v));
+  if (v > hi) node.fail(fmt::format("{} = {} is too large (at most {})", key, v, hi));
+  out = v;
+}
+
+void readPositive(const JsonNode& obj, const std::string& key, float& out) {
+  if (!obj.has(key)) return;
+  float v = obj[key].number();
+  if (!(v > 0.f)) obj[key].fail(fmt::format("{} must be positive, got {}", key, v));
+  out = v;
+}
+
+void readNonNegative(const JsonNode& obj, const std::string& key, float& out) {
+  if (!obj.has(key)) return;
+  float v = obj[key].number();
+  if (v < 0.f) obj[key].fail(fmt::format("{} must not be negative, got {}", key, v));
+  out = v;
+}
+
+// A vector used as a direction: any length but zero.
+void readDirection(const JsonNode& obj, const std::string& key, Vec3& out) {
+  if (!obj.has(key)) return;
+  Vec3 v = obj[key].vec3();
+  if (v.length() == 0.f) obj[key].fail(key + " is a zero-length vector");
+  out = v;
+}
+
+// 16 numbers in Imath's row-vector layout: the translation in elements 12-14.
+Mat4 readAffineMatrix(const JsonNode& node) {
+  Mat4 m = node.matrix();
+  if (m[0][3] != 0.f || m[1][3] != 0.f || m[2][3] != 0.f || m[3][3] != 1.f)
+    node.fail(
+        "not an affine matrix in the row-vector convention (p' = p * M): elements 3, 7 and 11 "
+        "must be 0 and element 15 must be 1, the translation goes in elements 12, 13, 14 "
+        "(transpose a column-vector matrix)");
+  float det = m.determinant();
+  if (!std::isfinite(det) || std::fabs(det) < 1e-30f) node.fail("the matrix is singular");
+  return m;
+}
+
+float radians(float degrees) {
+  return degrees * kPi / 180.f;
+}
+
+bool isPassNameSafe(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(),
+                                   [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+}
+
+class SceneParser {
+ public:
+  SceneParser(const JsonSource& source, std::string directory, const ShaderRegistry& registry)
+      : source_(source), registry_(registry) {
+    refs_.directory = std::move(directory);
+  }
+
+  SceneDesc parse() {
+    JsonNode root(source_, source_.root(), "");
+    root.expectObject("the scene", kSections);
+    collectNames(root);
+    SceneDesc scene;
+    scene.options = options(section(root, "options"));
+    scene.camera = camera(section(root, "camera"));
+    scene.environment = environment(section(root, "environment"));
+    for (const JsonNode& n : items(root, "lights")) scene.lights.push_back(light(n));
+    for (const JsonNode& n : items(root, "shaders")) scene.shaders.push_back(shader(n));
+    for (const JsonNode& n : items(root, "materials")) scene.materials.push_back(material(n));
+    for (const JsonNode& n : items(root, "objects")) scene.objects.push_back(object(n));
+    for (const JsonNode& n : items(root, "instances")) scene.instances.push_back(instance(n));
+    scene.outputs = outputs(section(root, "outputs"), scene.lights);
+    checkConnectionCycles(scene.shaders);
+    return scene;
+  }
+
+ private:
+  // An absent section reads as an empty object: every key takes its default.
+  JsonNode section(const JsonNode& root, const std::string& key) const {
+    return root.has(key) ? root[key] : JsonNode(source_, empty_, "/" + key);
+  }
+
+  // The items of a list section (checked to be an array of objects by collectNames).
+  std::vector<JsonNode> items(const JsonNode& root, const std::string& key) const {
+    std::vector<JsonNode> out;
+    if (!root.has(key)) return out;
+    JsonNode list = root[key];
+    for (size_t i = 0; i < list.size(); ++i) out.push_back(list[i]);
+    return out;
+  }
+
+  // Names first, so references may point forward (a light's shader, a shader's lights).
+  void collectNames(const JsonNode& root) {
+    NameList instances{"instance", {}};
+    const std::pair<const char*, NameList*> lists[] = {{"lights", &refs_.lights},
+                                                       {"shaders", &refs_.shaders},
+                                                       {"materials", &refs_.materials},
+                                                       {"objects", &refs_.objects},
+                                                       {"instances", &instances}};
+    for (const auto& [key, list] : lists) {
+      if (!root.has(key)) continue;
+      JsonNode items = root[key];
+      items.expectArray(std::string("the ") + key + " list");
+      for (size_t i = 0; i < items.size(); ++i) {
+        JsonNode item = items[i];
+        if (!item.json().is_object())
+          item.fail(
+              fmt::format("expected a {} (a JSON object), got {}", list->what, item.json().dump()));
+        JsonNode name = item.require("name");
+        if (list->contains(name.name()))
+          name.fail(fmt::format("duplicate {} name \"{}\"", list->what, name.name()));
+        list->names.push_back(name.name());
+      }
+    }
+  }
+
+  OptionsDesc options(const JsonNode& n) const {
+    n.expectObject("options",
+                   {"width", "height", "samples", "tile_size", "shadows", "max_reflection_depth",
+                    "max_refraction_depth", "final_gather", "color"});
+    OptionsDesc o;
+    o.where = n.where();
+    readInt(n, "width", 1, kMaxResolution, o.width);
+    readInt(n, "height", 1, kMaxResolution, o.height);
+    if (static_cast<long long>(o.width) * o.height > kMaxPixels)
+      n.fail(fmt::format("{} x {} is too many pixels (at most 2^28)", o.width, o.height));
+    readInt(n, "samples", 1, kMaxSamples, o.samples);
+    readInt(n, "tile_size", 1, kMaxTileSize, o.tileSize);
+    n.read("shadows", o.shadows);
+    readInt(n, "max_reflection_depth", 0, kMaxTraceDepth, o.maxReflectionDepth);
+    readInt(n, "max_refraction_depth", 0, kMaxTraceDepth, o.maxRefractionDepth);
+    if (n.has("final_gather")) {
+      JsonNode fg = n["final_gather"];
+      fg.expectObject("options.final_gather", {"enabled", "rays", "max_distance"});
+      fg.read("enabled", o.finalGather.enabled);
+      readInt(fg, "rays", 1, kMaxGatherRays, o.finalGather.rays);
+      readNonNegative(fg, "max_distance", o.finalGather.maxDistance);
+    }
+    if (n.has("color")) {
+      JsonNode c = n["color"];
+      c.expectObject("options.color", {"config", "scene_color_space", "display", "view"});
+      if (c.has("config")) o.color.configPath = readExistingFile(c["config"], refs_.directory);
+      c.read("scene_color_space", o.color.sceneColorSpace);
+      c.read("display", o.color.display);
+      c.read("view", o.color.view);
+    }
+    return o;
+  }
+
+  CameraDesc camera(const JsonNode& n) const {
+    n.expectObject("the camera",
+                   {"projection", "eye", "target", "up", "fov", "ortho_height", "matrix"});
+    CameraDesc c;
+    c.where = n.where();
+    if (n.has("projection")) c.projection = n["projection"].choice({"perspective", "orthographic"});
+    if (n.has("fov")) {
+      c.fovDegrees = n["fov"].number();
+      if (!(c.fovDegrees > 0.f && c.fovDegrees < 180.f))
+        n["fov"].fail(fmt::format("fov must be between 0 and 180 degrees, got {}", c.fovDegrees));
+    }
+    readPositive(n, "ortho_height", c.orthoHeight);
+    if (n.has("matrix")) {
+      for (const char* key : {"eye", "target", "up"})
+        if (n.has(key))
+          n[key].fail("give either \"matrix\" or \"eye\"/\"target\"/\"up\", not both");
+      c.cameraToWorld = readAffineMatrix(n["matrix"]);
+      return c;
+    }
+    n.read("eye", c.eye);
+    n.read("target", c.target);
+    readDirection(n, "up", c.up);
+    JsonNode at = n.has("target") ? n["target"] : n;
+    if (c.eye == c.target) at.fail("eye and target are the same point");
+    if (cross(normalize(c.target - c.eye), normalize(c.up)).length() < 1e-6f)
+      (n.has("up") ? n["up"] : n).fail("up is parallel to the view direction (eye -> target)");
+    return c;
+  }
+
+  EnvironmentDesc environment(const JsonNode& n) const {
+    // Every key is accepted for every type, so `--set environment.type=...` just works.
+    n.expectObject("the environment",
+                   {"type", "color", "file", "colorspace", "intensity", "rotation"});
+    EnvironmentDesc e;
+    e.where = n.where();
+    if (n.has("type")) e.type = n["type"].choice({"none", "constant", "latlong"});
+    n.read("color", e.color);
+    if (n.has("file")) e.file = readExistingFile(n["file"], refs_.directory);
+    n.read("colorspace", e.colorSpace);
+    n.read("intensity", e.intensity);
+    n.read("rotation", e.rotationDegrees);
+    if (e.type == "latlong" && e.file.empty())
+      n.fail("a latlong environment needs \"file\" (a lat-long image)");
+    return e;
+  }
+
+  LightDesc light(const JsonNode& n) const {
+    LightDesc l;
+    l.where = n.where();
+    l.type = readTypedItem(n, "light", kLightCommonKeys, kLightTypeKeys);
+    l.name = n["name"].name();
+    n.read("color", l.color);
+    n.read("intensity", l.intensity);
+    n.read("shadows", l.shadows);
+    n.read("position", l.position);
+    readDirection(n, "direction", l.direction);
+    if (n.has("cone")) {
+      l.coneDegrees = n["cone"].number();
+      if (!(l.coneDegrees > 0.f && l.coneDegrees <= 180.f))
+        n["cone"].fail(fmt::format("cone must be in (0, 180] degrees, got {}", l.coneDegrees));
+    }
+    if (n.has("penumbra")) {
+      l.penumbraDegrees = n["penumbra"].number();
+      // The soft edge lies inside the cone, measured from its edge inward.
+      if (l.penumbraDegrees < 0.f || l.penumbraDegrees > l.coneDegrees / 2.f)
+        n["penumbra"].fail(fmt::format("penumbra must be between 0 and half the cone ({}), got {}",
+                                       l.coneDegrees / 2.f, l.penumbraDegrees));
+    }
+    readDirection(n, "u_axis", l.uAxis);
+    readDirection(n, "v_axis", l.vAxis);
+    if (l.type == "rect" && cross(l.uAxis, l.vAxis).length() == 0.f)
+      n.fail("u_axis and v_axis are parallel: the rectangle has no area");
+    readPositive(n, "radius", l.radius);
+    readInt(n, "samples", 1, kMaxLightSamples, l.samples);
+    if (n.has("falloff")) l.falloff = n["falloff"].choice({"none", "inverse_square", "linear"});
+    readNonNegative(n, "falloff_start", l.falloffStart);
+    readNonNegative(n, "falloff_stop", l.falloffStop);
+    if (l.falloff == "linear" && !(l.falloffStop > l.falloffStart))
+      (n.has("falloff_stop") ? n["falloff_stop"] : n)
+          .fail("linear falloff needs falloff_stop greater than falloff_start");
+    if (n.has("group")) {
+      l.group = n["group"].string();
+      if (!l.group.empty() && !isPassNameSafe(l.group))
+        n["group"].fail(
+            "a light group name may use only letters, digits and _ (it names "
+            "passes such as diffuse_<group>)");
+    }
+    if (l.type == "user") {
+      if (!n.has("shader"))
+        n.fail(
+            "a user light needs \"shader\": the shader node that computes its light "
+            "(e.g. a mib_amb_occlusion)");
+      l.shader = readReference(n["shader"], refs_.shaders);
+    }
+    return l;
+  }
+
+  ShaderDesc shader(const JsonNode& n) const {
+    n.expectObject("a shader node", {"name", "type", "params"});
+    ShaderDesc s;
+    s.where = n.where();
+    s.name = n["name"].name();
+    JsonNode type = n.require("type");
+    s.type = type.name();
+    const ShaderType* t = registry_.find(s.type);
+    if (!t) {
+      std::vector<std::string> known;
+      for (const ShaderType* k : registry_.types()) known.push_back(k->name);
+      type.fail(fmt::format(
+          "unknown shader type \"{}\"{}", s.type,
+          known.empty() ? " (no shader types are registered)" : didYouMean(s.type, known)));
+    }
+    if (n.has("params")) s.params = readShaderParams(n["params"], *t, refs_);
+    return s;
+  }
+
+  MaterialDesc material(const JsonNode& n) const {
+    n.expectObject("a material", {"name", "surface", "environment"});
+    MaterialDesc m;
+    m.where = n.where();
+    m.name = n["name"].name();
+    m.surface = readReference(n.require("surface"), refs_.shaders);
+    if (n.has("environment")) m.environment = readReference(n["environment"], refs_.shaders);
+    return m;
+  }
+
+  ObjectDesc object(const JsonNode& n) const {
+    ObjectDesc o;
+    o.where = n.where();
+    o.type = readTypedItem(n, "object", {"name", "type"}, kObjectTypeKeys);
+    o.name = n["name"].name();
+    if (o.type == "mesh") {
+      JsonNode file = n.require("file");
+      o.file = readExistingFile(file, refs_.directory);
+      std::string ext = fs::path(o.file).extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (ext != ".obj") file.fail("a mesh file must be a Wavefront OBJ (.obj): " + o.file);
+    }
+    readPositive(n, "radius", o.radius);
+    if (n.has("size")) {
+      o.size = n["size"].vec2();
+      if (!(o.size.x > 0.f && o.size.y > 0.f)) n["size"].fail("size must be positive in X and Z");
+    }
+    if (n.has("box_size")) {
+      o.boxSize = n["box_size"].vec3();
+      if (!(o.boxSize.x > 0.f && o.boxSize.y > 0.f && o.boxSize.z > 0.f))
+        n["box_size"].fail("box_size must be positive in X, Y and Z");
+    }
+    return o;
+  }
+
+  InstanceDesc instance(const JsonNode& n) const {
+    n.expectObject("an instance", {"name", "object", "transform", "material", "label", "lights"});
+    InstanceDesc i;
+    i.where = n.where();
+    i.name = n["name"].name();
+    i.object = readReference(n.require("object"), refs_.objects);
+    if (n.has("transform")) i.transform = transform(n["transform"]);
+    if (n.has("material")) i.material = readReference(n["material"], refs_.materials);
+    n.read("label", i.label);
+    if (n.has("lights")) {
+      JsonNode lights = n["lights"];
+      lights.expectArray("a list of light names");
+      i.lights.emplace();
+      for (size_t k = 0; k < lights.size(); ++k)
+        i.lights->push_back(readReference(lights[k], refs_.lights));
+    }
+    return i;
+  }
+
+  // Scale, then rotate, then translate (row vectors: M = S * R * T), or a full matrix.
+  Mat4 transform(const JsonNode& n) const {
+    n.expectObject("a transform", {"translate", "rotate", "scale", "matrix"});
+    if (n.has("matrix")) {
+      for (const char* key : {"translate", "rotate", "scale"})
+        if (n.has(key)) n[key].fail("give either \"matrix\" or translate/rotate/scale, not both");
+      return readAffineMatrix(n["matrix"]);
+    }
+    Mat4 scale, rotate, translate;
+    if (n.has("scale")) {
+      JsonNode s = n["scale"];
+      if (!s.json().is_number() && !(s.json().is_array() && s.size() == 3))
+        s.fail("expected a scale: a number or 3 numbers [x, y, z], got " + s.json().dump());
+      Vec3 v = s.json().is_number() ? Vec3(s.number()) : s.vec3();
+      if (v.x == 0.f || v.y == 0.f || v.z == 0.f)
+        s.fail("a zero scale makes the transform singular");
+      scale.setScale(v);
+    }
+    if (n.has("rotate")) {
+      JsonNode r = n["rotate"];
+      if (r.json().is_object()) {
+        r.expectObject("an axis-angle rotation", {"axis", "angle"});
+        JsonNode axis = r.require("axis");
+        Vec3 v = axis.vec3();
+        if (v.length() == 0.f) axis.fail("axis is a zero-length vector");
+        rotate.setAxisAngle(normalize(v), radians(r.require("angle").number()));
+      } else {
+        if (!r.json().is_array())
+          r.fail(
+              "expected a rotation: [x, y, z] degrees or {\"axis\": [x, y, z], \"angle\": "
+              "degrees}, got " +
+              r.json().dump());
+        Vec3 degrees = r.vec3();
+        rotate.setEulerAngles(Vec3(radians(degrees.x), radians(degrees.y), radians(degrees.z)));
+      }
+    }
+    if (n.has("translate")) translate.setTranslation(n["translate"].vec3());
+    return scale * rotate * translate;
+  }
+
+  OutputDesc outputs(const JsonNode& n, const std::vector<LightDesc>& lights) const {
+    n.expectObject("outputs", {"exr", "preview", "passes", "pixel_types", "compression",
+                               "multipart", "light_groups"});
+    OutputDesc o;
+    o.where = n.where();
+    if (n.has("exr")) o.exr = n["exr"].name();
+    n.read("preview", o.preview);
+    if (n.has("passes")) {
+      o.passes = n["passes"].names();
+      if (o.passes.empty()) n["passes"].fail("the list of passes is empty");
+      for (size_t i = 1; i < o.passes.size(); ++i)
+        if (std::find(o.passes.begin(), o.passes.begin() + static_cast<long>(i), o.passes[i]) !=
+            o.passes.begin() + static_cast<long>(i))
+          n["passes"][i].fail("pass \"" + o.passes[i] + "\" is listed twice");
+    }
+    if (n.has("pixel_types")) {
+      JsonNode types = n["pixel_types"];
+      if (!types.json().is_object())
+        types.fail("expected an object of pass: \"half\" | \"float\", got " + types.json().dump());
+      for (const auto& item : types.json().items())
+        o.pixelTypes[item.key()] = types[item.key()].choice({"half", "float"}) == "half"
+                                       ? PixelType::Half
+                                       : PixelType::Float;
+    }
+    if (n.has("compression")) o.compression = n["compression"].name();
+    n.read("multipart", o.multipart);
+    if (n.has("light_groups")) {
+      // Lights without a group form the group "default" (docs/passes.md).
+      std::vector<std::string> used;
+      for (const LightDesc& l : lights) {
+        const std::string group = l.group.empty() ? "default" : l.group;
+        if (std::find(used.begin(), used.end(), group) == used.end()) used.push_back(group);
+      }
+      o.lightGroups = n["light_groups"].names();
+      for (size_t i = 0; i < o.lightGroups.size(); ++i)
+        if (std::find(used.begin(), used.end(), o.lightGroups[i]) == used.end())
+          n["light_groups"][i].fail(fmt::format(
+              "no light is in group \"{}\"{}", o.lightGroups[i],
+              used.empty() ? " (the scene has no lights)" : didYouMean(o.lightGroups[i], used)));
+    }
+    return o;
+  }
+
+  const JsonSource& source_;
+  const ShaderRegistry& registry_;
+  SceneRefs refs_;
+  const json empty_ = json::object();
+};
+
+std::string absoluteDirectory(const std::string& directory) {
+  std::string dir = fs::absolute(directory.empty() ? "." : directory).lexically_normal().string();
+  if (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir;
+}
+
+}  // namespace
+
+SceneDesc parseSceneText(const std::string& text, const std::string& fileName,
+                         const std::string& directory, const std::vector<std::string>& overrides,
+                         const ShaderRegistry& shaders) {
+  JsonSource source(text, fileName);
+  for (const std::string& o : overrides) source.applyOverride(o);
+  std::string dir = absoluteDirectory(directory);
+  SceneDesc scene = SceneParser(source, dir, shaders).parse();
+  scene.file = fileName;
+  scene.directory = dir;
+  return scene;
+}
+
+SceneDesc loadSceneFile(const std::string& path, const std::vector<std::string>& overrides,
+                        const ShaderRegistry& shaders) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(SourceLocation{path, "", 0, 0}, "no such scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in.is_open()) throw InputError(SourceLocation{path, "", 0, 0}, "cannot read the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseSceneText(text.str(), path, fs::path(path).parent_path().string(), overrides,
+                        shaders);
+}
+
+}  // namespace pf

@@ -1,0 +1,132 @@
+// Shader node parameters: each value checked against the node type's table, and
+// the connection graph checked for cycles.
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+#include "scene/scene_parse_internal.h"
+
+namespace pf {
+namespace {
+
+ParamBinding readBinding(const JsonNode& node, const ParamDecl& decl, const SceneRefs& refs) {
+  ParamBinding b;
+  b.value = decl.defaultValue;
+  b.value.type = decl.type;
+  b.where = node.where();
+  if (node.json().is_object()) {
+    if (!isConnectable(decl.type))
+      node.fail(
+          fmt::format("parameter \"{}\" ({}) cannot be connected to a shader node{}", decl.name,
+                      toString(decl.type),
+                      decl.type == ParamType::Shader ? "; give the node name as a string" : ""));
+    node.expectObject("a connection", {"connect"});
+    b.connection = readReference(node.require("connect"), refs.shaders);
+    return b;
+  }
+  switch (decl.type) {
+    case ParamType::Color:
+      b.value.color = node.color();
+      break;
+    case ParamType::Scalar:
+      b.value.scalar = node.number();
+      break;
+    case ParamType::Integer:
+      b.value.integer = node.integer();
+      break;
+    case ParamType::Boolean:
+      b.value.boolean = node.boolean();
+      break;
+    case ParamType::Vector:
+      b.value.vector = node.vec3();
+      break;
+    case ParamType::Transform:
+      b.value.matrix = node.matrix();
+      break;
+    case ParamType::Shader:
+      b.value.shader = b.connection = readReference(node, refs.shaders);
+      break;
+    case ParamType::LightArray:
+      node.expectArray("a list of light names");
+      b.value.lights.clear();
+      for (size_t i = 0; i < node.size(); ++i)
+        b.value.lights.push_back(readReference(node[i], refs.lights));
+      break;
+    case ParamType::ColorArray:
+      node.expectArray("a list of colors");
+      b.value.colors.clear();
+      for (size_t i = 0; i < node.size(); ++i) b.value.colors.push_back(node[i].color());
+      break;
+    case ParamType::String:
+      // Texture-like nodes name their image "file": checked like every other scene file.
+      b.value.string = decl.name == "file" ? readExistingFile(node, refs.directory) : node.string();
+      break;
+  }
+  return b;
+}
+
+// Depth-first search over connections; a node met again while active closes a cycle.
+class CycleFinder {
+ public:
+  explicit CycleFinder(const std::vector<ShaderDesc>& shaders) {
+    for (const ShaderDesc& s : shaders) byName_[s.name] = &s;
+  }
+
+  void visit(const ShaderDesc& node) {
+    state_[node.name] = State::Active;
+    path_.push_back(node.name);
+    for (const auto& [param, binding] : node.params) {
+      auto target = byName_.find(binding.connection);
+      if (binding.connection.empty() || target == byName_.end()) continue;
+      State s = state_[binding.connection];
+      if (s == State::Active) {
+        auto first = std::find(path_.begin(), path_.end(), binding.connection);
+        std::vector<std::string> cycle(first, path_.end());
+        cycle.push_back(binding.connection);
+        throw InputError(binding.where,
+                         fmt::format("connection cycle: {}", fmt::join(cycle, " -> ")));
+      }
+      if (s == State::Unvisited) visit(*target->second);
+    }
+    path_.pop_back();
+    state_[node.name] = State::Done;
+  }
+
+  bool visited(const std::string& name) { return state_[name] != State::Unvisited; }
+
+ private:
+  enum class State { Unvisited, Active, Done };
+  std::map<std::string, const ShaderDesc*> byName_;
+  std::map<std::string, State> state_;
+  std::vector<std::string> path_;
+};
+
+}  // namespace
+
+std::map<std::string, ParamBinding> readShaderParams(const JsonNode& params, const ShaderType& type,
+                                                     const SceneRefs& refs) {
+  if (!params.json().is_object())
+    params.fail("expected the parameters (a JSON object of name: value), got " +
+                params.json().dump());
+  std::vector<std::string> valid;
+  for (const ParamDecl& d : type.params) valid.push_back(d.name);
+  std::map<std::string, ParamBinding> out;
+  for (const auto& item : params.json().items()) {
+    JsonNode node = params[item.key()];
+    const ParamDecl* decl = type.findParam(item.key());
+    if (!decl)
+      node.fail(fmt::format("unknown parameter \"{}\" for {}{}; its parameters are: {}", item.key(),
+                            type.name, didYouMean(item.key(), valid), fmt::join(valid, ", ")));
+    out[item.key()] = readBinding(node, *decl, refs);
+  }
+  return out;
+}
+
+void checkConnectionCycles(const std::vector<ShaderDesc>& shaders) {
+  CycleFinder finder(shaders);
+  for (const ShaderDesc& s : shaders)
+    if (!finder.visited(s.name)) finder.visit(s);
+}
+
+}  // namespace pf

@@ -1,0 +1,57 @@
+#include "shading/shader_docs.h"
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+
+namespace pf {
+namespace {
+
+std::string defaultText(const ParamDecl& p) {
+  std::string d = p.defaultValue.describe();
+  return d.empty() ? "\"\"" : d;
+}
+
+}  // namespace
+
+std::string shaderReferenceMarkdown(const ShaderRegistry& registry) {
+  std::string out =
+      "# Shader reference\n\n"
+      "Generated from the parameter tables in `passes/` by `passforge shaders --markdown`;\n"
+      "do not edit by hand (a test compares this file with the tables). Prose, examples and\n"
+      "behaviour notes are in [shaders.md](shaders.md).\n";
+  for (const ShaderType* t : registry.types()) {
+    out += fmt::format("\n## {}\n\n{}\n\n", t->name, t->summary);
+    if (t->params.empty()) {
+      out += "No parameters.\n";
+      continue;
+    }
+    out += "| parameter | type | default | meaning |\n|---|---|---|---|\n";
+    for (const ParamDecl& p : t->params)
+      out +=
+          fmt::format("| `{}` | {} | {} | {} |\n", p.name, toString(p.type), defaultText(p), p.doc);
+  }
+  return out;
+}
+
+std::string shaderListing(const ShaderRegistry& registry, const std::string& name) {
+  std::string out;
+  if (name.empty()) {
+    for (const ShaderType* t : registry.types())
+      out += fmt::format("{:<24} {}\n", t->name, t->summary);
+    return out;
+  }
+  const ShaderType* t = registry.find(name);
+  if (!t) {
+    std::string valid;
+    for (const ShaderType* s : registry.types()) valid += (valid.empty() ? "" : ", ") + s->name;
+    throw InputError("unknown shader type '" + name + "' (valid: " + valid + ")");
+  }
+  out += fmt::format("{}: {}\n\n", t->name, t->summary);
+  for (const ParamDecl& p : t->params)
+    out += fmt::format("  {:<26} {:<12} default {:<14} {}\n", p.name, toString(p.type),
+                       defaultText(p), p.doc);
+  return out;
+}
+
+}  // namespace pf

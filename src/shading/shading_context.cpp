@@ -1,0 +1,57 @@
+#include "shading/shading_context.h"
+
+#include <algorithm>
+
+namespace pf {
+
+const char* toString(RayKind k) {
+  switch (k) {
+    case RayKind::Camera:
+      return "camera";
+    case RayKind::Data:
+      return "data";
+    case RayKind::Shadow:
+      return "shadow";
+    case RayKind::Occlusion:
+      return "occlusion";
+    case RayKind::Reflection:
+      return "reflection";
+    case RayKind::Refraction:
+      return "refraction";
+    case RayKind::FinalGather:
+      return "final_gather";
+    case RayKind::Count:
+      break;
+  }
+  return "?";
+}
+
+Vec3 ShadingContext::spawnOrigin(const Vec3& dir) const {
+  // Offset along the geometric normal, scaled with the magnitude of P: the
+  // hit position's float error grows with it (no acne at any scene scale).
+  const Vec3& p = hit.P;
+  float scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1e-2f});
+  float eps = 2e-5f * scale;
+  return dot(dir, hit.Ng) >= 0.f ? p + hit.Ng * eps : p - hit.Ng * eps;
+}
+
+ShadingContext ShadingContext::child(uint64_t sampleId) const {
+  ShadingContext c(*scene_, pathKey_.with(sampleId).with(pixelSample_), 0);
+  c.reflectionDepth = reflectionDepth;
+  c.refractionDepth = refractionDepth;
+  c.insideGlossySamples = insideGlossySamples;
+  c.insideFinalGather = insideFinalGather;
+  return c;
+}
+
+FinalGatherResult ShadingContext::finalGather() const {
+  if (!finalGatherCached_ || finalGatherP_ != hit.P || finalGatherN_ != hit.N) {
+    finalGather_ = scene_->finalGather(*this);
+    finalGatherP_ = hit.P;
+    finalGatherN_ = hit.N;
+    finalGatherCached_ = true;
+  }
+  return finalGather_;
+}
+
+}  // namespace pf

@@ -1,0 +1,169 @@
+// Everything a shader sees of the point it shades and the scene around it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/color.h"
+#include "core/math.h"
+#include "core/sampler.h"
+#include "shading/terms.h"
+
+namespace pf {
+
+class Shader;
+class Light;
+class ShadingContext;
+
+enum class RayKind : int {
+  Camera,
+  Data,  // pixel-center rays for the data passes
+  Shadow,
+  Occlusion,  // ambient/reflection occlusion probes
+  Reflection,
+  Refraction,
+  FinalGather,
+  Count,
+};
+const char* toString(RayKind k);
+
+struct SurfacePoint {
+  Vec3 P{0.f};
+  Vec3 N{0.f, 0.f, 1.f};   // shading normal, flipped to face the ray origin
+  Vec3 Ng{0.f, 0.f, 1.f};  // geometric normal, flipped the same way
+  Vec3 I{0.f, 0.f, -1.f};  // incoming ray direction, unit
+  float dotNd = -1.f;      // dot(I, N): negative on a front-facing hit
+  bool backside = false;   // N was flipped (the ray hit the back face)
+  float t = 0.f;           // ray distance to the hit
+  Vec2 uv{0.f, 0.f};
+  Vec3 dPdu{0.f}, dPdv{0.f};  // world-space surface derivatives (zero when unknown)
+  int instance = -1;
+  int label = 0;      // the instance's integer label (tag)
+  int material = -1;  // index into the scene's materials
+  const Mat4* objectToWorld = nullptr;
+  const Mat4* worldToObject = nullptr;
+};
+
+// The result of tracing a secondary ray and shading what it found.
+struct TraceResult {
+  bool hit = false;
+  float distance = 0.f;
+  Color color;  // shaded hit, or the environment on a miss
+};
+
+struct ProbeHit {
+  float distance = 0.f;
+  int instance = -1;
+  int label = 0;
+};
+
+// What final gathering measured at a point: the cosine-weighted mean of the
+// radiance arriving over the hemisphere (one diffuse bounce; a white constant
+// environment of 1 gives 1) and the unoccluded fraction of the gather rays.
+struct FinalGatherResult {
+  bool valid = false;  // false: no gather here (final gathering off, or not a gather point)
+  Color irradiance{0.f, 0.f, 0.f, 0.f};
+  float occlusion = 1.f;  // 1 = no gather ray hit anything within the max distance
+};
+
+// What the renderer provides to shaders (implemented in src/render).
+class SceneServices {
+ public:
+  virtual ~SceneServices() = default;
+  // Traces from the context's point along `dir` (unit) up to maxDistance
+  // (<= 0: unbounded) and shades the hit with a child context; a miss returns
+  // the environment. `sampleId` decorrelates the child's sample patterns.
+  virtual TraceResult trace(const ShadingContext& from, const Vec3& dir, RayKind kind,
+                            float maxDistance, uint64_t sampleId) const = 0;
+  // Nearest hit in (tnear, tfar) from `origin`, no shading. tfar <= 0: unbounded.
+  virtual bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
+                     ProbeHit& out) const = 0;
+  // Any hit in (0, maxDistance): shadow rays.
+  virtual bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const = 0;
+  // Any hit in (tnear, tfar) (tfar <= 0: unbounded), counted as `kind`: probes
+  // that need no distance (occlusion without a max distance).
+  virtual bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+                      RayKind kind) const {
+    ProbeHit ignored;
+    return probe(origin, dir, tnear, tfar, kind, ignored);
+  }
+  // The environment along `dir`: `shader` if given, else the material's, else the scene's.
+  virtual Color environment(const ShadingContext& ctx, const Vec3& dir,
+                            const Shader* shader = nullptr) const = 0;
+  virtual const std::vector<const Light*>& lights() const = 0;
+  // The light list of an instance; empty when it has none (use every light).
+  virtual const std::vector<int>& instanceLights(int instance) const = 0;
+  virtual bool shadowsEnabled() const = 0;
+  virtual const Mat4& worldToCamera() const = 0;
+  virtual int maxReflectionDepth() const = 0;
+  virtual int maxRefractionDepth() const = 0;
+  virtual bool finalGatherEnabled() const = 0;
+  // Gathers at ctx's point (uncached; shaders call ShadingContext::finalGather()).
+  // Default: no final gathering.
+  virtual FinalGatherResult finalGather(const ShadingContext& /*ctx*/) const { return {}; }
+};
+
+class ShadingContext {
+ public:
+  ShadingContext(const SceneServices& scene, SampleKey pathKey, uint32_t pixelSample)
+      : scene_(&scene), pathKey_(pathKey), pixelSample_(pixelSample) {}
+
+  SurfacePoint hit;
+  int reflectionDepth = 0;
+  int refractionDepth = 0;
+  bool insideGlossySamples = false;  // nested glossy shaders take one sample
+  bool insideFinalGather = false;    // shading a gather ray's hit: no gathering again
+  const Shader* materialEnvironment = nullptr;
+
+  const SceneServices& scene() const { return *scene_; }
+  int depth() const { return reflectionDepth + refractionDepth; }
+  bool isPrimary() const { return terms_ != nullptr; }
+
+  // Point `i` of an n-point 2D pattern for `node`/`purpose`. At primary hits the
+  // n points of successive pixel samples continue one sequence (index
+  // pixelSample * n + i), so shader samples stay stratified across the pixel.
+  Vec2 sample2D(uint64_t nodeId, SamplePurpose purpose, uint32_t i, uint32_t n) const {
+    return pf::sample2D(pathKey_.with(nodeId).with(purpose), pixelSample_ * n + i);
+  }
+  float sample1D(uint64_t nodeId, SamplePurpose purpose, uint32_t i, uint32_t n) const {
+    return pf::sample1D(pathKey_.with(nodeId).with(purpose), pixelSample_ * n + i);
+  }
+  SampleKey pathKey() const { return pathKey_; }
+  uint32_t pixelSample() const { return pixelSample_; }
+
+  // Terms are recorded only for camera hits; deeper hits land in the pass of
+  // the shader that traced them.
+  void addTerm(Term t, const Color& c) const {
+    if (terms_) terms_->add(t, c);
+  }
+  void setTerm(Term t, const Color& c) const {
+    if (terms_) terms_->set(t, c);
+  }
+  void addGroupTerm(Term t, int group, const Color& c) const {
+    if (terms_) terms_->addGroup(t, group, c);
+  }
+  void setTermSink(TermSink* sink) { terms_ = sink; }
+  TermSink* termSink() const { return terms_; }
+
+  // A ray origin just off the surface on the side `dir` leaves toward.
+  Vec3 spawnOrigin(const Vec3& dir) const;
+
+  // A child context for a secondary hit: no terms, decorrelated patterns.
+  ShadingContext child(uint64_t sampleId) const;
+
+  // Final gathering at this point, gathered once and cached for as long as
+  // hit.P and hit.N stay the same (mib_fg_occlusion and the illumination
+  // shaders share one gather per camera sample).
+  FinalGatherResult finalGather() const;
+
+ private:
+  const SceneServices* scene_;
+  SampleKey pathKey_;
+  uint32_t pixelSample_;
+  TermSink* terms_ = nullptr;
+  mutable bool finalGatherCached_ = false;
+  mutable Vec3 finalGatherP_{0.f}, finalGatherN_{0.f};
+  mutable FinalGatherResult finalGather_;
+};
+
+}  // namespace pf

@@ -1,0 +1,71 @@
+// The named contributions a shader reports ("terms"). The Film maps terms to
+// passes; beauty is the sum of the lighting terms, so it cannot drift from them.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/color.h"
+
+namespace pf {
+
+enum class Term : int {
+  // Lighting terms, in the order beauty sums them.
+  Ambient,
+  Diffuse,
+  Specular,
+  Indirect,
+  GlossyReflection,
+  GlossyRefraction,
+  Emission,    // a shader's result not split into terms (e.g. a texture used as material)
+  Background,  // environment seen directly by camera rays
+  // Utility terms: written at primary hits, not part of beauty.
+  Occlusion,
+  ReflectionOcclusion,
+  BentNormal,
+  Count,
+};
+
+constexpr int kTermCount = static_cast<int>(Term::Count);
+constexpr int kLightingTermCount = static_cast<int>(Term::Background) + 1;
+
+inline bool isLightingTerm(Term t) {
+  return static_cast<int>(t) < kLightingTermCount;
+}
+
+// What one camera sample's primary hit contributed, per term and light group.
+class TermSink {
+ public:
+  explicit TermSink(int lightGroupCount = 0)
+      : groupDiffuse_(lightGroupCount), groupSpecular_(lightGroupCount) {}
+
+  void add(Term t, const Color& c) { terms_[static_cast<int>(t)] += c; }
+  // Utility terms hold one value per hit: the last shader that computed it wins.
+  void set(Term t, const Color& c) { terms_[static_cast<int>(t)] = c; }
+  // Per-light-group share of the diffuse/specular terms (group < 0: none).
+  void addGroup(Term t, int group, const Color& c);
+
+  const Color& get(Term t) const { return terms_[static_cast<int>(t)]; }
+  const std::vector<Color>& groupTerms(Term t) const {
+    return t == Term::Specular ? groupSpecular_ : groupDiffuse_;
+  }
+  int lightGroupCount() const { return static_cast<int>(groupDiffuse_.size()); }
+  void clear();
+
+ private:
+  std::array<Color, kTermCount> terms_{};
+  std::vector<Color> groupDiffuse_, groupSpecular_;
+};
+
+inline void TermSink::addGroup(Term t, int group, const Color& c) {
+  if (group < 0 || group >= lightGroupCount()) return;
+  (t == Term::Specular ? groupSpecular_ : groupDiffuse_)[group] += c;
+}
+
+inline void TermSink::clear() {
+  terms_.fill(Color());
+  for (Color& c : groupDiffuse_) c = Color();
+  for (Color& c : groupSpecular_) c = Color();
+}
+
+}  // namespace pf

@@ -1,0 +1,93 @@
+// OCIO through a real render: an sRGB texture value of 0.5 feeding a lambert's
+// ambient and diffuse renders as the working-space value the config defines
+// (computed here with OCIO directly from the config the render loaded).
+//
+// Tolerance 5e-4 relative: converted textures are cached as half floats
+// (11-bit mantissa, rounding error <= 2^-11 relative).
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "image/render_helpers.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+namespace OCIO = OCIO_NAMESPACE;
+using imagetest::nearRel;
+using json = nlohmann::json;
+
+class TextureColorImage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "pf-texcolor-XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+    // The converted textures are cached here instead of the user's cache.
+    ASSERT_EQ(setenv("XDG_CACHE_HOME", (dir_ / "cache").c_str(), 1), 0);
+  }
+  void TearDown() override {
+    unsetenv("XDG_CACHE_HOME");
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path dir_;
+};
+
+TEST_F(TextureColorImage, SrgbHalfGrayRendersAsTheConfigsWorkingSpaceValue) {
+  // A float TIFF holds exactly 0.5; the config's file rules make .tif sRGB - Texture.
+  OIIO::ImageBuf tex(OIIO::ImageSpec(16, 16, 3, OIIO::TypeDesc::FLOAT));
+  OIIO::ImageBufAlgo::fill(tex, {0.5f, 0.5f, 0.5f});
+  ASSERT_TRUE(tex.write((dir_ / "gray.tif").string())) << tex.geterror();
+
+  json scene = {{"options", {{"width", 16}, {"height", 16}, {"samples", 1}}},
+                {"camera",
+                 {{"projection", "orthographic"},
+                  {"eye", {0, 5, 0}},
+                  {"target", {0, 0, 0}},
+                  {"up", {0, 0, -1}},
+                  {"ortho_height", 2}}},
+                // Straight down on the plane: dot(N, L) = 1, so diffuse = texture.
+                {"lights", {{{"name", "sun"}, {"type", "directional"}, {"direction", {0, -1, 0}}}}},
+                {"shaders",
+                 {{{"name", "tex"}, {"type", "texture_lookup"}, {"params", {{"file", "gray.tif"}}}},
+                  {{"name", "surface"},
+                   {"type", "mib_illum_lambert"},
+                   {"params",
+                    {{"ambience", {1, 1, 1}},
+                     {"ambient", {{"connect", "tex"}}},
+                     {"diffuse", {{"connect", "tex"}}},
+                     {"mode", 4}}}}}},
+                {"materials", {{{"name", "m"}, {"surface", "surface"}}}},
+                {"objects", {{{"name", "plane"}, {"type", "quad"}, {"size", {4, 4}}}}},
+                {"instances", {{{"name", "plane"}, {"object", "plane"}, {"material", "m"}}}},
+                {"outputs", {{"passes", {"beauty", "lighting"}}}}};
+  auto r = imagetest::render(scene, dir_.string());
+
+  // What the config says 0.5 in sRGB - Texture is in its scene_linear space.
+  OCIO::ConstConfigRcPtr config =
+      OCIO::Config::CreateFromFile(r->built.color->configPath().c_str());
+  OCIO::ConstCPUProcessorRcPtr cpu =
+      config->getProcessor("sRGB - Texture", OCIO::ROLE_SCENE_LINEAR)->getDefaultCPUProcessor();
+  float expected[3] = {0.5f, 0.5f, 0.5f};
+  cpu->applyRGB(expected);
+  // Not an identity: about the sRGB decoding of 0.5 (0.2140), gray stays gray.
+  for (float v : expected) EXPECT_NEAR(v, 0.2140, 2e-3);
+
+  for (int y = 0; y < r->height(); ++y)
+    for (int x = 0; x < r->width(); ++x)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(nearRel(r->at("ambient", x, y, c), expected[c], 5e-4, 0)) << x << "," << y;
+        EXPECT_TRUE(nearRel(r->at("diffuse", x, y, c), expected[c], 5e-4, 0)) << x << "," << y;
+        EXPECT_TRUE(nearRel(r->at("beauty", x, y, c), 2 * expected[c], 5e-4, 0)) << x << "," << y;
+      }
+}
+
+}  // namespace
+}  // namespace pf
