@@ -71,8 +71,18 @@ class TextureLookup final : public Shader {
     }
     const float s = coord.x * scale_.x + offset_.x;
     const float t = coord.y * scale_.y + offset_.y;
+    // The pixel footprint in texture space picks the mip level: uv units per
+    // world unit come from dP/du, dP/dv (planar projections: object units).
+    float ds = 0.f, dt = 0.f;
+    if (hit.footprint > 0.f) {
+      const bool uvProjection = projection_ == Projection::Uv;
+      const float lu = uvProjection ? length(hit.dPdu) : 1.f;
+      const float lv = uvProjection ? length(hit.dPdv) : 1.f;
+      if (lu > 0.f) ds = std::abs(scale_.x) * hit.footprint / lu;
+      if (lv > 0.f) dt = std::abs(scale_.y) * hit.footprint / lv;
+    }
     // uv has v = 0 at the bottom of the image, OIIO's t = 0 at the top.
-    return cache_.lookup(handle_, Vec2(s, 1.f - t), options_);
+    return cache_.lookup(handle_, Vec2(s, 1.f - t), options_, ds, 0.f, 0.f, dt);
   }
 
  private:

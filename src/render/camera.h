@@ -27,6 +27,11 @@ class Camera {
   Vec3 position() const { return transformPoint(cameraToWorld_, Vec3(0.f)); }
   Vec3 forward() const { return normalize(transformDir(cameraToWorld_, Vec3(0.f, 0.f, -1.f))); }
   bool isOrthographic() const { return orthographic_; }
+  // World-space width of one pixel at `distance` along a camera ray.
+  float pixelWidthAt(float distance) const {
+    float atUnitDistance = 2.f * halfHeight_ / static_cast<float>(height_);
+    return orthographic_ ? atUnitDistance : atUnitDistance * distance;
+  }
 
  private:
   Mat4 cameraToWorld_, worldToCamera_, worldToNdc_;

@@ -1,5 +1,6 @@
 #include "render/pixel_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pf {
@@ -49,6 +50,10 @@ float PixelRenderer::renderSample(int x, int y, uint32_t s, TermSink& sample,
     sample.add(Term::Background, Color(env.r, env.g, env.b, 0.f));
     return 0.f;
   }
+  // The pixel's footprint on the surface, stretched at grazing angles (the
+  // geometric mean of the two axes of the projected pixel).
+  ctx.hit.footprint =
+      scene_.camera().pixelWidthAt(ctx.hit.t) / std::sqrt(std::max(std::abs(ctx.hit.dotNd), 0.05f));
   bool decomposed = false;
   Color result = scene_.shadeSurface(ctx, &decomposed);
   if (!decomposed) sample.add(Term::Emission, Color(result.r, result.g, result.b, 1.f));

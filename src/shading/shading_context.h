@@ -37,6 +37,9 @@ struct SurfacePoint {
   float t = 0.f;           // ray distance to the hit
   Vec2 uv{0.f, 0.f};
   Vec3 dPdu{0.f}, dPdv{0.f};  // world-space surface derivatives (zero when unknown)
+  // World-space width of the camera pixel's footprint at a camera hit, for
+  // texture filtering; 0 elsewhere (secondary hits look up the finest level).
+  float footprint = 0.f;
   int instance = -1;
   int label = 0;      // the instance's integer label (tag)
   int material = -1;  // index into the scene's materials

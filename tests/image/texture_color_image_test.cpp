@@ -89,5 +89,46 @@ TEST_F(TextureColorImage, SrgbHalfGrayRendersAsTheConfigsWorkingSpaceValue) {
       }
 }
 
+// Mip-mapped filtering: a 1-texel checkerboard seen from far enough that each
+// pixel covers 32x32 texels. The camera pixel's footprint selects a coarse mip
+// level, so every pixel is the checker's mean 0.5; a lookup at the finest level
+// returns the bicubic blend of a few texels (measured 0.445 to 0.555).
+TEST_F(TextureColorImage, DistantCheckerboardFiltersToItsMean) {
+  const int n = 512;
+  OIIO::ImageBuf tex(OIIO::ImageSpec(n, n, 1, OIIO::TypeDesc::FLOAT));
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      float v = static_cast<float>((x + y) % 2);
+      tex.setpixel(x, y, &v);
+    }
+  ASSERT_TRUE(tex.write((dir_ / "checker.exr").string())) << tex.geterror();
+
+  json scene = {{"options", {{"width", 16}, {"height", 16}, {"samples", 1}}},
+                {"camera",
+                 {{"projection", "orthographic"},
+                  {"eye", {0, 5, 0}},
+                  {"target", {0, 0, 0}},
+                  {"up", {0, 0, -1}},
+                  {"ortho_height", 2}}},
+                {"lights", {{{"name", "sun"}, {"type", "directional"}, {"direction", {0, -1, 0}}}}},
+                {"shaders",
+                 {{{"name", "tex"},
+                   {"type", "texture_lookup"},
+                   {"params", {{"file", "checker.exr"}, {"colorspace", "Raw"}}}},
+                  {{"name", "surface"},
+                   {"type", "mib_illum_lambert"},
+                   {"params", {{"diffuse", {{"connect", "tex"}}}, {"mode", 4}}}}}},
+                {"materials", {{{"name", "m"}, {"surface", "surface"}}}},
+                {"objects", {{{"name", "plane"}, {"type", "quad"}, {"size", {2, 2}}}}},
+                {"instances", {{{"name", "plane"}, {"object", "plane"}, {"material", "m"}}}},
+                {"outputs", {{"passes", {"beauty", "lighting"}}}}};
+  auto r = imagetest::render(scene, dir_.string());
+  // Tolerance 0.01: the box-filtered mip levels at and above the footprint
+  // average whole 2x2 checks to exactly 0.5 (half-float cache: 0.5 is exact).
+  for (int y = 0; y < r->height(); ++y)
+    for (int x = 0; x < r->width(); ++x)
+      EXPECT_NEAR(r->at("diffuse", x, y, 0), 0.5f, 0.01f) << x << "," << y;
+}
+
 }  // namespace
 }  // namespace pf
