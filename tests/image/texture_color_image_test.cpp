@@ -23,6 +23,25 @@ namespace OCIO = OCIO_NAMESPACE;
 using imagetest::nearRel;
 using json = nlohmann::json;
 
+// A 16x16 orthographic view straight down on a quad of `size` lit by a
+// directional light from above (dot(N, L) = 1, so diffuse = the texture),
+// shaded by `shaders` whose node "surface" is the material.
+json planeUnderSun(float size, json shaders) {
+  return {{"options", {{"width", 16}, {"height", 16}, {"samples", 1}}},
+          {"camera",
+           {{"projection", "orthographic"},
+            {"eye", {0, 5, 0}},
+            {"target", {0, 0, 0}},
+            {"up", {0, 0, -1}},
+            {"ortho_height", 2}}},
+          {"lights", {{{"name", "sun"}, {"type", "directional"}, {"direction", {0, -1, 0}}}}},
+          {"shaders", std::move(shaders)},
+          {"materials", {{{"name", "m"}, {"surface", "surface"}}}},
+          {"objects", {{{"name", "plane"}, {"type", "quad"}, {"size", {size, size}}}}},
+          {"instances", {{{"name", "plane"}, {"object", "plane"}, {"material", "m"}}}},
+          {"outputs", {{"passes", {"beauty", "lighting"}}}}};
+}
+
 class TextureColorImage : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -46,28 +65,15 @@ TEST_F(TextureColorImage, SrgbHalfGrayRendersAsTheConfigsWorkingSpaceValue) {
   OIIO::ImageBufAlgo::fill(tex, {0.5f, 0.5f, 0.5f});
   ASSERT_TRUE(tex.write((dir_ / "gray.tif").string())) << tex.geterror();
 
-  json scene = {{"options", {{"width", 16}, {"height", 16}, {"samples", 1}}},
-                {"camera",
-                 {{"projection", "orthographic"},
-                  {"eye", {0, 5, 0}},
-                  {"target", {0, 0, 0}},
-                  {"up", {0, 0, -1}},
-                  {"ortho_height", 2}}},
-                // Straight down on the plane: dot(N, L) = 1, so diffuse = texture.
-                {"lights", {{{"name", "sun"}, {"type", "directional"}, {"direction", {0, -1, 0}}}}},
-                {"shaders",
-                 {{{"name", "tex"}, {"type", "texture_lookup"}, {"params", {{"file", "gray.tif"}}}},
-                  {{"name", "surface"},
-                   {"type", "mib_illum_lambert"},
-                   {"params",
-                    {{"ambience", {1, 1, 1}},
-                     {"ambient", {{"connect", "tex"}}},
-                     {"diffuse", {{"connect", "tex"}}},
-                     {"mode", 4}}}}}},
-                {"materials", {{{"name", "m"}, {"surface", "surface"}}}},
-                {"objects", {{{"name", "plane"}, {"type", "quad"}, {"size", {4, 4}}}}},
-                {"instances", {{{"name", "plane"}, {"object", "plane"}, {"material", "m"}}}},
-                {"outputs", {{"passes", {"beauty", "lighting"}}}}};
+  json scene = planeUnderSun(
+      4, {{{"name", "tex"}, {"type", "texture_lookup"}, {"params", {{"file", "gray.tif"}}}},
+          {{"name", "surface"},
+           {"type", "mib_illum_lambert"},
+           {"params",
+            {{"ambience", {1, 1, 1}},
+             {"ambient", {{"connect", "tex"}}},
+             {"diffuse", {{"connect", "tex"}}},
+             {"mode", 4}}}}});
   auto r = imagetest::render(scene, dir_.string());
 
   // What the config says 0.5 in sRGB - Texture is in its scene_linear space.
@@ -103,25 +109,12 @@ TEST_F(TextureColorImage, DistantCheckerboardFiltersToItsMean) {
     }
   ASSERT_TRUE(tex.write((dir_ / "checker.exr").string())) << tex.geterror();
 
-  json scene = {{"options", {{"width", 16}, {"height", 16}, {"samples", 1}}},
-                {"camera",
-                 {{"projection", "orthographic"},
-                  {"eye", {0, 5, 0}},
-                  {"target", {0, 0, 0}},
-                  {"up", {0, 0, -1}},
-                  {"ortho_height", 2}}},
-                {"lights", {{{"name", "sun"}, {"type", "directional"}, {"direction", {0, -1, 0}}}}},
-                {"shaders",
-                 {{{"name", "tex"},
-                   {"type", "texture_lookup"},
-                   {"params", {{"file", "checker.exr"}, {"colorspace", "Raw"}}}},
-                  {{"name", "surface"},
-                   {"type", "mib_illum_lambert"},
-                   {"params", {{"diffuse", {{"connect", "tex"}}}, {"mode", 4}}}}}},
-                {"materials", {{{"name", "m"}, {"surface", "surface"}}}},
-                {"objects", {{{"name", "plane"}, {"type", "quad"}, {"size", {2, 2}}}}},
-                {"instances", {{{"name", "plane"}, {"object", "plane"}, {"material", "m"}}}},
-                {"outputs", {{"passes", {"beauty", "lighting"}}}}};
+  json scene = planeUnderSun(2, {{{"name", "tex"},
+                                  {"type", "texture_lookup"},
+                                  {"params", {{"file", "checker.exr"}, {"colorspace", "Raw"}}}},
+                                 {{"name", "surface"},
+                                  {"type", "mib_illum_lambert"},
+                                  {"params", {{"diffuse", {{"connect", "tex"}}}, {"mode", 4}}}}});
   auto r = imagetest::render(scene, dir_.string());
   // Tolerance 0.01: the box-filtered mip levels at and above the footprint
   // average whole 2x2 checks to exactly 0.5 (half-float cache: 0.5 is exact).
