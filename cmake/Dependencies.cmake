@@ -13,10 +13,12 @@ find_package(Threads REQUIRED)
 # libopencv-dev) and OCIO's lives in /usr/share/cmake: pkg-config avoids both.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
+# libdeflate inflates EXR ZIP chunks ~2.3x faster than zlib (src/io/exr_core_scanlines.cpp).
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_library(passforge_deps INTERFACE)
 add_library(passforge::deps ALIAS passforge_deps)
 target_link_libraries(passforge_deps INTERFACE
-  embree TBB::tbb OpenEXR::OpenEXR Imath::Imath tinyobjloader::tinyobjloader
+  embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath tinyobjloader::tinyobjloader
   nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads
-  PkgConfig::OIIO PkgConfig::OCIO)
+  PkgConfig::OIIO PkgConfig::OCIO PkgConfig::DEFLATE)

@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libembree-dev libopenimageio-dev libopencolorio-dev libopenexr-dev libtbb-dev
+  libdeflate-dev
   libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openimageio-tools opencolorio-tools python3-imath fonts-dejavu-core time

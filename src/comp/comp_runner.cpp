@@ -274,10 +274,8 @@ int stripRowsFor(const CompOptions& options, const CompProgram& program,
                          output.rowAlignment());
 }
 
-// Reads, computes and writes every strip; returns the number of strips. Reading is serial:
-// one ImageInput, whose OpenEXR thread pool already decodes a strip's chunks in parallel
-// (parallel reads cost a decoder with its line buffers each: ~30% more memory for no
-// measured gain). Operations run in parallel; strips are written in order.
+// Reads, computes and writes every strip; returns the number of strips. Strips are handed
+// out in order, read (decoded) and computed in parallel, and written in order.
 int runStrips(const CompProgram& program, const std::vector<FileReader>& readers, int rows,
               int threads, CompOutput& output) {
   const Window& window = readers[0].window;
@@ -293,7 +291,7 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
 
   int nextRow = 0;
   int strips = 0;
-  auto readNext = [&](tbb::flow_control& fc) -> Strip* {
+  auto nextStrip = [&](tbb::flow_control& fc) -> Strip* {
     if (nextRow >= window.height) {
       fc.stop();
       return nullptr;
@@ -303,11 +301,11 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
     s->y0 = nextRow;
     s->y1 = nextRow = std::min(nextRow + rows, window.height);
     ++strips;
-    for (size_t f = 0; f < readers.size(); ++f)
-      readers[f].read(window, s->y0, s->y1, s->scratch, s->fileData[f]);
     return s;
   };
-  auto compute = [&](Strip* s) {
+  auto readAndCompute = [&](Strip* s) {
+    for (size_t f = 0; f < readers.size(); ++f)
+      readers[f].read(window, s->y0, s->y1, s->scratch, s->fileData[f]);
     std::vector<float*> pointers;
     for (std::vector<float>& data : s->fileData) pointers.push_back(data.data());
     s->result = s->evaluator->run(pointers, size_t(window.width) * size_t(s->y1 - s->y0));
@@ -319,10 +317,10 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
   };
   arena.execute([&] {
     using tbb::filter_mode;
-    tbb::parallel_pipeline(tokens,
-                           tbb::make_filter<void, Strip*>(filter_mode::serial_in_order, readNext) &
-                               tbb::make_filter<Strip*, Strip*>(filter_mode::parallel, compute) &
-                               tbb::make_filter<Strip*, void>(filter_mode::serial_in_order, write));
+    tbb::parallel_pipeline(
+        tokens, tbb::make_filter<void, Strip*>(filter_mode::serial_in_order, nextStrip) &
+                    tbb::make_filter<Strip*, Strip*>(filter_mode::parallel, readAndCompute) &
+                    tbb::make_filter<Strip*, void>(filter_mode::serial_in_order, write));
   });
   return strips;
 }

@@ -5,6 +5,8 @@ target_sources(passforge_lib PRIVATE
   preview_writer.cpp
   exr_writer.cpp
   exr_reader.cpp
+  exr_core_scanlines.cpp
+  zip_bytes.cpp
   exr_describe.cpp
   texture_cache.cpp
   exr_strip_writer.cpp
@@ -24,3 +26,5 @@ if(TARGET exr_io_test)
   target_link_libraries(exr_io_test PRIVATE GTest::gmock)  # matchers (HasSubstr, ElementsAre)
 endif()
 pf_add_test(exr_strip_writer_test exr_strip_writer_test.cpp)
+pf_add_test(zip_bytes_test zip_bytes_test.cpp)
+pf_add_test(exr_core_scanlines_test exr_core_scanlines_test.cpp)

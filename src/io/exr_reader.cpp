@@ -1,5 +1,6 @@
 // Reads multilayer EXRs through OIIO: parts, layers grouped by the last dot, and
-// strips of chosen channels as float. Layout rules: docs/exr-layout.md.
+// strips of chosen channels as float (scanline zip/none parts through the faster
+// ExrCoreScanlines). Layout rules: docs/exr-layout.md.
 #include "io/exr_reader.h"
 
 #include <OpenImageIO/imageio.h>
@@ -15,6 +16,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "io/exr_core_scanlines.h"
 
 namespace pf {
 namespace {
@@ -148,7 +150,8 @@ struct PartLayout {
 
 class ExrFileImpl final : public ExrFile {
  public:
-  ExrFileImpl(std::string path, std::unique_ptr<OIIO::ImageInput> in) : path_(std::move(path)) {
+  ExrFileImpl(std::string path, std::unique_ptr<OIIO::ImageInput> in)
+      : path_(std::move(path)), core_(ExrCoreScanlines::open(path_)) {
     readParts(*in);
     buildLayers();
     idleInputs_.push_back(std::move(in));
@@ -178,6 +181,7 @@ class ExrFileImpl final : public ExrFile {
   void returnInput(std::unique_ptr<OIIO::ImageInput> in) const;
 
   std::string path_;
+  std::unique_ptr<ExrCoreScanlines> core_;  // null when OpenEXRCore cannot read the header
   std::vector<PartInfo> parts_;
   std::vector<PartLayout> layouts_;
   std::vector<LayerInfo> layers_;
@@ -361,9 +365,18 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
   out.assign(pixels * n, 0.f);
   if (pixels == 0) return;
 
-  std::unique_ptr<OIIO::ImageInput> in = takeInput();
+  std::unique_ptr<OIIO::ImageInput> in;  // taken only for parts the fast path does not read
   std::vector<float> buffer;
   for (const auto& [part, slots] : slotsByPart) {
+    if (core_) {
+      std::vector<ChannelTarget> targets;
+      for (size_t slot : slots) targets.push_back({channels[slot]->fullName, slot});
+      std::string error;  // on failure OIIO rereads the rows and reports the error itself
+      if (core_->handles(part, targets) &&
+          core_->readRows(part, y0, y1, targets, n, out.data(), error))
+        continue;
+    }
+    if (!in) in = takeInput();
     // One read per part, covering the span of the channels asked for.
     int chBegin = channels[slots.front()]->indexInPart;
     int chEnd = chBegin + 1;
@@ -389,7 +402,7 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
       for (size_t k = 0; k < slots.size(); ++k) dst[slots[k]] = src[offsets[k]];
     }
   }
-  returnInput(std::move(in));
+  if (in) returnInput(std::move(in));
 }
 
 }  // namespace

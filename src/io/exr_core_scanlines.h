@@ -1,0 +1,40 @@
+// Decodes scanline EXR parts through OpenEXRCore, inflating ZIP chunks with libdeflate.
+// Decoding dominates comp and diff (70% of their time through OIIO/Imf, whose zlib inflate
+// is the bottleneck); this path decodes the same chunks ~2.3x faster and straight into the
+// caller's interleaved buffer. ExrFile uses it where it applies and falls back to OIIO
+// everywhere else (tiled parts, other compressions, uint channels, any failure).
+// Unpacking assumes a little-endian host, as OpenEXR's byte order is.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pf {
+
+// Where one decoded channel goes: out[pixel * stride + offset].
+struct ChannelTarget {
+  std::string name;  // full EXR channel name
+  size_t offset = 0;
+};
+
+class ExrCoreScanlines {
+ public:
+  // nullptr when OpenEXRCore cannot parse the file's header (the OIIO path then reports
+  // why, naming the file).
+  static std::unique_ptr<ExrCoreScanlines> open(const std::string& path);
+  virtual ~ExrCoreScanlines() = default;
+
+  // True when `part` is a scanline part compressed with none, zips or zip and every
+  // named channel exists there as half or float.
+  virtual bool handles(int part, const std::vector<ChannelTarget>& channels) const = 0;
+
+  // Decodes rows [y0, y1) (relative to the data window's top) of `channels` of `part` as
+  // float into `out` (width * (y1 - y0) pixels of `stride` floats; other slots untouched).
+  // Safe to call from several threads at once. Returns false with `error` set when a chunk
+  // cannot be read or decoded (a truncated or corrupt file).
+  virtual bool readRows(int part, int y0, int y1, const std::vector<ChannelTarget>& channels,
+                        size_t stride, float* out, std::string& error) const = 0;
+};
+
+}  // namespace pf
