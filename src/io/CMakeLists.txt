@@ -6,10 +6,14 @@ target_sources(passforge_lib PRIVATE
   exr_writer.cpp
   exr_reader.cpp
   exr_core_scanlines.cpp
+  exr_core_error.cpp
   zip_bytes.cpp
   exr_describe.cpp
   texture_cache.cpp
   exr_strip_writer.cpp
+  exr_core_strip_sink.cpp
+  exr_core_attributes.cpp
+  attribute_value.cpp
 )
 
 pf_add_test(color_test color_test.cpp)
@@ -28,3 +32,4 @@ endif()
 pf_add_test(exr_strip_writer_test exr_strip_writer_test.cpp)
 pf_add_test(zip_bytes_test zip_bytes_test.cpp)
 pf_add_test(exr_core_scanlines_test exr_core_scanlines_test.cpp)
+pf_add_test(exr_core_strip_sink_test exr_core_strip_sink_test.cpp)

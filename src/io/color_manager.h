@@ -11,10 +11,10 @@
 namespace pf {
 
 struct ColorSettings {
-  std::string configPath;   // explicit config; else $OCIO; else the bundled config/passforge.ocio
+  std::string configPath;  // explicit config; else $OCIO; else the bundled config/passforge.ocio
   std::string sceneColorSpace;  // space of colors written in the scene; "" = working space
-  std::string display;      // "" = the config's default display (sRGB)
-  std::string view;         // "" = the display's default view (ACES SDR)
+  std::string display;          // "" = the config's default display (sRGB)
+  std::string view;             // "" = the display's default view (ACES SDR)
 };
 
 // Applies one OCIO conversion to RGBA float pixels in place (alpha untouched).
@@ -40,8 +40,8 @@ class ColorManager {
   virtual ~ColorManager() = default;
 
   virtual const std::string& configPath() const = 0;
-  virtual std::string workingSpace() const = 0;       // the scene_linear role, e.g. "ACEScg"
-  virtual std::string colorInteropId() const = 0;     // of the working space, e.g. "lin_ap1_scene"
+  virtual std::string workingSpace() const = 0;    // the scene_linear role, e.g. "ACEScg"
+  virtual std::string colorInteropId() const = 0;  // of the working space, e.g. "lin_ap1_scene"
   virtual std::vector<std::string> colorSpaces() const = 0;
   virtual bool isDataSpace(const std::string& space) const = 0;  // Raw and other data spaces
   // The space the config's file rules give to `path` (e.g. sRGB - Texture for .jpg).

@@ -16,19 +16,13 @@
 #include <cstring>
 #include <mutex>
 
+#include "io/exr_core_error.h"
 #include "io/zip_bytes.h"
 
 namespace pf {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "EXR pixel data is little-endian");
-
-// Core reports errors through a callback; keep the last message of this thread's call.
-thread_local std::string lastCoreError;
-
-void captureError(exr_const_context_t, exr_result_t code, const char* msg) {
-  lastCoreError = msg ? msg : exr_get_default_error_message(code);
-}
 
 struct PartChannel {
   std::string name;
@@ -151,12 +145,12 @@ bool CoreScanlines::readRows(int part, int y0, int y1, const std::vector<Channel
   std::unique_ptr<DecodeBuffers> buffers = takeBuffers();
   std::vector<uint8_t>& packed = buffers->packed;
   std::vector<uint8_t>& pixels = buffers->pixels;
-  lastCoreError.clear();
+  lastExrCoreError().clear();
   const int firstChunk = y0 / layout.linesPerChunk * layout.linesPerChunk;
   for (int chunkY = firstChunk; chunkY < y1; chunkY += layout.linesPerChunk) {
     auto fail = [&](const std::string& why) {
       error = fmt::format("rows {}-{}: {}", chunkY, chunkY + layout.linesPerChunk,
-                          lastCoreError.empty() ? why : lastCoreError);
+                          lastExrCoreError().empty() ? why : lastExrCoreError());
       return false;
     };
     exr_chunk_info_t chunk;
@@ -195,7 +189,7 @@ bool CoreScanlines::readRows(int part, int y0, int y1, const std::vector<Channel
 
 std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path) {
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = &captureError;
+  init.error_handler_fn = &captureExrCoreError;
   init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
   exr_context_t context = nullptr;
   if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS) {

@@ -55,7 +55,15 @@ ImageMetadata readMetadata(const OIIO::ImageSpec& spec,
       std::memcpy(m.getValue(), param.data(), sizeof(float) * 16);
       meta.matrices[name] = m;
     } else {
-      other[name] = AttributeText{type.c_str(), param.get_string()};
+      AttributeValue exact{type.basetype, type.aggregate, type.vecsemantics, type.arraylen, {}, {}};
+      if (type.basetype == OIIO::TypeDesc::STRING) {
+        for (int i = 0; i < std::max(1, type.arraylen); ++i)
+          exact.strings.emplace_back(static_cast<const OIIO::ustring*>(param.data())[i].string());
+      } else {
+        auto first = static_cast<const unsigned char*>(param.data());
+        exact.bytes.assign(first, first + type.size() * size_t(param.nvalues()));
+      }
+      other[name] = AttributeText{type.c_str(), param.get_string(), std::move(exact)};
     }
   }
   return meta;

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,10 +27,19 @@ struct LayerInfo {
   PassClass passClass = PassClass::Lighting;  // from passforge metadata, else guessed
 };
 
+// The exact value of an attribute, for writers: OIIO cannot parse back every form it
+// prints ("float2i", "rational2i", string arrays, timecodes lose their flags).
+struct AttributeValue {
+  int baseType = 0, aggregate = 1, semantics = 0, arrayLength = 0;  // OIIO TypeDesc fields
+  std::vector<unsigned char> bytes;  // the value's bytes (numeric types)
+  std::vector<std::string> strings;  // string types
+};
+
 // An attribute whose type ImageMetadata has no slot for (v2f, box2i, double, ...).
 struct AttributeText {
-  std::string type;   // OIIO's type name, e.g. "float2"
-  std::string value;  // as OIIO prints it, e.g. "0, 0"
+  std::string type;                                    // OIIO's type name, e.g. "float2"
+  std::string value;                                   // as OIIO prints it, e.g. "0, 0"
+  std::optional<AttributeValue> exact = std::nullopt;  // from the reader; absent: parse `value`
 };
 
 struct PartInfo {

@@ -8,6 +8,8 @@
 #include <random>
 
 #include "core/error.h"
+#include "io/attribute_value.h"
+#include "io/exr_core_strip_sink.h"
 
 namespace pf {
 
@@ -16,6 +18,8 @@ namespace fs = std::filesystem;
 struct ExrStripWriter::Impl {
   std::string path;
   std::string tempPath;
+  // One of the two: OpenEXRCore + libdeflate for none/zip/zips, OIIO for the rest.
+  std::unique_ptr<ExrCoreStripSink> core;
   std::unique_ptr<OIIO::ImageOutput> out;
   int dataY = 0;
   int height = 0;
@@ -29,6 +33,7 @@ struct ExrStripWriter::Impl {
   }
 
   void discard() {
+    core.reset();
     if (out) {
       out->close();
       out.reset();
@@ -36,15 +41,11 @@ struct ExrStripWriter::Impl {
     std::error_code ignored;
     fs::remove(tempPath, ignored);
   }
+
+  void openOiio(const ExrStripSpec& s);
 };
 
-ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
-    : impl_(std::make_unique<Impl>()) {
-  if (s.dataWidth <= 0 || s.dataHeight <= 0 || s.fullWidth <= 0 || s.fullHeight <= 0)
-    throw InputError(fmt::format("EXR '{}': empty data or display window", path));
-  if (s.channelNames.empty() || s.channelNames.size() != s.channelTypes.size())
-    throw InputError(fmt::format("EXR '{}': no channels, or not one type per channel", path));
-
+void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
   OIIO::ImageSpec spec;
   spec.x = s.dataX;
   spec.y = s.dataY;
@@ -66,14 +67,31 @@ ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
   }
   spec.nchannels = int(spec.channelnames.size());
   spec.format = anyFloat ? OIIO::TypeFloat : OIIO::TypeHalf;
-  for (const auto& [name, text] : s.otherAttributes)
-    spec.attribute(name, OIIO::TypeDesc(text.type), text.value);
+  for (const auto& [name, attribute] : s.otherAttributes)
+    spec.extra_attribs.add_or_replace(toParamValue(name, attribute));
   for (const auto& [name, value] : s.metadata.strings) spec.attribute(name, value);
   for (const auto& [name, value] : s.metadata.ints) spec.attribute(name, value);
   for (const auto& [name, value] : s.metadata.floats) spec.attribute(name, value);
   for (const auto& [name, value] : s.metadata.matrices)
     spec.attribute(name, OIIO::TypeMatrix44, value.getValue());
   spec.attribute("compression", s.compression);
+
+  out = OIIO::ImageOutput::create("openexr");
+  if (!out) fail("no OpenEXR writer");
+  if (!out->open(tempPath, spec)) {
+    std::string error = out->geterror();
+    out.reset();
+    discard();
+    throw RuntimeError(fmt::format("cannot write EXR '{}': {}", path, error));
+  }
+}
+
+ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
+    : impl_(std::make_unique<Impl>()) {
+  if (s.dataWidth <= 0 || s.dataHeight <= 0 || s.fullWidth <= 0 || s.fullHeight <= 0)
+    throw InputError(fmt::format("EXR '{}': empty data or display window", path));
+  if (s.channelNames.empty() || s.channelNames.size() != s.channelTypes.size())
+    throw InputError(fmt::format("EXR '{}': no channels, or not one type per channel", path));
 
   Impl& impl = *impl_;
   impl.path = path;
@@ -85,13 +103,16 @@ ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
       (target.parent_path() /
        fmt::format(".{}.tmp-{}-{:08x}.exr", target.filename().string(), ::getpid(), random()))
           .string();
-  impl.out = OIIO::ImageOutput::create("openexr");
-  if (!impl.out) impl.fail("no OpenEXR writer");
-  if (!impl.out->open(impl.tempPath, spec)) {
-    std::string error = impl.out->geterror();
-    impl.out.reset();
+  std::string unsupported;  // why Core cannot write it: then OIIO does
+  if (!ExrCoreStripSink::supports(s, unsupported)) {
+    impl.openOiio(s);
+    return;
+  }
+  try {
+    impl.core = std::make_unique<ExrCoreStripSink>(impl.tempPath, path, s);
+  } catch (...) {
     impl.discard();
-    throw RuntimeError(fmt::format("cannot write EXR '{}': {}", path, error));
+    throw;
   }
 }
 
@@ -104,7 +125,9 @@ void ExrStripWriter::writeRows(int y0, int y1, const float* pixels) {
   if (y0 != impl.nextRow || y1 < y0 || y1 > impl.height)
     throw RuntimeError(fmt::format("EXR '{}': rows {}-{} written out of order (next is {})",
                                    impl.path, y0, y1, impl.nextRow));
-  if (!impl.out->write_scanlines(impl.dataY + y0, impl.dataY + y1, 0, OIIO::TypeFloat, pixels))
+  if (impl.core)
+    impl.core->writeRows(y0, y1, pixels);
+  else if (!impl.out->write_scanlines(impl.dataY + y0, impl.dataY + y1, 0, OIIO::TypeFloat, pixels))
     impl.fail(fmt::format("rows {}-{}", y0, y1));
   impl.nextRow = y1;
 }
@@ -114,8 +137,13 @@ void ExrStripWriter::commit() {
   if (impl.nextRow != impl.height)
     throw RuntimeError(fmt::format("EXR '{}': only {} of {} rows were written", impl.path,
                                    impl.nextRow, impl.height));
-  if (!impl.out->close() || impl.out->has_error()) impl.fail("closing");
-  impl.out.reset();
+  if (impl.core) {
+    impl.core->finish();  // on failure the destructor removes the temporary file
+    impl.core.reset();
+  } else {
+    if (!impl.out->close() || impl.out->has_error()) impl.fail("closing");
+    impl.out.reset();
+  }
   std::error_code ec;
   fs::rename(impl.tempPath, impl.path, ec);
   if (ec) {

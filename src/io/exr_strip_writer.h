@@ -1,6 +1,8 @@
 // A single-part scanline OpenEXR written strip by strip, for outputs too large to hold
 // whole (the compositor's). Atomic like writeExr: rows go to a temporary file in the
 // destination's directory, renamed over it by commit(), removed if never committed.
+// none/zip/zips go through OpenEXRCore with libdeflate (exr_core_strip_sink.h); other
+// compressions, and metadata that path cannot map, through OIIO.
 #pragma once
 
 #include <map>
@@ -18,9 +20,9 @@ struct ExrStripSpec {
   int fullX = 0, fullY = 0, fullWidth = 0, fullHeight = 0;  // display window
   std::vector<std::string> channelNames;                    // EXR channel names, e.g. R, G, B, A
   std::vector<PixelType> channelTypes;                      // one per channel
-  std::string compression = "zip";                          // any name OIIO's EXR writer takes
+  std::string compression = "zip";  // any name OIIO's EXR writer takes: zip, zip:6, piz, dwaa...
   ImageMetadata metadata;
-  std::map<std::string, AttributeText> otherAttributes;  // re-parsed by OIIO from the text
+  std::map<std::string, AttributeText> otherAttributes;  // exact values, or parsed from text
 };
 
 class ExrStripWriter {

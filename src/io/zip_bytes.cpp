@@ -49,4 +49,17 @@ void interleaveZipHalves(const uint8_t* split, size_t size, uint8_t* out) {
   if (o < size) out[o] = even[i];
 }
 
+void splitZipHalves(const uint8_t* bytes, size_t size, uint8_t* split) {
+  uint8_t* even = split;
+  uint8_t* odd = split + (size + 1) / 2;
+  for (size_t i = 0; 2 * i < size; ++i) {
+    even[i] = bytes[2 * i];
+    if (2 * i + 1 < size) odd[i] = bytes[2 * i + 1];
+  }
+}
+
+void applyZipPredictor(uint8_t* data, size_t size) {
+  for (size_t i = size; i-- > 1;) data[i] = uint8_t(data[i] - data[i - 1] + 128);
+}
+
 }  // namespace pf

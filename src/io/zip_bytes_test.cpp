@@ -64,5 +64,25 @@ TEST(ZipBytes, InterleaveOfFourBytes) {
   EXPECT_EQ(std::vector<uint8_t>(out, out + 4), (std::vector<uint8_t>{1, 2, 3, 4}));
 }
 
+TEST(ZipBytes, SplitAndPredictorAreUndoneByTheReadersSide) {
+  for (size_t size : kSizes) {
+    const std::vector<uint8_t> original = randomBytes(size, unsigned(size) + 11);
+    std::vector<uint8_t> coded(size);
+    splitZipHalves(original.data(), size, coded.data());
+    applyZipPredictor(coded.data(), size);
+    undoZipPredictor(coded.data(), size);
+    std::vector<uint8_t> decoded(size);
+    interleaveZipHalves(coded.data(), size, decoded.data());
+    EXPECT_EQ(decoded, original) << "size " << size;
+  }
+}
+
+TEST(ZipBytes, SplitOfFiveBytes) {
+  const uint8_t bytes[] = {1, 2, 3, 4, 5};
+  uint8_t split[5] = {};
+  splitZipHalves(bytes, 5, split);
+  EXPECT_EQ(std::vector<uint8_t>(split, split + 5), (std::vector<uint8_t>{1, 3, 5, 2, 4}));
+}
+
 }  // namespace
 }  // namespace pf
