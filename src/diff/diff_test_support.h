@@ -10,29 +10,11 @@
 
 #include "io/exr_writer.h"
 #include "io/image_types.h"
+#include "support/temp_dir.h"
 
 namespace pf::difftest {
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device random;
-    path_ = std::filesystem::temp_directory_path() /
-            ("pf-diff-" + std::to_string(random()) + std::to_string(random()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using TempDir = pf::test::TempDir;
 
 // A deterministic value in [0, 1) per (layer seed, pixel, channel).
 inline float hash01(uint32_t seed, uint32_t pixel, uint32_t channel) {
