@@ -33,7 +33,7 @@ struct PartChannel {
 struct PartLayout {
   bool scanline = false;
   exr_compression_t compression = EXR_COMPRESSION_NONE;
-  int dataY = 0, width = 0, height = 0, linesPerChunk = 1;
+  int dataY = 0, width = 0, linesPerChunk = 1;
   std::vector<PartChannel> channels;  // in file (alphabetical) order, as Core numbers them
 };
 
@@ -217,7 +217,6 @@ std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path
     }
     layout.dataY = window.min.y;
     layout.width = window.max.x - window.min.x + 1;
-    layout.height = window.max.y - window.min.y + 1;
     for (int c = 0; c < list->num_channels; ++c) {
       const exr_attr_chlist_entry_t& entry = list->entries[c];
       layout.channels.push_back({std::string(entry.name.str, size_t(entry.name.length)),
