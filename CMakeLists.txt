@@ -32,32 +32,28 @@ if(PASSFORGE_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# One library holds everything; each room adds its own sources and tests.
-add_library(passforge_lib STATIC)
-target_include_directories(passforge_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
-target_link_libraries(passforge_lib PUBLIC passforge::deps)
-target_compile_definitions(passforge_lib PUBLIC
-  PASSFORGE_VERSION="${PROJECT_VERSION}"
-  PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
+# One static library per room, linked in one direction (cmake/Rooms.cmake, docs/architecture.md).
+include(cmake/Rooms.cmake)
 include(cmake/Testing.cmake)
-if(PASSFORGE_BUILD_TESTS)
-  # Test-only shaders and scenes shared by the render-core tests.
-  add_library(passforge_test_support STATIC tests/support/test_shaders.cpp)
-  target_include_directories(passforge_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(passforge_test_support PUBLIC passforge_lib)
-  target_compile_definitions(passforge_test_support PRIVATE
-    PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
-endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/io)
 add_subdirectory(src/shading)
-add_subdirectory(passes)
 add_subdirectory(src/scene)
 add_subdirectory(src/render)
+add_subdirectory(passes)
 add_subdirectory(src/comp)
 add_subdirectory(src/diff)
+
+if(PASSFORGE_BUILD_TESTS)
+  # Test-only shaders and scenes shared by the tests of several rooms.
+  add_library(passforge_test_support STATIC tests/support/test_shaders.cpp)
+  target_include_directories(passforge_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(passforge_test_support PUBLIC pf_scene)
+  target_compile_definitions(passforge_test_support PRIVATE
+    PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
+endif()
+
 add_subdirectory(src/cmd)
 
 if(PASSFORGE_BUILD_TESTS)

@@ -29,7 +29,7 @@
 #include "core/sampler.h"
 #include "core/sampling.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 
 namespace {
 

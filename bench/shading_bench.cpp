@@ -17,7 +17,7 @@
 #include "bench_scenes.h"
 #include "core/sampler.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 
 namespace {
 

@@ -1,14 +1,18 @@
-# pf_add_test(NAME SOURCES...): a GoogleTest executable registered with CTest.
-# Tests run from the repo root so relative paths like ../shared work.
+# pf_add_test(NAME LINKS room-libraries... SOURCES files...): one GoogleTest executable per
+# room, registered with CTest test by test. It links the room library it tests (which brings
+# the rooms below it) and the shared test support. Tests run from the repo root so relative
+# paths like ../shared work.
 function(pf_add_test name)
   if(NOT PASSFORGE_BUILD_TESTS)
     return()
   endif()
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LINKS;SOURCES")
   find_package(GTest REQUIRED)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE passforge_lib passforge_test_support GTest::gtest
-    GTest::gtest_main)
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LINKS} passforge_test_support GTest::gtest
+    GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
+    PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}"
     PASSFORGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

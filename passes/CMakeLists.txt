@@ -1,5 +1,5 @@
-# One file per shader; registry.cpp lists them explicitly.
-target_sources(passforge_lib PRIVATE
+# passes: one file per shader; registry.cpp lists them explicitly.
+pf_add_room(passes ROOMS render scene shading io core SOURCES
   registry.cpp
   illumination.cpp
   mib_illum_lambert.cpp
@@ -17,10 +17,13 @@ target_sources(passforge_lib PRIVATE
   mib_fg_occlusion.cpp
   mib_bent_normal_env.cpp
 )
-pf_add_test(illumination_test illumination_test.cpp)
-pf_add_test(texture_test texture_lookup_test.cpp)
-pf_add_test(glossy_test glossy_reflection_test.cpp glossy_refraction_test.cpp
-  glossy_sampling_test.cpp)
-pf_add_test(glossy_noise_test glossy_noise_test.cpp)
-pf_add_test(occlusion_test occlusion_test.cpp)
-pf_add_test(occlusion_image_test occlusion_image_test.cpp)
+pf_add_test(passes_test LINKS pf_passes SOURCES
+  illumination_test.cpp
+  texture_lookup_test.cpp
+  glossy_reflection_test.cpp
+  glossy_refraction_test.cpp
+  glossy_sampling_test.cpp
+  glossy_noise_test.cpp
+  occlusion_test.cpp
+  occlusion_image_test.cpp
+)

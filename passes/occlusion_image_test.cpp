@@ -17,7 +17,7 @@
 
 #include "passes/shader_types.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "scene/scene_parser.h"
 #include "support/test_shaders.h"
 

@@ -26,9 +26,8 @@ std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildCont
                                  node, desc.type));
   if (desc.type == "latlong" && desc.file.empty())
     throw InputError(fmt::format("shader '{}': a latlong environment needs `file`", node));
-  const std::string directory = build.scene ? build.scene->directory : std::string();
   try {
-    return makeWorkingSpaceEnvironment(desc, directory, build.textures);
+    return makeWorkingSpaceEnvironment(desc, build.sceneDirectory, build.textures);
   } catch (const InputError& e) {
     throw InputError(fmt::format("shader '{}': {}", node, e.what()));
   }

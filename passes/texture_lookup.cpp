@@ -8,7 +8,6 @@
 #include "core/error.h"
 #include "io/texture_cache.h"
 #include "passes/shader_types.h"
-#include "scene/scene_desc.h"
 #include "shading/shading_context.h"
 
 namespace pf {
@@ -105,8 +104,8 @@ std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildCont
   const Projection projection = parseProjection(node, inputs.get("projection").value.string);
 
   std::filesystem::path path(file);
-  if (path.is_relative() && build.scene && !build.scene->directory.empty())
-    path = std::filesystem::path(build.scene->directory) / path;
+  if (path.is_relative() && !build.sceneDirectory.empty())
+    path = std::filesystem::path(build.sceneDirectory) / path;
   int handle;
   try {
     handle = build.textures->acquire(path.string(), inputs.get("colorspace").value.string,

@@ -15,7 +15,7 @@
 #include "io/texture_cache.h"
 #include "passes/shader_types.h"
 #include "passes/testing/mock_scene.h"
-#include "scene/scene_desc.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
@@ -31,9 +31,6 @@ double srgbToLinear(double v) {
 class TextureTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "pf-texture-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
     ColorSettings settings;
     settings.configPath = std::string(PASSFORGE_SOURCE_DIR) + "/config/passforge.ocio";
     color_ = ColorManager::load(settings);
@@ -41,8 +38,6 @@ class TextureTest : public ::testing::Test {
   }
   void TearDown() override {
     cache_.reset();
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
   }
 
   // A uniform image of `value` in every channel.
@@ -63,16 +58,17 @@ class TextureTest : public ::testing::Test {
   }
 
   std::unique_ptr<Shader> node(const std::map<std::string, Arg>& args,
-                               const SceneDesc* scene = nullptr) {
+                               const std::string& sceneDirectory = "") {
     ShaderBuildContext build;
     build.textures = cache_.get();
     build.color = color_.get();
-    build.scene = scene;
+    build.sceneDirectory = sceneDirectory;
     return textureLookupType().create(testing::makeInputs(textureLookupType(), args, "wood_tex"),
                                       build);
   }
 
-  fs::path dir_;
+  test::TempDir tempDir_{"pf-texture-"};
+  const fs::path dir_ = tempDir_.path();
   std::unique_ptr<ColorManager> color_;
   std::unique_ptr<TextureCache> cache_;
 };
@@ -203,8 +199,7 @@ std::string writeQuadrants(const fs::path& dir) {
 
 TEST_F(TextureTest, NodeOrientationWrapAndRelativePaths) {
   writeQuadrants(dir_);
-  SceneDesc scene;
-  scene.directory = dir_.string();
+  const std::string sceneDirectory = dir_.string();
   testing::MockScene mock;
   ShadingContext ctx(mock, SampleKey::forPixel(0, 0), 0);
   ctx.hit = testing::facingHit();
@@ -213,7 +208,7 @@ TEST_F(TextureTest, NodeOrientationWrapAndRelativePaths) {
                      {"data", testing::literal(ParamValue::ofBoolean(true))},
                      {"filter", testing::text("closest")},
                      {"wrap", testing::text(wrap)}},
-                    &scene);
+                    sceneDirectory);
     ctx.hit.uv = Vec2(u, v);
     return tex->eval(ctx);
   };
@@ -237,7 +232,7 @@ TEST_F(TextureTest, NodeOrientationWrapAndRelativePaths) {
                       {"filter", testing::text("closest")},
                       {"uv_scale", testing::vector(2.f, 2.f, 0.f)},
                       {"uv_offset", testing::vector(0.5f, 0.5f, 0.f)}},
-                     &scene);
+                     sceneDirectory);
   ctx.hit.uv = Vec2(0.1f, 0.1f);
   expectRgb(scaled->eval(ctx), 0, 1, 0);
 }

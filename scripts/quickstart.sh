@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+bash scripts/build.sh --target passforge
 mkdir -p out
 ./build/src/cmd/passforge render examples/cornell.json -o out/cornell.exr
 ./build/src/cmd/passforge info out/cornell.exr

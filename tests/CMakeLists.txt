@@ -11,8 +11,6 @@ foreach(scene ${PF_EXAMPLE_SCENES})
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
-# A real render written to EXR and read back with OpenImageIO.
-pf_add_test(render_exr_test image/render_exr_test.cpp)
 
 # The render command: exit codes and no partial output on failure.
 add_test(NAME render_cli_small_cornell
@@ -37,11 +35,23 @@ add_test(NAME comp_cli_errors
           -P ${CMAKE_CURRENT_SOURCE_DIR}/comp_cli_errors.cmake
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
-# Real renders of the illumination shaders and lights against their formulas,
-# the pass sums of every example, and OCIO through a textured render.
-pf_add_test(illumination_image_test image/illumination_image_test.cpp)
-pf_add_test(example_passes_test image/example_passes_test.cpp)
-pf_add_test(texture_color_image_test image/texture_color_image_test.cpp)
+# Image tests: a real render written to EXR and read back with OpenImageIO, the
+# illumination shaders and lights against their formulas, the pass sums of every
+# example, and OCIO through a textured render.
+pf_add_test(image_test LINKS pf_passes SOURCES
+  image/render_exr_test.cpp
+  image/illumination_image_test.cpp
+  image/example_passes_test.cpp
+  image/texture_color_image_test.cpp
+)
 
 # The regression suite: example renders against committed references (docs/diff.md).
 add_subdirectory(regression)
+
+# comp --verbose says where the EXR fast path was left for OpenImageIO (a dwab render).
+add_test(NAME comp_cli_verbose_names_fast_path_fallbacks
+  COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$1\" render examples/cornell.json --resolution 16x12 --samples 1 --quiet --preview none --set outputs.compression=dwab -o \"$2/in.exr\" && \"$1\" comp \"$2/in.exr\" --verbose -q -o \"$2/out.exr\" 2>&1"
+          sh $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/test-out/comp-verbose
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(comp_cli_verbose_names_fast_path_fallbacks PROPERTIES
+  PASS_REGULAR_EXPRESSION "note: read '[^']*in.exr' through OpenImageIO, not the fast path: part 0: its compression is not none, zips or zip")

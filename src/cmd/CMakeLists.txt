@@ -8,7 +8,7 @@ add_executable(passforge
   sheet_command.cpp
   shaders_command.cpp
 )
-target_link_libraries(passforge PRIVATE passforge_lib)
+target_link_libraries(passforge PRIVATE pf_passes pf_comp pf_diff)
 
 if(PASSFORGE_BUILD_TESTS)
   # docs/shader-reference.md is generated from the parameter tables; it must be current

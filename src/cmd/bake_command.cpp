@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "io/exr_writer.h"
 #include "render/uv_baker.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "scene/scene_parser.h"
 
 namespace pf {

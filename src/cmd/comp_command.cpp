@@ -12,6 +12,7 @@ namespace pf {
 CommandAction setupCompCommand(CLI::App& sub) {
   auto options = std::make_shared<CompOptions>();
   auto quiet = std::make_shared<bool>(false);
+  auto verbose = std::make_shared<bool>(false);
   sub.add_option("input", options->input, "Multilayer OpenEXR (single- or multi-part, any writer)")
       ->required();
   sub.add_option("-o,--output", options->output,
@@ -38,14 +39,19 @@ CommandAction setupCompCommand(CLI::App& sub) {
                  "Scanlines processed at once (default: chosen from the file)")
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
+  sub.add_flag("-v,--verbose", *verbose,
+               "Also say where EXR reads or the write left the OpenEXRCore fast path for "
+               "OpenImageIO, and why");
   sub.footer(
       "Reads only the channels the recipe uses, a strip of scanlines at a time, and writes the\n"
       "result atomically (nothing is left behind on failure).\n"
       "Exit codes: 0 success, 1 runtime failure (e.g. cannot write the output), 2 bad input\n"
       "(unreadable or non-EXR input, bad recipe, unknown layer, channel-count mismatch).");
 
-  return [options, quiet] {
+  return [options, quiet, verbose] {
     CompReport report = runComp(*options);
+    if (*verbose)
+      for (const std::string& note : report.fastPathNotes) fmt::print(stderr, "note: {}\n", note);
     if (!*quiet)
       fmt::print("wrote {} ({}x{}, {}) with {}; read {}\n", options->output, report.width,
                  report.height, fmt::join(report.channels, ","), report.recipeOrigin,

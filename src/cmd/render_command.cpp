@@ -10,7 +10,7 @@
 #include "io/exr_writer.h"
 #include "io/preview_writer.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "scene/scene_parser.h"
 
 namespace pf {

@@ -12,6 +12,7 @@ namespace pf {
 CommandAction setupSheetCommand(CLI::App& sub) {
   auto options = std::make_shared<SheetOptions>();
   auto quiet = std::make_shared<bool>(false);
+  auto verbose = std::make_shared<bool>(false);
   sub.add_option("input", options->input, "Multilayer OpenEXR (single- or multi-part, any writer)")
       ->required();
   sub.add_option("-o,--output", options->output, "Sheet image: .png, .jpg or .tif")->required();
@@ -28,14 +29,18 @@ CommandAction setupSheetCommand(CLI::App& sub) {
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
+  sub.add_flag("-v,--verbose", *verbose,
+               "Also say where EXR reads left the OpenEXRCore fast path for OpenImageIO, and why");
   sub.footer(
       "One thumbnail per layer, labeled with its name, pass class and channels. Beauty, lighting\n"
       "and light-group passes go through the OCIO display/view; data and utility passes are\n"
       "remapped from their value range (printed in the label); id passes get a color per id.\n"
       "Exit codes: 0 success, 1 runtime failure, 2 unreadable input or bad option.");
 
-  return [options, quiet] {
+  return [options, quiet, verbose] {
     SheetReport report = runSheet(*options);
+    if (*verbose)
+      for (const std::string& note : report.fastPathNotes) fmt::print(stderr, "note: {}\n", note);
     if (!report.labeled)
       fmt::print(stderr,
                  "passforge: warning: no font could be loaded, the sheet has no labels "

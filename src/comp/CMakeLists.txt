@@ -1,6 +1,5 @@
-# sources of src/comp are added by target_sources(passforge_lib PRIVATE ...)
-target_sources(passforge_lib PRIVATE
-  default_recipe.cpp
+# comp: recipes, image operations, the contact sheet. Reads the renderer's default recipe.
+pf_add_room(comp ROOMS render io core SOURCES
   recipe_parse.cpp
   operations.cpp
   comp_program.cpp
@@ -10,9 +9,10 @@ target_sources(passforge_lib PRIVATE
   thumbnail.cpp
   contact_sheet.cpp
 )
-
-pf_add_test(comp_recipe_test recipe_parse_test.cpp)
-pf_add_test(comp_program_test comp_program_test.cpp)
-pf_add_test(comp_runner_test comp_runner_test.cpp)
-pf_add_test(comp_sheet_test contact_sheet_test.cpp)
-pf_add_test(comp_thumbnail_test thumbnail_test.cpp)
+pf_add_test(comp_test LINKS pf_comp SOURCES
+  recipe_parse_test.cpp
+  comp_program_test.cpp
+  comp_runner_test.cpp
+  contact_sheet_test.cpp
+  thumbnail_test.cpp
+)

@@ -26,6 +26,7 @@ class ExrOutput final : public CompOutput {
     writer_.writeRows(y0, y1, pixels);
   }
   void commit() override { writer_.commit(); }
+  std::string fastPathNote() const override { return writer_.fallbackReason(); }
 
  private:
   ExrStripWriter writer_;

@@ -19,6 +19,8 @@ class CompOutput {
   virtual void commit() = 0;
   // Strips must start on multiples of this (the dither pattern repeats every 8 rows).
   virtual int rowAlignment() const { return 1; }
+  // Why an EXR output is written through OIIO, not the fast path; empty otherwise.
+  virtual std::string fastPathNote() const { return {}; }
 };
 
 bool isExrPath(const std::string& path);

@@ -62,6 +62,13 @@ class ExrCatalog final : public LayerCatalog {
     return out;
   }
 
+  std::vector<std::string> fastPathNotes() const {
+    std::vector<std::string> notes;
+    for (const auto& [name, entry] : files_)
+      for (std::string& note : describeReadFallbacks(*entry.file)) notes.push_back(std::move(note));
+    return notes;
+  }
+
   std::string displayName(const std::string& name) const override {
     return "'" + file(name).path() + "'";
   }
@@ -348,6 +355,10 @@ CompReport runComp(const CompOptions& options) {
   report.channels = program.outputChannels();
   report.recipeOrigin = recipe.recipe.origin;
   report.strips = strips;
+  report.fastPathNotes = catalog.fastPathNotes();
+  if (const std::string why = output->fastPathNote(); !why.empty())
+    report.fastPathNotes.push_back(fmt::format(
+        "wrote '{}' through OpenImageIO, not the fast path: {}", options.output, why));
   for (const SourceRead& s : program.sources)
     report.layersRead.push_back(fmt::format("{}{} ({})", s.file ? program.files[s.file] + ":" : "",
                                             s.layer, fmt::join(s.channels, ",")));

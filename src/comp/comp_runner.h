@@ -25,6 +25,7 @@ struct CompReport {
   std::vector<std::string> layersRead;  // "diffuse (R,G,B)", ...
   std::string recipeOrigin;
   int strips = 0;
+  std::vector<std::string> fastPathNotes;  // reads and writes that left the EXR fast path
 };
 
 // InputError (exit 2) for a bad input file, recipe, gain or output name; RuntimeError (exit 1)

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "comp/default_recipe.h"
+#include "render/default_recipe.h"
 #include "io/image_types.h"
 #include "support/temp_dir.h"
 

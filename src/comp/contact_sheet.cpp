@@ -356,7 +356,7 @@ SheetReport runSheet(const SheetOptions& options) {
   quantize.dither = true;
   writeDisplayImage(options.output,
                     makeDisplayImage(canvas.data(), width, height, Unchanged(), quantize));
-  SheetReport report{width, height, count, labeled, {}};
+  SheetReport report{width, height, count, labeled, {}, describeReadFallbacks(*file)};
   for (int i = 0; i < count; ++i)
     report.tiles.push_back({tiles[i].layer->name, tiles[i].caption,
                             kMargin + (i % columns) * (cellWidth + kGap),

@@ -30,6 +30,7 @@ struct SheetReport {
   int layers = 0;
   bool labeled = true;  // false when no font could be loaded (the sheet has no text)
   std::vector<SheetTile> tiles;
+  std::vector<std::string> fastPathNotes;  // reads that left the EXR fast path (--verbose)
 };
 
 // InputError (exit 2) for an unreadable input or a bad output name; RuntimeError (exit 1)

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "comp/default_recipe.h"
+#include "render/default_recipe.h"
 #include "core/error.h"
 
 namespace pf {

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "comp/default_recipe.h"
+#include "render/default_recipe.h"
 #include "comp/recipe_parse.h"
 #include "core/error.h"
 

@@ -1,6 +1,7 @@
-target_sources(passforge_lib PRIVATE
+# core: math, the deterministic sampler, errors with locations. Links no other room.
+pf_add_room(core SOURCES
   error.cpp
   sampler.cpp
   sampling.cpp
 )
-pf_add_test(core_test sampler_test.cpp)
+pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp)

@@ -1,5 +1,5 @@
-# The pass-wise diff: layer matching, metrics, thresholds, reports (docs/diff.md).
-target_sources(passforge_lib PRIVATE
+# diff: the pass-wise diff: layer matching, metrics, thresholds, reports (docs/diff.md).
+pf_add_room(diff ROOMS io core SOURCES
   thresholds.cpp
   metrics.cpp
   verdict.cpp
@@ -16,21 +16,24 @@ target_sources(passforge_lib PRIVATE
   diff_command_run.cpp
 )
 
-pf_add_test(diff_unit_test metrics_test.cpp thresholds_test.cpp)
-pf_add_test(diff_engine_test diff_engine_test.cpp)
-
-# The built binary's exit codes and messages (the passforge target is defined in src/cmd).
-pf_add_test(diff_cli_test diff_cli_test.cpp)
-if(TARGET diff_cli_test)
-  target_compile_definitions(diff_cli_test PRIVATE PASSFORGE_EXE="$<TARGET_FILE:passforge>")
-  add_dependencies(diff_cli_test passforge)
-endif()
-
 # Same max error and verdict as OpenImageIO's idiff, when it is installed.
 find_program(IDIFF_EXECUTABLE idiff)
+set(pf_diff_idiff_test "")
 if(IDIFF_EXECUTABLE)
-  pf_add_test(diff_idiff_test idiff_crosscheck_test.cpp)
-  if(TARGET diff_idiff_test)
-    target_compile_definitions(diff_idiff_test PRIVATE PASSFORGE_IDIFF="${IDIFF_EXECUTABLE}")
+  set(pf_diff_idiff_test idiff_crosscheck_test.cpp)
+endif()
+# diff_cli_test.cpp runs the built binary (the passforge target is defined in src/cmd).
+pf_add_test(diff_test LINKS pf_diff SOURCES
+  metrics_test.cpp
+  thresholds_test.cpp
+  diff_engine_test.cpp
+  diff_cli_test.cpp
+  ${pf_diff_idiff_test}
+)
+if(TARGET diff_test)
+  target_compile_definitions(diff_test PRIVATE PASSFORGE_EXE="$<TARGET_FILE:passforge>")
+  if(IDIFF_EXECUTABLE)
+    target_compile_definitions(diff_test PRIVATE PASSFORGE_IDIFF="${IDIFF_EXECUTABLE}")
   endif()
+  add_dependencies(diff_test passforge)
 endif()

@@ -446,6 +446,9 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   for (const LayerResult& l : result.layers) result.status = worse(result.status, l.status);
   for (const RecombinationResult& r : result.recombination)
     if (r.checked) result.status = worse(result.status, r.residual.status);
+  for (const ExrFile* file : {ref.get(), act.get()})
+    for (std::string& note : describeReadFallbacks(*file))
+      result.fastPathNotes.push_back(std::move(note));
   return out;
 }
 

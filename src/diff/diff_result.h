@@ -122,6 +122,7 @@ struct DiffResult {
   std::vector<RecombinationResult> recombination;
   DiffStatus status = DiffStatus::Pass;  // of the layers, recombination and metadata
   bool allowAddedLayers = false;
+  std::vector<std::string> fastPathNotes;  // reads that left the EXR fast path (--verbose)
 };
 
 // 4 unreadable > 3 layout > 2 failure > 1 warnings (only when warnIsError) > 0.

@@ -100,6 +100,8 @@ std::string diffTextReport(const DiffResult& r, bool warnIsError, bool verbose) 
           s += fmt::format("      {} recombination ({}): {}\n", upper(res.status), rc.file, reason);
     }
   }
+  if (verbose)
+    for (const std::string& note : r.fastPathNotes) s += fmt::format("  note: {}\n", note);
   s += fmt::format("result: {} (exit {})\n", overallStatus(r), diffExitCode(r, warnIsError));
   return s;
 }

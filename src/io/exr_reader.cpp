@@ -16,7 +16,8 @@
 #include <set>
 
 #include "core/error.h"
-#include "io/exr_core_scanlines.h"
+#include "io/exr_core/exr_core_scanlines.h"
+#include "io/exr_core/fast_path.h"
 
 namespace pf {
 namespace {
@@ -159,7 +160,10 @@ struct PartLayout {
 class ExrFileImpl final : public ExrFile {
  public:
   ExrFileImpl(std::string path, std::unique_ptr<OIIO::ImageInput> in)
-      : path_(std::move(path)), core_(ExrCoreScanlines::open(path_)) {
+      : path_(std::move(path)),
+        core_(kExrCoreFastPath ? ExrCoreScanlines::open(path_) : nullptr) {
+    if (kExrCoreFastPath && !core_)
+      noteFallback("all parts: OpenEXRCore cannot parse the header");
     readParts(*in);
     buildLayers();
     idleInputs_.push_back(std::move(in));
@@ -177,6 +181,11 @@ class ExrFileImpl final : public ExrFile {
   void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
                     std::vector<float>& out) const override;
 
+  std::vector<std::string> fallbackNotes() const override {
+    std::lock_guard<std::mutex> lock(notesMutex_);
+    return std::vector<std::string>(notes_.begin(), notes_.end());
+  }
+
  private:
   void readParts(OIIO::ImageInput& in);
   void buildLayers();
@@ -187,6 +196,10 @@ class ExrFileImpl final : public ExrFile {
   // One ImageInput per concurrent readChannels call: OIIO serializes calls on one input.
   std::unique_ptr<OIIO::ImageInput> takeInput() const;
   void returnInput(std::unique_ptr<OIIO::ImageInput> in) const;
+  void noteFallback(const std::string& note) const {
+    std::lock_guard<std::mutex> lock(notesMutex_);
+    notes_.insert(note);
+  }
 
   std::string path_;
   std::unique_ptr<ExrCoreScanlines> core_;  // null when OpenEXRCore cannot read the header
@@ -195,6 +208,8 @@ class ExrFileImpl final : public ExrFile {
   std::vector<LayerInfo> layers_;
   mutable std::mutex inputsMutex_;
   mutable std::vector<std::unique_ptr<OIIO::ImageInput>> idleInputs_;
+  mutable std::mutex notesMutex_;
+  mutable std::set<std::string> notes_;  // sorted and once each, whichever thread saw it first
 };
 
 void ExrFileImpl::readParts(OIIO::ImageInput& in) {
@@ -379,10 +394,11 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
     if (core_) {
       std::vector<ChannelTarget> targets;
       for (size_t slot : slots) targets.push_back({channels[slot]->fullName, slot});
-      std::string error;  // on failure OIIO rereads the rows and reports the error itself
-      if (core_->handles(part, targets) &&
-          core_->readRows(part, y0, y1, targets, n, out.data(), error))
+      std::string why;  // on failure OIIO rereads the rows and reports the error itself
+      if (core_->handles(part, targets, why) &&
+          core_->readRows(part, y0, y1, targets, n, out.data(), why))
         continue;
+      noteFallback(fmt::format("part {}: {}", part, why));
     }
     if (!in) in = takeInput();
     // One read per part, covering the span of the channels asked for.
@@ -414,6 +430,14 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
 }
 
 }  // namespace
+
+std::vector<std::string> describeReadFallbacks(const ExrFile& file) {
+  std::vector<std::string> lines;
+  for (const std::string& note : file.fallbackNotes())
+    lines.push_back(fmt::format("read '{}' through OpenImageIO, not the fast path: {}",
+                                file.path(), note));
+  return lines;
+}
 
 std::unique_ptr<ExrFile> ExrFile::open(const std::string& path) {
   std::error_code ec;

@@ -70,6 +70,13 @@ class ExrFile {
   // (e.g. a truncated file).
   virtual void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
                             std::vector<float>& out) const = 0;
+
+  // Where reads so far left the OpenEXRCore fast path for OIIO, and why: one line per part
+  // and reason, for commands' --verbose. Empty when every read took the fast path.
+  virtual std::vector<std::string> fallbackNotes() const = 0;
 };
+
+// "read F part 2 through OpenImageIO: why" lines for every note of `file`.
+std::vector<std::string> describeReadFallbacks(const ExrFile& file);
 
 }  // namespace pf

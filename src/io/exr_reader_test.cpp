@@ -159,6 +159,24 @@ TEST(ExrReader, ReadsTheDataPartOfALossyFile) {
     for (int x = 0; x < 10; ++x) EXPECT_EQ(out[size_t(y * 10 + x)], stored(image, 4, 0, x, y));
 }
 
+TEST(ExrReader, NotesWhereReadsLeaveTheFastPath) {
+  TempDir dir;
+  const RenderImage image = makeTestImage();
+  writeExr(dir.file("lossy.exr"), image, {"dwab", false});
+  auto file = ExrFile::open(dir.file("lossy.exr"));
+  std::vector<float> out;
+  file->readChannels({&channel(*file, "instance_id", "id")}, 0, 7, out);  // zip data part
+  EXPECT_TRUE(file->fallbackNotes().empty());
+  file->readChannels({&channel(*file, "beauty", "R")}, 0, 7, out);  // dwab part 0
+  file->readChannels({&channel(*file, "beauty", "G")}, 0, 7, out);  // same note, once
+  ASSERT_EQ(file->fallbackNotes(), std::vector<std::string>{
+                                       "part 0: its compression is not none, zips or zip"});
+  EXPECT_EQ(describeReadFallbacks(*file),
+            std::vector<std::string>{"read '" + dir.file("lossy.exr") +
+                                     "' through OpenImageIO, not the fast path: part 0: its "
+                                     "compression is not none, zips or zip"});
+}
+
 // Writes one part per spec with OIIO; pixel value = channel + 0.001 * pixel index.
 void writeWithOiio(const std::string& path, std::vector<OIIO::ImageSpec> specs) {
   auto out = OIIO::ImageOutput::create(path);

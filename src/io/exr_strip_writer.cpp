@@ -1,3 +1,4 @@
+// ExrStripWriter: strips to a temporary EXR through OpenEXRCore or OIIO, renamed on commit.
 #include "io/exr_strip_writer.h"
 
 #include <OpenImageIO/imageio.h>
@@ -9,7 +10,8 @@
 
 #include "core/error.h"
 #include "io/attribute_value.h"
-#include "io/exr_core_strip_sink.h"
+#include "io/exr_core/exr_core_strip_sink.h"
+#include "io/exr_core/fast_path.h"
 
 namespace pf {
 
@@ -25,6 +27,7 @@ struct ExrStripWriter::Impl {
   int height = 0;
   int nextRow = 0;
   bool committed = false;
+  std::string fallbackReason;
 
   [[noreturn]] void fail(const std::string& what) {
     std::string error = out ? out->geterror() : OIIO::geterror();
@@ -104,7 +107,13 @@ ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
        fmt::format(".{}.tmp-{}-{:08x}.exr", target.filename().string(), ::getpid(), random()))
           .string();
   std::string unsupported;  // why Core cannot write it: then OIIO does
-  if (!ExrCoreStripSink::supports(s, unsupported)) {
+  if (!kExrCoreFastPath || !ExrCoreStripSink::supports(s, unsupported)) {
+    if (!kExrCoreFastPath)
+      impl.fallbackReason = "OpenEXR 3.2+ needs no fast path";
+    else if (unsupported.rfind("compression ", 0) == 0)
+      impl.fallbackReason = unsupported;
+    else  // supports() names the attribute it cannot map
+      impl.fallbackReason = "attribute '" + unsupported + "' has no EXR type the fast path writes";
     impl.openOiio(s);
     return;
   }
@@ -115,6 +124,8 @@ ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
     throw;
   }
 }
+
+const std::string& ExrStripWriter::fallbackReason() const { return impl_->fallbackReason; }
 
 ExrStripWriter::~ExrStripWriter() {
   if (impl_ && !impl_->committed) impl_->discard();

@@ -39,6 +39,9 @@ class ExrStripWriter {
   void writeRows(int y0, int y1, const float* pixels);
   // Closes and renames into place; every row must have been written.
   void commit();
+  // Why the file goes through OIIO rather than the OpenEXRCore fast path; empty when it
+  // does not (for commands' --verbose).
+  const std::string& fallbackReason() const;
 
  private:
   struct Impl;

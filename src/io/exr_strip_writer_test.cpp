@@ -69,6 +69,18 @@ TEST(ExrStripWriter, WritesStripsWithTypesWindowsAndMetadata) {
     EXPECT_EQ(back[i], i % 4 == 3 ? pixels[i] : halfRounded(pixels[i])) << i;
 }
 
+TEST(ExrStripWriter, SaysWhyAFileLeavesTheFastPath) {
+  TempDir dir;
+  ExrStripSpec spec = smallSpec();
+  EXPECT_EQ(ExrStripWriter(dir.file("zip.exr"), spec).fallbackReason(), "");
+  spec.compression = "piz";
+  EXPECT_EQ(ExrStripWriter(dir.file("piz.exr"), spec).fallbackReason(), "compression piz");
+  spec.compression = "zip";
+  spec.otherAttributes["custom/ints"] = AttributeText{"int[3]", "1, 2, 3"};
+  EXPECT_EQ(ExrStripWriter(dir.file("ints.exr"), spec).fallbackReason(),
+            "attribute 'custom/ints' has no EXR type the fast path writes");
+}
+
 TEST(ExrStripWriter, UncommittedOrIncompleteLeavesNoFile) {
   TempDir dir;
   const std::string path = dir.file("out.exr");

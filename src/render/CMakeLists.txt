@@ -1,5 +1,7 @@
-target_sources(passforge_lib PRIVATE
+# render: SceneDesc -> RenderScene (Embree), camera, lights, tiles, passes and the Film.
+pf_add_room(render ROOMS scene shading io core SOURCES
   camera.cpp
+  default_recipe.cpp
   embree_scene.cpp
   environment.cpp
   latlong_environment.cpp
@@ -12,13 +14,10 @@ target_sources(passforge_lib PRIVATE
   render_job.cpp
   render_stats.cpp
   render_scene.cpp
+  scene_builder.cpp
   tile_renderer.cpp
   uv_baker.cpp
-)
-pf_add_test(render_core_test render_core_test.cpp camera_test.cpp)
-pf_add_test(environment_test environment_test.cpp)
-# Lights (one file per type) and their factory.
-target_sources(passforge_lib PRIVATE
+  # Lights (one file per type) and their factory.
   lights/light_factory.cpp
   lights/light_common.cpp
   lights/area_light.cpp
@@ -30,6 +29,12 @@ target_sources(passforge_lib PRIVATE
   lights/sphere_light.cpp
   lights/user_light.cpp
 )
-pf_add_test(lights_test lights/lights_test.cpp)
-pf_add_test(final_gather_test final_gather_test.cpp)
-pf_add_test(uv_baker_test uv_baker_test.cpp)
+# The render tests use the built-in shaders, so they link passes (which links render).
+pf_add_test(render_test LINKS pf_passes SOURCES
+  render_core_test.cpp
+  camera_test.cpp
+  environment_test.cpp
+  lights/lights_test.cpp
+  final_gather_test.cpp
+  uv_baker_test.cpp
+)

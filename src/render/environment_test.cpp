@@ -18,6 +18,7 @@
 #include "render/latlong_environment.h"
 #include "render/render_job.h"
 #include "scene/scene_parser.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
@@ -46,9 +47,6 @@ TEST(LatLongCoordinates, ImageCenterIsMinusZAndPlusXIsToTheRight) {
 class EnvironmentTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "pf-environment-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
     ColorSettings settings;
     settings.configPath = std::string(PASSFORGE_SOURCE_DIR) + "/config/passforge.ocio";
     color_ = ColorManager::load(settings);
@@ -56,8 +54,6 @@ class EnvironmentTest : public ::testing::Test {
   }
   void TearDown() override {
     cache_.reset();
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
   }
 
   // A 64x32 float image whose R, G hold the texel center's (s, t), B 0.25.
@@ -80,7 +76,8 @@ class EnvironmentTest : public ::testing::Test {
     return env.eval(ctx);
   }
 
-  fs::path dir_;
+  test::TempDir tempDir_{"pf-environment-"};
+  const fs::path dir_ = tempDir_.path();
   std::unique_ptr<ColorManager> color_;
   std::unique_ptr<TextureCache> cache_;
   testing::MockScene scene_;

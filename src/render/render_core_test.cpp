@@ -6,7 +6,7 @@
 
 #include "render/pass_layout.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "support/test_shaders.h"
 
 namespace pf {

@@ -5,7 +5,7 @@
 
 #include <chrono>
 
-#include "comp/default_recipe.h"
+#include "render/default_recipe.h"
 #include "core/error.h"
 #include "render/pass_layout.h"
 #include "render/progress.h"

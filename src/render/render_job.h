@@ -6,7 +6,7 @@
 #include "io/image_types.h"
 #include "render/render_stats.h"
 #include "render/tile_renderer.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "scene/scene_desc.h"
 
 namespace pf {

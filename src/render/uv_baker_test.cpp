@@ -17,9 +17,10 @@
 #include "io/exr_writer.h"
 #include "passes/shader_types.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "scene/scene_parser.h"
 #include "shading/shading_context.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
@@ -77,9 +78,6 @@ const ShaderRegistry& registry() {
 class BakeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "pf-bake-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
     // The scene builder's texture cache goes under $XDG_CACHE_HOME.
     const char* old = std::getenv("XDG_CACHE_HOME");
     oldCache_ = old ? old : "";
@@ -91,8 +89,6 @@ class BakeTest : public ::testing::Test {
       setenv("XDG_CACHE_HOME", oldCache_.c_str(), 1);
     else
       unsetenv("XDG_CACHE_HOME");
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
   }
 
   SceneDesc parse(const json& s) {
@@ -113,7 +109,8 @@ class BakeTest : public ::testing::Test {
     return renderBuiltScene(d, built, RenderJobOptions{std::nullopt, 2, false, false});
   }
 
-  fs::path dir_;
+  test::TempDir tempDir_{"pf-bake-"};
+  const fs::path dir_ = tempDir_.path();
   std::string oldCache_;
   bool hadCache_ = false;
 };

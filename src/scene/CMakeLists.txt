@@ -1,9 +1,10 @@
-target_sources(passforge_lib PRIVATE
+# scene: JSON and OBJ/MTL into SceneDesc, plain data checked against the parameter tables.
+pf_add_room(scene ROOMS shading io core SOURCES
   obj_loader.cpp
   primitives.cpp
-  scene_builder.cpp
   json_source.cpp
   scene_parser.cpp
   shader_params_parser.cpp
 )
-pf_add_test(scene_parser_test scene_parser_test.cpp)
+# The parser tests read scenes against the built-in shader tables (passes links scene).
+pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp)

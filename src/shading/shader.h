@@ -17,7 +17,6 @@ class ShadingContext;
 class Shader;
 class ColorManager;
 class TextureCache;
-struct SceneDesc;
 
 // One resolved parameter: a literal (or the declared default) or a link to the
 // node that feeds it. Shaders read inputs once per eval, not per light.
@@ -51,7 +50,7 @@ class ShaderInputs {
 
 // What a shader factory may use besides its inputs.
 struct ShaderBuildContext {
-  const SceneDesc* scene = nullptr;
+  std::string sceneDirectory;  // relative texture and environment paths resolve here
   const ColorManager* color = nullptr;
   TextureCache* textures = nullptr;
   int lightCount = 0;

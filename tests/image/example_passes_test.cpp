@@ -14,7 +14,8 @@
 #include <filesystem>
 
 #include "image/render_helpers.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
@@ -34,17 +35,14 @@ class ExamplePasses : public ::testing::TestWithParam<std::string> {
  protected:
   // Textured examples cache their converted textures in a temp dir, not the user's cache.
   static void SetUpTestSuite() {
-    std::string pattern = (fs::temp_directory_path() / "pf-examples-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    cacheDir_ = pattern;
-    ASSERT_EQ(setenv("XDG_CACHE_HOME", cacheDir_.c_str(), 1), 0);
+    cacheDir_ = std::make_unique<test::TempDir>("pf-examples-");
+    ASSERT_EQ(setenv("XDG_CACHE_HOME", cacheDir_->path().c_str(), 1), 0);
   }
   static void TearDownTestSuite() {
     unsetenv("XDG_CACHE_HOME");
-    std::error_code ec;
-    fs::remove_all(cacheDir_, ec);
+    cacheDir_.reset();
   }
-  static inline fs::path cacheDir_;
+  static inline std::unique_ptr<test::TempDir> cacheDir_;
 };
 
 TEST_P(ExamplePasses, BeautyIsTheSumOfTheLightingPassesAndGroupsSumToTheirTotals) {

@@ -11,7 +11,7 @@
 
 #include "core/sampler.h"
 #include "render/render_job.h"
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 #include "scene/scene_parser.h"
 
 namespace pf::imagetest {

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/render_helpers.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
@@ -45,18 +46,14 @@ json planeUnderSun(float size, json shaders) {
 class TextureColorImage : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "pf-texcolor-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
     // The converted textures are cached here instead of the user's cache.
     ASSERT_EQ(setenv("XDG_CACHE_HOME", (dir_ / "cache").c_str(), 1), 0);
   }
   void TearDown() override {
     unsetenv("XDG_CACHE_HOME");
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
   }
-  fs::path dir_;
+  test::TempDir tempDir_{"pf-texcolor-"};
+  const fs::path dir_ = tempDir_.path();
 };
 
 TEST_F(TextureColorImage, SrgbHalfGrayRendersAsTheConfigsWorkingSpaceValue) {

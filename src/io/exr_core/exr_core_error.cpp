@@ -1,4 +1,4 @@
-#include "io/exr_core_error.h"
+#include "io/exr_core/exr_core_error.h"
 
 namespace pf {
 

@@ -1,4 +1,4 @@
-#include "comp/default_recipe.h"
+#include "render/default_recipe.h"
 
 #include <nlohmann/json.hpp>
 

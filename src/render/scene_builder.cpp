@@ -1,4 +1,4 @@
-#include "scene/scene_builder.h"
+#include "render/scene_builder.h"
 
 #include <filesystem>
 #include <functional>
@@ -42,7 +42,7 @@ class Builder {
     scene_ = out.scene.get();
 
     for (size_t i = 0; i < desc_.lights.size(); ++i) lightIndex_[desc_.lights[i].name] = int(i);
-    buildContext_.scene = &desc_;
+    buildContext_.sceneDirectory = desc_.directory;
     buildContext_.color = color_;
     buildContext_.lightCount = static_cast<int>(desc_.lights.size());
     // Textures are converted to the working space once, at build time; the

@@ -1,7 +1,7 @@
 // Core writes the header, the chunk framing and the offset table; chunks are packed
 // (per row, per channel in file order, little-endian), byte-transformed (zip_bytes.h) and
 // deflated here, in parallel, then handed to Core in order.
-#include "io/exr_core_strip_sink.h"
+#include "io/exr_core/exr_core_strip_sink.h"
 
 #include <Imath/half.h>
 #include <fmt/core.h>
@@ -16,9 +16,9 @@
 #include <numeric>
 
 #include "core/error.h"
-#include "io/exr_core_attributes.h"
-#include "io/exr_core_error.h"
-#include "io/zip_bytes.h"
+#include "io/exr_core/exr_core_attributes.h"
+#include "io/exr_core/exr_core_error.h"
+#include "io/exr_core/zip_bytes.h"
 
 namespace pf {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/exr_core_attributes.h"
+#include "io/exr_core/exr_core_attributes.h"
 
 #include <OpenImageIO/paramlist.h>
 #include <openexr.h>

@@ -1,6 +1,6 @@
 // The OpenEXRCore + libdeflate strip writer against OIIO's EXR writer: the same spec
 // written both ways must read back with the same windows, channels, pixels and attributes.
-#include "io/exr_core_strip_sink.h"
+#include "io/exr_core/exr_core_strip_sink.h"
 
 #include <Imath/half.h>
 #include <ImfChannelList.h>

@@ -1,5 +1,5 @@
 // The fast scanline decoder against OIIO's reading of the same files.
-#include "io/exr_core_scanlines.h"
+#include "io/exr_core/exr_core_scanlines.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -155,6 +155,21 @@ TEST(ExrCoreScanlines, LeavesOtherCompressionsTilesAndUintToOiio) {
   EXPECT_FALSE(ExrCoreScanlines::open(dir.file("uint.exr"))->handles(0, {{"id", 0}}));
   EXPECT_FALSE(ExrCoreScanlines::open(dir.file("piz.exr"))->handles(0, {{"nope", 0}}));
   EXPECT_FALSE(ExrCoreScanlines::open(dir.file("piz.exr"))->handles(1, rg));  // no part 1
+}
+
+TEST(ExrCoreScanlines, SaysWhyItLeavesAPartToOiio) {
+  TempDir dir;
+  writeFile(dir.file("piz.exr"), "piz", false);
+  writeFile(dir.file("tiled.exr"), "zip", false, true);
+  writeFile(dir.file("zip.exr"), "zip", false);
+  const std::vector<ChannelTarget> rg = {{"R", 0}, {"G", 1}};
+  std::string why;
+  EXPECT_FALSE(ExrCoreScanlines::open(dir.file("piz.exr"))->handles(0, rg, why));
+  EXPECT_EQ(why, "its compression is not none, zips or zip");
+  EXPECT_FALSE(ExrCoreScanlines::open(dir.file("tiled.exr"))->handles(0, rg, why));
+  EXPECT_EQ(why, "the part is tiled (the fast path reads scanline parts)");
+  EXPECT_FALSE(ExrCoreScanlines::open(dir.file("zip.exr"))->handles(0, {{"nope", 0}}, why));
+  EXPECT_EQ(why, "channel 'nope' is subsampled, uint or unknown to OpenEXRCore");
 }
 
 TEST(ExrCoreScanlines, TruncatedFileFailsWithAMessage) {

@@ -2,9 +2,11 @@
 // reconstruction of damaged tables); libdeflate inflates them; the rest is the format's
 // fixed ZIP byte predictor and interleave (zip_bytes.h) and a row-by-row unpack ("Scan Lines" and
 // "ZIP compression" in the OpenEXR file layout document). Core 3.1's own unpack is not
-// used: reading one half channel of a four-channel part, it returned another channel's
-// values (ExrReader.MergesAMultipartFileIntoTheSameLayers caught it).
-#include "io/exr_core_scanlines.h"
+// used: asked for one half channel of a four-channel part it crashes or returns another
+// channel's values (core_unpack_repro_test.cpp). A decompress_fn override would not spare
+// zip_bytes.cpp either: the override must return predictor-decoded bytes, and Core 3.1 does
+// not export its predictor. fast_path.h says when this folder can go.
+#include "io/exr_core/exr_core_scanlines.h"
 
 #include <Imath/half.h>
 #include <fmt/core.h>
@@ -16,8 +18,8 @@
 #include <cstring>
 #include <mutex>
 
-#include "io/exr_core_error.h"
-#include "io/zip_bytes.h"
+#include "io/exr_core/exr_core_error.h"
+#include "io/exr_core/zip_bytes.h"
 
 namespace pf {
 namespace {
@@ -79,22 +81,32 @@ class CoreScanlines final : public ExrCoreScanlines {
       : context_(context), parts_(std::move(parts)) {}
   ~CoreScanlines() override { exr_finish(&context_); }
 
-  bool handles(int part, const std::vector<ChannelTarget>& channels) const override {
-    if (part < 0 || part >= int(parts_.size())) return false;
+  bool handles(int part, const std::vector<ChannelTarget>& channels,
+               std::string& why) const override {
+    if (part < 0 || part >= int(parts_.size())) {
+      why = "OpenEXRCore did not read the part's header";
+      return false;
+    }
     const PartLayout& layout = parts_[part];
-    if (!layout.scanline) return false;
+    if (!layout.scanline) {
+      why = "the part is tiled (the fast path reads scanline parts)";
+      return false;
+    }
     switch (layout.compression) {
       case EXR_COMPRESSION_NONE:
       case EXR_COMPRESSION_ZIPS:
       case EXR_COMPRESSION_ZIP:
         break;
       default:
+        why = "its compression is not none, zips or zip";
         return false;
     }
     for (const ChannelTarget& target : channels) {
       const int c = channelIndex(layout, target.name);
-      if (c < 0 || layout.channels[c].subsampled || layout.channels[c].type == EXR_PIXEL_UINT)
+      if (c < 0 || layout.channels[c].subsampled || layout.channels[c].type == EXR_PIXEL_UINT) {
+        why = "channel '" + target.name + "' is subsampled, uint or unknown to OpenEXRCore";
         return false;
+      }
     }
     return true;
   }

@@ -1,4 +1,4 @@
-#include "io/zip_bytes.h"
+#include "io/exr_core/zip_bytes.h"
 
 #ifdef __SSE2__
 #include <emmintrin.h>

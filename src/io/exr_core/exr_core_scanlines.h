@@ -26,8 +26,13 @@ class ExrCoreScanlines {
   virtual ~ExrCoreScanlines() = default;
 
   // True when `part` is a scanline part compressed with none, zips or zip and every
-  // named channel exists there as half or float.
-  virtual bool handles(int part, const std::vector<ChannelTarget>& channels) const = 0;
+  // named channel exists there as half or float; else `why` says which is not.
+  virtual bool handles(int part, const std::vector<ChannelTarget>& channels,
+                       std::string& why) const = 0;
+  bool handles(int part, const std::vector<ChannelTarget>& channels) const {
+    std::string why;
+    return handles(part, channels, why);
+  }
 
   // Decodes rows [y0, y1) (relative to the data window's top) of `channels` of `part` as
   // float into `out` (width * (y1 - y0) pixels of `stride` floats; other slots untouched).
