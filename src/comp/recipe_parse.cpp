@@ -1,15 +1,18 @@
 #include "comp/recipe_parse.h"
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_source.h"
 
 namespace pf {
 
@@ -83,81 +86,71 @@ std::set<std::string> keysOf(OpKind kind) {
 
 class Parser {
  public:
-  Parser(std::string origin, std::string baseDir)
-      : origin_(std::move(origin)), baseDir_(std::move(baseDir)) {}
+  Parser(const JsonSource& source, std::string baseDir)
+      : source_(source), baseDir_(std::move(baseDir)) {}
 
+  // Recipes call the root "/" in messages.
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw InputError(SourceLocation{origin_, path.empty() ? "/" : path, 0, 0}, what);
+    SourceLocation where = source_.locate(path);
+    if (where.jsonPath.empty()) where.jsonPath = "/";
+    throw InputError(where, what);
   }
+  [[noreturn]] void fail(const JsonNode& v, const std::string& what) const { fail(v.path(), what); }
 
-  Recipe parse(const json& root) {
-    if (!root.is_object()) fail("", "a recipe is a JSON object");
-    checkKeys(root, "", {"passforge_recipe", "description", "layers", "operations", "output"});
+  Recipe parse(const JsonNode& root) {
+    if (!root.json().is_object()) fail(root, "a recipe is a JSON object");
+    checkKeys(root, {"passforge_recipe", "description", "layers", "operations", "output"});
     Recipe recipe;
-    recipe.origin = origin_;
-    if (root.contains("passforge_recipe")) {
-      const json& v = root["passforge_recipe"];
+    recipe.origin = source_.fileName();
+    if (root.has("passforge_recipe")) {
+      const json& v = root["passforge_recipe"].json();
       if (!v.is_number_integer() || v.get<int>() != 1)
         fail("/passforge_recipe", "unsupported recipe version " + v.dump() + " (expected 1)");
     }
-    if (root.contains("description"))
-      recipe.description = string(root["description"], "/description");
-    if (root.contains("layers")) {
-      const json& layers = root["layers"];
-      if (!layers.is_object())
-        fail("/layers", "expected an object mapping recipe names to layer names in the file");
-      for (auto it = layers.begin(); it != layers.end(); ++it)
-        recipe.layerNames[it.key()] = string(it.value(), "/layers/" + escape(it.key()));
+    if (root.has("description")) recipe.description = string(root["description"]);
+    if (root.has("layers")) {
+      const JsonNode layers = root["layers"];
+      if (!layers.json().is_object())
+        fail(layers, "expected an object mapping recipe names to layer names in the file");
+      for (const auto& item : layers.json().items())
+        recipe.layerNames[item.key()] = string(layers[item.key()]);
     }
-    if (!root.contains("operations")) fail("", "missing \"operations\"");
-    const json& ops = root["operations"];
-    if (!ops.is_array() || ops.empty()) fail("/operations", "expected a non-empty array");
-    for (size_t i = 0; i < ops.size(); ++i)
-      recipe.operations.push_back(operation(ops[i], "/operations/" + std::to_string(i)));
-    recipe.output =
-        root.contains("output") ? string(root["output"], "/output") : recipe.operations.back().out;
+    if (!root.has("operations")) fail(root, "missing \"operations\"");
+    const JsonNode ops = root["operations"];
+    if (!ops.json().is_array() || ops.json().empty()) fail(ops, "expected a non-empty array");
+    for (size_t i = 0; i < ops.size(); ++i) recipe.operations.push_back(operation(ops[i]));
+    recipe.output = root.has("output") ? string(root["output"]) : recipe.operations.back().out;
     if (recipe.output.empty()) fail("/output", "must name a result");
     return recipe;
   }
 
  private:
-  // JSON-pointer escaping of one path segment (RFC 6901).
-  static std::string escape(const std::string& key) {
-    std::string out;
-    for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-    return out;
+  void checkKeys(const JsonNode& obj, const std::set<std::string>& allowed) const {
+    std::vector<std::string> keys(allowed.begin(), allowed.end());
+    if (std::optional<std::string> key = obj.unknownKey(keys))
+      fail(obj[*key], fmt::format("unknown key \"{}\" (expected {})", *key, fmt::join(keys, ", ")));
   }
 
-  void checkKeys(const json& obj, const std::string& path,
-                 const std::set<std::string>& allowed) const {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      if (allowed.count(it.key())) continue;
-      std::string list;
-      for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
-      fail(path + "/" + escape(it.key()),
-           "unknown key \"" + it.key() + "\" (expected " + list + ")");
-    }
+  std::string string(const JsonNode& v) const {
+    if (!v.json().is_string()) fail(v, "expected a string, got " + v.json().dump());
+    return v.json().get<std::string>();
   }
 
-  std::string string(const json& v, const std::string& path) const {
-    if (!v.is_string()) fail(path, "expected a string, got " + v.dump());
-    return v.get<std::string>();
-  }
-
-  float number(const json& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, "expected a number, got " + v.dump());
-    double d = v.get<double>();
-    if (!std::isfinite(d) || std::fabs(d) > 3.0e38) fail(path, "number out of range: " + v.dump());
+  float number(const JsonNode& v) const {
+    if (!v.json().is_number()) fail(v, "expected a number, got " + v.json().dump());
+    double d = v.json().get<double>();
+    if (!std::isfinite(d) || std::fabs(d) > 3.0e38)
+      fail(v, "number out of range: " + v.json().dump());
     return static_cast<float>(d);
   }
 
   // A number or an array of numbers.
-  std::vector<float> numbers(const json& v, const std::string& path) const {
-    if (v.is_number()) return {number(v, path)};
-    if (!v.is_array() || v.empty()) fail(path, "expected a number or an array of numbers");
+  std::vector<float> numbers(const JsonNode& v) const {
+    if (v.json().is_number()) return {number(v)};
+    if (!v.json().is_array() || v.json().empty())
+      fail(v, "expected a number or an array of numbers");
     std::vector<float> out;
-    for (size_t i = 0; i < v.size(); ++i)
-      out.push_back(number(v[i], path + "/" + std::to_string(i)));
+    for (size_t i = 0; i < v.size(); ++i) out.push_back(number(v[i]));
     return out;
   }
 
@@ -166,83 +159,90 @@ class Parser {
     return (std::filesystem::path(baseDir_) / file).lexically_normal().string();
   }
 
-  Operand operand(const json& v, const std::string& path) const {
+  // The "name" and optional "file" of an object operand (its keys already checked).
+  Operand namedOperand(const JsonNode& v) const {
     Operand op;
-    op.jsonPath = path;
-    if (v.is_string()) {
-      op.name = v.get<std::string>();
-      if (op.name.empty()) fail(path, "empty name");
-    } else if (v.is_number() || v.is_array()) {
-      op.constant = numbers(v, path);
-    } else if (v.is_object()) {
-      checkKeys(v, path, {"name", "file", "channels"});
-      if (!v.contains("name")) fail(path, "missing \"name\"");
-      op.name = string(v["name"], path + "/name");
-      if (op.name.empty()) fail(path + "/name", "empty name");
-      if (v.contains("file")) op.file = resolveFile(string(v["file"], path + "/file"));
-      if (v.contains("channels")) {
-        const json& ch = v["channels"];
-        if (!ch.is_array() || ch.empty())
-          fail(path + "/channels", "expected an array of channel names");
-        for (size_t i = 0; i < ch.size(); ++i)
-          op.channels.push_back(string(ch[i], path + "/channels/" + std::to_string(i)));
+    op.jsonPath = v.path();
+    if (!v.has("name")) fail(v, "missing \"name\"");
+    op.name = string(v["name"]);
+    if (op.name.empty()) fail(v["name"], "empty name");
+    if (v.has("file")) op.file = resolveFile(string(v["file"]));
+    return op;
+  }
+
+  Operand operand(const JsonNode& v) const {
+    const json& j = v.json();
+    Operand op;
+    op.jsonPath = v.path();
+    if (j.is_string()) {
+      op.name = j.get<std::string>();
+      if (op.name.empty()) fail(v, "empty name");
+    } else if (j.is_number() || j.is_array()) {
+      op.constant = numbers(v);
+    } else if (j.is_object()) {
+      checkKeys(v, {"name", "file", "channels"});
+      op = namedOperand(v);
+      if (v.has("channels")) {
+        const JsonNode ch = v["channels"];
+        if (!ch.json().is_array() || ch.json().empty())
+          fail(ch, "expected an array of channel names");
+        for (size_t i = 0; i < ch.size(); ++i) op.channels.push_back(string(ch[i]));
       }
     } else {
-      fail(path, "expected a layer name, a number, an array of numbers or {\"name\": ...}, got " +
-                     v.dump());
+      fail(v, "expected a layer name, a number, an array of numbers or {\"name\": ...}, got " +
+                  j.dump());
     }
     return op;
   }
 
-  Operand required(const json& obj, const std::string& key, const std::string& path) const {
-    if (!obj.contains(key)) fail(path, "missing \"" + key + "\"");
-    return operand(obj[key], path + "/" + key);
+  Operand required(const JsonNode& obj, const std::string& key) const {
+    if (!obj.has(key)) fail(obj, "missing \"" + key + "\"");
+    return operand(obj[key]);
   }
 
-  Operand optionalName(const json& obj, const std::string& key, const std::string& path,
+  Operand optionalName(const JsonNode& obj, const std::string& key,
                        const std::string& fallback) const {
-    if (obj.contains(key)) return operand(obj[key], path + "/" + key);
+    if (obj.has(key)) return operand(obj[key]);
     Operand op;
     op.name = fallback;
-    op.jsonPath = path;
+    op.jsonPath = obj.path();
     return op;
   }
 
-  ShuffleChannel shuffleChannel(const json& v, const std::string& path, const json& op,
-                                const std::string& opPath) const {
+  ShuffleChannel shuffleChannel(const JsonNode& v, const JsonNode& op) const {
     ShuffleChannel sc;
-    if (v.is_number()) {
-      sc.source.constant = {number(v, path)};
-      sc.source.jsonPath = path;
-    } else if (v.is_string()) {
-      if (!op.contains("in")) fail(path, "a channel name needs the operation's \"in\" image");
-      sc.source = operand(op["in"], opPath + "/in");
-      if (sc.source.isConstant()) fail(opPath + "/in", "must name an image");
-      sc.source.channels = {v.get<std::string>()};
-      sc.source.jsonPath = path;
-    } else if (v.is_object()) {
-      checkKeys(v, path, {"name", "file", "channel"});
-      if (!v.contains("channel")) fail(path, "missing \"channel\"");
-      if (!v.contains("name")) {
-        if (!op.contains("in")) fail(path, "missing \"name\" (and the operation has no \"in\")");
-        sc.source = operand(op["in"], opPath + "/in");
+    const json& j = v.json();
+    if (j.is_number()) {
+      sc.source.constant = {number(v)};
+      sc.source.jsonPath = v.path();
+    } else if (j.is_string()) {
+      if (!op.has("in")) fail(v, "a channel name needs the operation's \"in\" image");
+      sc.source = operand(op["in"]);
+      if (sc.source.isConstant()) fail(op["in"], "must name an image");
+      sc.source.channels = {j.get<std::string>()};
+      sc.source.jsonPath = v.path();
+    } else if (j.is_object()) {
+      checkKeys(v, {"name", "file", "channel"});
+      if (!v.has("channel")) fail(v, "missing \"channel\"");
+      if (!v.has("name")) {
+        if (!op.has("in")) fail(v, "missing \"name\" (and the operation has no \"in\")");
+        sc.source = operand(op["in"]);
       } else {
-        sc.source = operand(v.contains("file") ? json{{"name", v["name"]}, {"file", v["file"]}}
-                                               : json{{"name", v["name"]}},
-                            path);
+        sc.source = namedOperand(v);
       }
-      sc.source.channels = {string(v["channel"], path + "/channel")};
-      sc.source.jsonPath = path;
+      sc.source.channels = {string(v["channel"])};
+      sc.source.jsonPath = v.path();
     } else {
-      fail(path, "expected a channel name, a number or {\"name\", \"channel\"}");
+      fail(v, "expected a channel name, a number or {\"name\", \"channel\"}");
     }
     return sc;
   }
 
-  Operation operation(const json& v, const std::string& path) const {
-    if (!v.is_object()) fail(path, "an operation is an object with an \"op\" key");
-    if (!v.contains("op")) fail(path, "missing \"op\"");
-    std::string opName = string(v["op"], path + "/op");
+  Operation operation(const JsonNode& v) const {
+    const std::string& path = v.path();
+    if (!v.json().is_object()) fail(v, "an operation is an object with an \"op\" key");
+    if (!v.has("op")) fail(v, "missing \"op\"");
+    std::string opName = string(v["op"]);
     Operation op;
     op.jsonPath = path;
     bool known = false;
@@ -251,83 +251,78 @@ class Parser {
     if (!known) {
       std::string list;
       for (OpKind k : kAllOps) list += (list.empty() ? "" : ", ") + std::string(toString(k));
-      fail(path + "/op", "unknown operation \"" + opName + "\" (known: " + list + ")");
+      fail(v["op"], "unknown operation \"" + opName + "\" (known: " + list + ")");
     }
     std::set<std::string> allowed = keysOf(op.kind);
     allowed.insert({"op", "out"});
-    checkKeys(v, path, allowed);
+    checkKeys(v, allowed);
 
     switch (op.kind) {
       case OpKind::Plus:
       case OpKind::Multiply: {
-        if (!v.contains("inputs")) fail(path, "missing \"inputs\"");
-        const json& in = v["inputs"];
-        if (!in.is_array() || in.empty()) fail(path + "/inputs", "expected a non-empty array");
-        for (size_t i = 0; i < in.size(); ++i)
-          op.inputs.push_back(operand(in[i], path + "/inputs/" + std::to_string(i)));
+        if (!v.has("inputs")) fail(v, "missing \"inputs\"");
+        const JsonNode in = v["inputs"];
+        if (!in.json().is_array() || in.json().empty()) fail(in, "expected a non-empty array");
+        for (size_t i = 0; i < in.size(); ++i) op.inputs.push_back(operand(in[i]));
         break;
       }
       case OpKind::Subtract:
       case OpKind::Divide:
-        op.inputs = {required(v, "a", path), required(v, "b", path)};
+        op.inputs = {required(v, "a"), required(v, "b")};
         break;
       case OpKind::MultiplyAdd:
-        op.inputs = {required(v, "a", path), required(v, "b", path), required(v, "c", path)};
+        op.inputs = {required(v, "a"), required(v, "b"), required(v, "c")};
         break;
       case OpKind::Exposure:
-        op.inputs = {required(v, "in", path)};
-        if (!v.contains("stops")) fail(path, "missing \"stops\"");
-        op.stops = number(v["stops"], path + "/stops");
+        op.inputs = {required(v, "in")};
+        if (!v.has("stops")) fail(v, "missing \"stops\"");
+        op.stops = number(v["stops"]);
         break;
       case OpKind::Gain:
-        op.inputs = {required(v, "in", path)};
-        if (!v.contains("gain")) fail(path, "missing \"gain\"");
-        op.gain = numbers(v["gain"], path + "/gain");
+        op.inputs = {required(v, "in")};
+        if (!v.has("gain")) fail(v, "missing \"gain\"");
+        op.gain = numbers(v["gain"]);
         break;
       case OpKind::Remix: {
-        if (!v.contains("terms")) fail(path, "missing \"terms\"");
-        const json& terms = v["terms"];
-        if (!terms.is_array() || terms.empty()) fail(path + "/terms", "expected a non-empty array");
+        if (!v.has("terms")) fail(v, "missing \"terms\"");
+        const JsonNode terms = v["terms"];
+        if (!terms.json().is_array() || terms.json().empty())
+          fail(terms, "expected a non-empty array");
         for (size_t i = 0; i < terms.size(); ++i) {
-          std::string tp = path + "/terms/" + std::to_string(i);
-          const json& t = terms[i];
+          const JsonNode t = terms[i];
           RemixTerm term;
-          if (t.is_object()) {
-            checkKeys(t, tp, {"in", "stops", "gain"});
-            term.source = required(t, "in", tp);
-            if (t.contains("stops")) term.stops = number(t["stops"], tp + "/stops");
-            if (t.contains("gain")) term.gain = numbers(t["gain"], tp + "/gain");
+          if (t.json().is_object()) {
+            checkKeys(t, {"in", "stops", "gain"});
+            term.source = required(t, "in");
+            if (t.has("stops")) term.stops = number(t["stops"]);
+            if (t.has("gain")) term.gain = numbers(t["gain"]);
           } else {
-            term.source = operand(t, tp);
+            term.source = operand(t);
           }
           op.terms.push_back(std::move(term));
         }
         break;
       }
       case OpKind::AoMultiply:
-        op.inputs = {required(v, "in", path), optionalName(v, "occlusion", path, "occlusion")};
-        if (v.contains("strength")) op.strength = number(v["strength"], path + "/strength");
+        op.inputs = {required(v, "in"), optionalName(v, "occlusion", "occlusion")};
+        if (v.has("strength")) op.strength = number(v["strength"]);
         break;
       case OpKind::Over:
-        op.inputs = {required(v, "in", path), required(v, "plate", path)};
+        op.inputs = {required(v, "in"), required(v, "plate")};
         break;
       case OpKind::CopyAlpha:
-        op.inputs = {required(v, "in", path), optionalName(v, "from", path, "beauty")};
+        op.inputs = {required(v, "in"), optionalName(v, "from", "beauty")};
         break;
       case OpKind::Shuffle: {
-        if (!v.contains("channels")) fail(path, "missing \"channels\"");
-        const json& ch = v["channels"];
-        if (!ch.is_array() || ch.empty()) fail(path + "/channels", "expected a non-empty array");
-        for (size_t i = 0; i < ch.size(); ++i)
-          op.shuffle.push_back(
-              shuffleChannel(ch[i], path + "/channels/" + std::to_string(i), v, path));
-        if (v.contains("names")) {
-          const json& names = v["names"];
-          if (!names.is_array() || names.size() != ch.size())
-            fail(path + "/names",
-                 fmt::format("expected {} channel names, one per channel", ch.size()));
-          for (size_t i = 0; i < names.size(); ++i)
-            op.channelNames.push_back(string(names[i], path + "/names/" + std::to_string(i)));
+        if (!v.has("channels")) fail(v, "missing \"channels\"");
+        const JsonNode ch = v["channels"];
+        if (!ch.json().is_array() || ch.json().empty()) fail(ch, "expected a non-empty array");
+        for (size_t i = 0; i < ch.size(); ++i) op.shuffle.push_back(shuffleChannel(ch[i], v));
+        if (v.has("names")) {
+          const JsonNode names = v["names"];
+          if (!names.json().is_array() || names.size() != ch.size())
+            fail(names, fmt::format("expected {} channel names, one per channel", ch.size()));
+          for (size_t i = 0; i < names.size(); ++i) op.channelNames.push_back(string(names[i]));
         } else if (ch.size() > 4) {
           fail(path + "/names", "more than 4 channels need explicit \"names\"");
         }
@@ -335,55 +330,30 @@ class Parser {
       }
     }
 
-    if (v.contains("out")) {
-      op.out = string(v["out"], path + "/out");
-      if (op.out.empty()) fail(path + "/out", "empty result name");
+    if (v.has("out")) {
+      op.out = string(v["out"]);
+      if (op.out.empty()) fail(v["out"], "empty result name");
     } else {
       const Operand* first = op.kind == OpKind::Remix ? &op.terms[0].source
                              : op.inputs.empty()      ? nullptr
                                                       : &op.inputs[0];
       if (!first || first->isConstant() || !first->file.empty())
-        fail(path, "missing \"out\" (the result's name)");
+        fail(v, "missing \"out\" (the result's name)");
       op.out = first->name;  // modify in place: later operands see the new image
     }
     return op;
   }
 
-  std::string origin_;
+  const JsonSource& source_;
   std::string baseDir_;
 };
-
-// Byte offset -> 1-based line and column.
-void lineColumn(const std::string& text, size_t offset, int& line, int& column) {
-  line = 1;
-  column = 1;
-  for (size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-}
 
 }  // namespace
 
 Recipe parseRecipe(const std::string& jsonText, const std::string& origin,
                    const std::string& baseDir) {
-  json root;
-  try {
-    root = json::parse(jsonText);
-  } catch (const json::parse_error& e) {
-    SourceLocation where{origin, "", 0, 0};
-    lineColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0, where.line, where.column);
-    std::string what = e.what();
-    // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".
-    size_t colon = what.find(": ");
-    throw InputError(
-        where, "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
-  }
-  return Parser(origin, baseDir).parse(root);
+  const JsonSource source(jsonText, origin, "invalid JSON: ");
+  return Parser(source, baseDir).parse(JsonNode(source, source.root(), ""));
 }
 
 Recipe loadRecipeFile(const std::string& path, std::string* text) {

@@ -1,5 +1,5 @@
-// Reads recipe JSON into a Recipe. Every error is an InputError naming the origin and
-// the JSON path (and line:column for syntax errors).
+// Reads recipe JSON into a Recipe. Every error is an InputError naming the origin,
+// line:column and the JSON path (core/json_source.h).
 #pragma once
 
 #include <string>

@@ -109,7 +109,7 @@ TEST(RecipeParse, PlateFileResolvesAgainstTheRecipeDirectory) {
 
 TEST(RecipeParse, ErrorsNameTheJsonPath) {
   EXPECT_NE(errorOf(R"({"operations": [{"op": "blend", "a": "x"}]})")
-                .find("r.json: at /operations/0/op: unknown operation \"blend\""),
+                .find("r.json:1:18: at /operations/0/op: unknown operation \"blend\""),
             std::string::npos);
   EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a"], "outt": "x"}]})")
                 .find("/operations/0/outt: unknown key \"outt\""),
@@ -139,6 +139,13 @@ TEST(RecipeParse, SyntaxErrorsGiveLineAndColumn) {
   std::string e = errorOf("{\n  \"operations\": [\n    {\"op\": \"plus\",, }\n  ]\n}");
   EXPECT_NE(e.find("r.json:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("invalid JSON"), std::string::npos) << e;
+}
+
+TEST(RecipeParse, SemanticErrorsGiveTheLineAndColumnOfTheValue) {
+  std::string e =
+      errorOf("{\"operations\": [\n  {\"op\": \"gain\", \"in\": \"a\",\n   \"gain\": \"x\"}]}");
+  EXPECT_EQ(e, "r.json:3:4: at /operations/0/gain: expected a number or an array of numbers") << e;
+  EXPECT_EQ(errorOf("{}"), "r.json:1:1: at /: missing \"operations\"");
 }
 
 TEST(RecipeParse, MissingFileIsAnInputError) {

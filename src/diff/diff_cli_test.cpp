@@ -109,7 +109,8 @@ TEST_F(DiffCli, BadConfigAndUsageExit2WithTheReason) {
   const ProcessResult r = passforge("diff " + dir.file("ref.exr") + " " + dir.file("ref.exr") +
                                     " --config " + dir.file("bad.json"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("bad.json: at /layers/N/mode: unknown mode 'degrees'"), std::string::npos)
+  EXPECT_NE(r.err.find("bad.json:1:19: at /layers/N/mode: unknown mode 'degrees'"),
+            std::string::npos)
       << r.err;
   EXPECT_EQ(passforge("diff " + dir.file("ref.exr")).code, 2);  // NEW missing
 }

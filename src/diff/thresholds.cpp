@@ -1,19 +1,18 @@
 #include "diff/thresholds.h"
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 #include <fnmatch.h>
 
 #include <algorithm>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_source.h"
 
 namespace pf {
-
-// ordered_json keeps the config's key order: among layer globs the last one wins.
-using json = nlohmann::ordered_json;
 
 const char* toString(CompareMode m) {
   switch (m) {
@@ -55,64 +54,60 @@ Tolerance tol(double abs, double relative = 0, double percent = 0, double hard =
 
 class ConfigParser {
  public:
-  explicit ConfigParser(const std::string& file) : file_(file) {}
+  explicit ConfigParser(const JsonSource& source) : source_(source) {}
 
+  // The config calls the root "/" in messages.
   [[noreturn]] void error(const std::string& path, const std::string& message) const {
-    SourceLocation where;
-    where.file = file_;
-    where.jsonPath = path.empty() ? "/" : path;
+    SourceLocation where = source_.locate(path);
+    if (where.jsonPath.empty()) where.jsonPath = "/";
     throw InputError(where, message);
   }
-
-  void expectObject(const json& j, const std::string& path) const {
-    if (!j.is_object()) error(path, fmt::format("expected an object, got {}", j.type_name()));
+  [[noreturn]] void error(const JsonNode& j, const std::string& message) const {
+    error(j.path(), message);
   }
 
-  void checkKeys(const json& j, const std::string& path,
-                 const std::vector<std::string>& allowed) const {
-    for (const auto& [key, value] : j.items()) {
-      if (!key.empty() && key[0] == '$') continue;  // "$comment" etc.
-      bool known = false;
-      for (const std::string& a : allowed) known = known || a == key;
-      if (!known) {
-        std::string list;
-        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        error(path + "/" + key, fmt::format("unknown key '{}' (expected one of: {})", key, list));
-      }
-    }
+  void expectObject(const JsonNode& j) const {
+    if (!j.json().is_object())
+      error(j, fmt::format("expected an object, got {}", j.json().type_name()));
   }
 
-  double nonNegative(const json& j, const std::string& path, bool nullIsUnlimited) const {
-    if (nullIsUnlimited && j.is_null()) return kUnlimited;
-    if (!j.is_number())
-      error(path, fmt::format("expected a number{}, got {}", nullIsUnlimited ? " or null" : "",
-                              j.type_name()));
-    double v = j.get<double>();
-    if (!(v >= 0)) error(path, fmt::format("expected a number >= 0, got {}", v));
+  // "$comment" and other keys starting with '$' are comments.
+  void checkKeys(const JsonNode& j, const std::vector<std::string>& allowed) const {
+    if (std::optional<std::string> key = j.unknownKey(allowed, /*dollarComments=*/true))
+      error(j[*key],
+            fmt::format("unknown key '{}' (expected one of: {})", *key, fmt::join(allowed, ", ")));
+  }
+
+  double nonNegative(const JsonNode& j, bool nullIsUnlimited) const {
+    if (nullIsUnlimited && j.json().is_null()) return kUnlimited;
+    if (!j.json().is_number())
+      error(j, fmt::format("expected a number{}, got {}", nullIsUnlimited ? " or null" : "",
+                           j.json().type_name()));
+    double v = j.json().get<double>();
+    if (!(v >= 0)) error(j, fmt::format("expected a number >= 0, got {}", v));
     return v;
   }
 
-  bool boolean(const json& j, const std::string& path) const {
-    if (!j.is_boolean()) error(path, fmt::format("expected true or false, got {}", j.type_name()));
-    return j.get<bool>();
+  bool boolean(const JsonNode& j) const {
+    if (!j.json().is_boolean())
+      error(j, fmt::format("expected true or false, got {}", j.json().type_name()));
+    return j.json().get<bool>();
   }
 
-  std::vector<std::string> stringList(const json& j, const std::string& path) const {
-    if (!j.is_array())
-      error(path, fmt::format("expected an array of strings, got {}", j.type_name()));
+  std::vector<std::string> stringList(const JsonNode& j) const {
+    if (!j.json().is_array())
+      error(j, fmt::format("expected an array of strings, got {}", j.json().type_name()));
     std::vector<std::string> out;
     for (size_t i = 0; i < j.size(); ++i) {
-      if (!j[i].is_string())
-        error(path + "/" + std::to_string(i),
-              fmt::format("expected a string, got {}", j[i].type_name()));
-      out.push_back(j[i].get<std::string>());
+      if (!j[i].json().is_string())
+        error(j[i], fmt::format("expected a string, got {}", j[i].json().type_name()));
+      out.push_back(j[i].json().get<std::string>());
     }
     return out;
   }
 
   // The tolerance keys shared by class, layer and recombination entries.
-  void parseTolerances(const json& j, const std::string& path, ToleranceOverride& fail,
-                       ToleranceOverride& warn) const {
+  void parseTolerances(const JsonNode& j, ToleranceOverride& fail, ToleranceOverride& warn) const {
     struct Key {
       const char* name;
       ToleranceOverride* target;
@@ -130,26 +125,25 @@ class ConfigParser {
         {"hardWarn", &warn, &ToleranceOverride::hard, true},
     };
     for (const Key& k : keys) {
-      auto it = j.find(k.name);
-      if (it == j.end()) continue;
-      std::string p = path + "/" + k.name;
-      double v = nonNegative(*it, p, k.nullIsUnlimited);
+      if (!j.has(k.name)) continue;
+      const JsonNode value = j[k.name];
+      double v = nonNegative(value, k.nullIsUnlimited);
       if (std::string(k.name).find("Percent") != std::string::npos && v > 100)
-        error(p, fmt::format("a percentage must be at most 100, got {}", v));
+        error(value, fmt::format("a percentage must be at most 100, got {}", v));
       (k.target->*k.field) = v;
     }
   }
 
-  LayerOverride parseEntry(const json& j, const std::string& path) const {
-    expectObject(j, path);
-    checkKeys(j, path,
-              {"mode", "fail", "failRelative", "failPercent", "hardFail", "warn", "warnRelative",
-               "warnPercent", "hardWarn", "skip"});
+  LayerOverride parseEntry(const JsonNode& j) const {
+    expectObject(j);
+    checkKeys(j, {"mode", "fail", "failRelative", "failPercent", "hardFail", "warn", "warnRelative",
+                  "warnPercent", "hardWarn", "skip"});
     LayerOverride o;
-    if (auto it = j.find("mode"); it != j.end()) {
-      std::string p = path + "/mode";
-      if (!it->is_string()) error(p, fmt::format("expected a string, got {}", it->type_name()));
-      std::string m = it->get<std::string>();
+    if (j.has("mode")) {
+      const JsonNode mode = j["mode"];
+      if (!mode.json().is_string())
+        error(mode, fmt::format("expected a string, got {}", mode.json().type_name()));
+      std::string m = mode.json().get<std::string>();
       if (m == "exact")
         o.mode = CompareMode::Exact;
       else if (m == "tolerance")
@@ -157,37 +151,38 @@ class ConfigParser {
       else if (m == "angular")
         o.mode = CompareMode::Angular;
       else
-        error(p, fmt::format("unknown mode '{}' (expected exact, tolerance or angular)", m));
+        error(mode, fmt::format("unknown mode '{}' (expected exact, tolerance or angular)", m));
     }
-    parseTolerances(j, path, o.fail, o.warn);
-    if (auto it = j.find("skip"); it != j.end()) o.skip = boolean(*it, path + "/skip");
+    parseTolerances(j, o.fail, o.warn);
+    if (j.has("skip")) o.skip = boolean(j["skip"]);
     return o;
   }
 
-  void apply(const json& root, DiffThresholds& t) const {
-    expectObject(root, "");
-    checkKeys(root, "", {"classes", "layers", "layout", "metadata", "recombination"});
+  void apply(const JsonNode& root, DiffThresholds& t) const {
+    expectObject(root);
+    checkKeys(root, {"classes", "layers", "layout", "metadata", "recombination"});
 
-    if (auto it = root.find("classes"); it != root.end()) {
-      expectObject(*it, "/classes");
-      for (const auto& [name, entry] : it->items()) {
+    if (root.has("classes")) {
+      const JsonNode classes = root["classes"];
+      expectObject(classes);
+      for (const std::string& name : classes.keys()) {  // in the file's order
         if (!name.empty() && name[0] == '$') continue;
-        std::string path = "/classes/" + name;
         PassClass c;
         try {
           c = passClassFromString(name);
         } catch (const InputError& e) {
-          error(path, e.what());
+          error(classes[name], e.what());
         }
-        applyOverride(t.classes[c], parseEntry(entry, path));
+        applyOverride(t.classes[c], parseEntry(classes[name]));
       }
     }
 
-    if (auto it = root.find("layers"); it != root.end()) {
-      expectObject(*it, "/layers");
-      for (const auto& [name, entry] : it->items()) {
+    if (root.has("layers")) {
+      const JsonNode layers = root["layers"];
+      expectObject(layers);
+      for (const std::string& name : layers.keys()) {  // in the file's order: the last glob wins
         if (!name.empty() && name[0] == '$') continue;
-        LayerOverride o = parseEntry(entry, "/layers/" + name);
+        LayerOverride o = parseEntry(layers[name]);
         auto existing = std::find_if(t.layers.begin(), t.layers.end(),
                                      [&](const auto& e) { return e.first == name; });
         if (existing == t.layers.end()) {
@@ -207,38 +202,36 @@ class ConfigParser {
       }
     }
 
-    if (auto it = root.find("layout"); it != root.end()) {
-      expectObject(*it, "/layout");
-      checkKeys(*it, "/layout", {"allowAddedLayers"});
-      if (auto a = it->find("allowAddedLayers"); a != it->end())
-        t.allowAddedLayers = boolean(*a, "/layout/allowAddedLayers");
+    if (root.has("layout")) {
+      const JsonNode layout = root["layout"];
+      expectObject(layout);
+      checkKeys(layout, {"allowAddedLayers"});
+      if (layout.has("allowAddedLayers")) t.allowAddedLayers = boolean(layout["allowAddedLayers"]);
     }
 
-    if (auto it = root.find("metadata"); it != root.end()) {
-      expectObject(*it, "/metadata");
-      checkKeys(*it, "/metadata", {"ignore", "failOn"});
-      if (auto a = it->find("ignore"); a != it->end())
-        t.metadata.ignore = stringList(*a, "/metadata/ignore");
-      if (auto a = it->find("failOn"); a != it->end())
-        t.metadata.failOn = stringList(*a, "/metadata/failOn");
+    if (root.has("metadata")) {
+      const JsonNode metadata = root["metadata"];
+      expectObject(metadata);
+      checkKeys(metadata, {"ignore", "failOn"});
+      if (metadata.has("ignore")) t.metadata.ignore = stringList(metadata["ignore"]);
+      if (metadata.has("failOn")) t.metadata.failOn = stringList(metadata["failOn"]);
     }
 
-    if (auto it = root.find("recombination"); it != root.end()) {
-      expectObject(*it, "/recombination");
-      checkKeys(*it, "/recombination",
-                {"enabled", "fail", "failRelative", "failPercent", "hardFail", "warn",
-                 "warnRelative", "warnPercent", "hardWarn"});
-      if (auto a = it->find("enabled"); a != it->end())
-        t.recombination.enabled = boolean(*a, "/recombination/enabled");
+    if (root.has("recombination")) {
+      const JsonNode recombination = root["recombination"];
+      expectObject(recombination);
+      checkKeys(recombination, {"enabled", "fail", "failRelative", "failPercent", "hardFail",
+                                "warn", "warnRelative", "warnPercent", "hardWarn"});
+      if (recombination.has("enabled")) t.recombination.enabled = boolean(recombination["enabled"]);
       ToleranceOverride fail, warn;
-      parseTolerances(*it, "/recombination", fail, warn);
+      parseTolerances(recombination, fail, warn);
       applyTolerance(t.recombination.fail, fail);
       applyTolerance(t.recombination.warn, warn);
     }
   }
 
  private:
-  const std::string& file_;
+  const JsonSource& source_;
 };
 
 }  // namespace
@@ -298,29 +291,8 @@ DiffThresholds defaultDiffThresholds() {
 
 DiffThresholds applyDiffConfig(const std::string& jsonText, const std::string& file,
                                DiffThresholds base) {
-  json root;
-  try {
-    root = json::parse(jsonText, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    SourceLocation where;
-    where.file = file;
-    // Turn the byte offset into line:column for the message.
-    size_t end = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, jsonText.size());
-    where.line = 1;
-    where.column = 1;
-    for (size_t i = 0; i < end; ++i) {
-      if (jsonText[i] == '\n') {
-        ++where.line;
-        where.column = 1;
-      } else {
-        ++where.column;
-      }
-    }
-    std::string what = e.what();
-    if (auto pos = what.find("syntax error"); pos != std::string::npos) what = what.substr(pos);
-    throw InputError(where, "invalid JSON: " + what);
-  }
-  ConfigParser(file).apply(root, base);
+  const JsonSource source(jsonText, file, "invalid JSON: ");
+  ConfigParser(source).apply(JsonNode(source, source.root(), ""), base);
   return base;
 }
 

@@ -89,8 +89,8 @@ struct DiffThresholds {
 // The built-in defaults; config/diff-thresholds.json documents the same values.
 DiffThresholds defaultDiffThresholds();
 
-// Applies a config document over `base`. Throws InputError naming `file` and the
-// JSON path of the offending value (unknown key, wrong type, negative number, ...).
+// Applies a config document over `base`. Throws InputError naming `file`, line:column and
+// the JSON path of the offending value (unknown key, wrong type, negative number, ...).
 DiffThresholds applyDiffConfig(const std::string& jsonText, const std::string& file,
                                DiffThresholds base);
 

@@ -97,36 +97,42 @@ TEST(DiffThresholds, ErrorsNameTheFileAndJsonPath) {
     return errorOf([&] { applyDiffConfig(text, "cfg.json", defaultDiffThresholds()); });
   };
   EXPECT_EQ(apply(R"({"classes": {"lighting": {"fial": 1}}})"),
-            "cfg.json: at /classes/lighting/fial: unknown key 'fial' (expected one of: mode, "
+            "cfg.json:1:27: at /classes/lighting/fial: unknown key 'fial' (expected one of: mode, "
             "fail, failRelative, failPercent, hardFail, warn, warnRelative, warnPercent, "
             "hardWarn, skip)");
   EXPECT_EQ(apply(R"({"layers": {"depth": {"fail": -1}}})"),
-            "cfg.json: at /layers/depth/fail: expected a number >= 0, got -1");
+            "cfg.json:1:23: at /layers/depth/fail: expected a number >= 0, got -1");
   EXPECT_EQ(apply(R"({"layers": {"N": {"mode": "angle"}}})"),
-            "cfg.json: at /layers/N/mode: unknown mode 'angle' (expected exact, tolerance or "
+            "cfg.json:1:19: at /layers/N/mode: unknown mode 'angle' (expected exact, tolerance or "
             "angular)");
   EXPECT_EQ(apply(R"({"classes": {"lightning": {}}})")
-                .rfind("cfg.json: at /classes/lightning: "
+                .rfind("cfg.json:1:14: at /classes/lightning: "
                        "unknown pass class 'lightning'",
                        0),
             0u);
   EXPECT_EQ(apply(R"({"layers": {"uv": {"failPercent": 150}}})"),
-            "cfg.json: at /layers/uv/failPercent: a percentage must be at most 100, got 150");
+            "cfg.json:1:20: at /layers/uv/failPercent: a percentage must be at most 100, got 150");
   EXPECT_EQ(apply(R"({"metadata": {"ignore": ["a", 3]}})"),
-            "cfg.json: at /metadata/ignore/1: expected a string, got number");
+            "cfg.json:1:31: at /metadata/ignore/1: expected a string, got number");
   EXPECT_EQ(apply(R"({"recombination": {"enabled": "yes"}})"),
-            "cfg.json: at /recombination/enabled: expected true or false, got string");
-  EXPECT_EQ(apply(R"([1, 2])"), "cfg.json: at /: expected an object, got array");
+            "cfg.json:1:20: at /recombination/enabled: expected true or false, got string");
+  EXPECT_EQ(apply(R"([1, 2])"), "cfg.json:1:1: at /: expected an object, got array");
   // hardFail takes null (unlimited), fail does not.
   EXPECT_EQ(apply(R"({"layers": {"uv": {"hardFail": null}}})"), "");
   EXPECT_EQ(apply(R"({"layers": {"uv": {"fail": null}}})"),
-            "cfg.json: at /layers/uv/fail: expected a number, got null");
+            "cfg.json:1:20: at /layers/uv/fail: expected a number, got null");
 }
 
 TEST(DiffThresholds, SyntaxErrorsGiveLineAndColumn) {
   const std::string message =
       errorOf([] { applyDiffConfig("{\n  \"layers\": {\n    \"N\" 3\n}", "bad.json", {}); });
   EXPECT_EQ(message.rfind("bad.json:3:9: invalid JSON: syntax error", 0), 0u) << message;
+}
+
+TEST(DiffThresholds, ErrorsGiveTheLineAndColumnOfTheKey) {
+  const std::string message = errorOf(
+      [] { applyDiffConfig("{\n  \"layers\": {\n    \"N\": {\"skip\": 1}}}", "l.json", {}); });
+  EXPECT_EQ(message, "l.json:3:11: at /layers/N/skip: expected true or false, got number");
 }
 
 TEST(DiffThresholds, CommentsAndDollarKeysAreAllowed) {

@@ -2,7 +2,6 @@ target_sources(passforge_lib PRIVATE
   obj_loader.cpp
   primitives.cpp
   scene_builder.cpp
-  json_source.cpp
   scene_parser.cpp
   shader_params_parser.cpp
 )

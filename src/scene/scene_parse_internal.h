@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/json_source.h"
+#include "core/json_source.h"
 #include "scene/scene_desc.h"
 #include "shading/shader.h"
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "scene/json_source.h"
+#include "core/json_source.h"
 
 namespace pf {
 namespace {

@@ -1,4 +1,5 @@
-#include "scene/json_source.h"
+// JsonSource and JsonNode: JSON text with line:column per JSON pointer, and typed readers.
+#include "core/json_source.h"
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -89,8 +90,10 @@ std::string escapeJsonPointer(const std::string& segment) {
 
 // ---------------------------------------------------------------------------------------------
 
-JsonSource::JsonSource(std::string text, std::string fileName)
-    : text_(std::move(text)), fileName_(std::move(fileName)) {
+JsonSource::JsonSource(std::string text, std::string fileName, std::string syntaxPrefix)
+    : text_(std::move(text)),
+      fileName_(std::move(fileName)),
+      syntaxPrefix_(std::move(syntaxPrefix)) {
   lineStarts_.push_back(0);
   for (size_t i = 0; i < text_.size(); ++i)
     if (text_[i] == '\n') lineStarts_.push_back(i + 1);
@@ -131,7 +134,7 @@ void JsonSource::failParse(const json::exception& e) {
       if (position.value == offset) where.jsonPath = pointer;
   }
   lineColumn(std::min(offset, text_.size()), where.line, where.column);
-  throw InputError(where, what);
+  throw InputError(where, syntaxPrefix_ + what);
 }
 
 // A single scan of the (already valid) text: strings and comments are skipped whole,
@@ -229,6 +232,11 @@ SourceLocation JsonSource::locate(const std::string& pointer) const {
   return where;
 }
 
+size_t JsonSource::offsetOf(const std::string& pointer) const {
+  auto found = positions_.find(pointer);
+  return found == positions_.end() ? SIZE_MAX : found->second.key;
+}
+
 void JsonSource::fail(const std::string& pointer, const std::string& what) const {
   throw InputError(locate(pointer), what);
 }
@@ -311,6 +319,28 @@ void JsonNode::expectObject(const std::string& what,
     source_->fail(path_ + "/" + escapeJsonPointer(key),
                   "unknown key \"" + key + "\" in " + what + hint);
   }
+}
+
+std::vector<std::string> JsonNode::keys() const {
+  std::vector<std::pair<size_t, std::string>> placed;
+  if (value_->is_object())
+    for (const auto& item : value_->items())
+      placed.emplace_back(source_->offsetOf(path_ + "/" + escapeJsonPointer(item.key())),
+                          item.key());
+  std::stable_sort(placed.begin(), placed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> out;
+  for (auto& [offset, key] : placed) out.push_back(std::move(key));
+  return out;
+}
+
+std::optional<std::string> JsonNode::unknownKey(const std::vector<std::string>& allowed,
+                                                bool dollarComments) const {
+  for (const std::string& key : keys()) {
+    if (dollarComments && !key.empty() && key[0] == '$') continue;
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) return key;
+  }
+  return std::nullopt;
 }
 
 void JsonNode::expectArray(const std::string& what) const {

@@ -27,8 +27,9 @@ std::string escapeJsonPointer(const std::string& segment);
 class JsonSource {
  public:
   // Parses `text` (comments allowed). Syntax errors and duplicate keys throw
-  // InputError with line:column in `fileName`.
-  JsonSource(std::string text, std::string fileName);
+  // InputError with line:column in `fileName`; `syntaxPrefix` starts the message of a
+  // syntax error (recipes and thresholds say "invalid JSON: ").
+  JsonSource(std::string text, std::string fileName, std::string syntaxPrefix = "");
 
   // Applies `KEY=VALUE`: KEY a dot path (array items by index or by "name"),
   // VALUE JSON or else a string. Throws InputError naming the override.
@@ -38,6 +39,9 @@ class JsonSource {
   const std::string& fileName() const { return fileName_; }
   // The override that set `pointer` (or created it), else file:line:column.
   SourceLocation locate(const std::string& pointer) const;
+  // Where the text writes `pointer` (its key for a member), as a byte offset; SIZE_MAX
+  // when the value has no place in the text (set by an override).
+  size_t offsetOf(const std::string& pointer) const;
   [[noreturn]] void fail(const std::string& pointer, const std::string& what) const;
 
  private:
@@ -56,6 +60,7 @@ class JsonSource {
 
   std::string text_;
   std::string fileName_;
+  std::string syntaxPrefix_;
   nlohmann::json root_;
   std::map<std::string, Position> positions_;
   std::vector<size_t> lineStarts_;
@@ -78,6 +83,12 @@ class JsonNode {
   void expectObject(const std::string& what, const std::vector<std::string>& allowed) const;
   void expectArray(const std::string& what) const;
   bool has(const std::string& key) const { return value_->is_object() && value_->contains(key); }
+  // An object's keys in the order the text writes them (keys set only by an override last).
+  std::vector<std::string> keys() const;
+  // The first key (in text order) not in `allowed`, if any. With `dollarComments`, keys
+  // starting with '$' ("$comment") are allowed too.
+  std::optional<std::string> unknownKey(const std::vector<std::string>& allowed,
+                                        bool dollarComments = false) const;
   JsonNode operator[](const std::string& key) const;  // a present member
   JsonNode operator[](size_t index) const;
   JsonNode require(const std::string& key) const;  // fails when the member is missing

@@ -1,0 +1,129 @@
+// The shared JSON reader: line:column per JSON pointer, syntax errors, key order, typed readers.
+#include "core/json_source.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+
+namespace pf {
+namespace {
+
+// The InputError `f` throws (a default one when it throws none).
+template <typename F>
+InputError errorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  return InputError("no error");
+}
+
+JsonNode rootOf(const JsonSource& source) {
+  return JsonNode(source, source.root(), "");
+}
+
+TEST(JsonSource, LocatesMembersAndArrayItemsByPointer) {
+  const JsonSource source("{\n  \"a\": {\"b\": [1,\n    2]},\n  \"c~/d\": true\n}", "f.json");
+  SourceLocation b1 = source.locate("/a/b/1");
+  EXPECT_EQ(b1.file, "f.json");
+  EXPECT_EQ(b1.jsonPath, "/a/b/1");
+  EXPECT_EQ(b1.line, 3);
+  EXPECT_EQ(b1.column, 5);
+  SourceLocation escaped = source.locate("/" + escapeJsonPointer("c~/d"));
+  EXPECT_EQ(escaped.jsonPath, "/c~0~1d");
+  EXPECT_EQ(escaped.line, 4);
+  EXPECT_EQ(escaped.column, 3);
+  // A member that is not there is placed at its closest written parent.
+  SourceLocation missing = source.locate("/a/zzz");
+  EXPECT_EQ(missing.line, 2);
+  EXPECT_EQ(missing.column, 3);
+  EXPECT_EQ(missing.jsonPath, "/a/zzz");
+}
+
+TEST(JsonSource, ErrorsReadFileLineColumnThenPointer) {
+  const JsonSource source("{\"x\": \"text\"}", "f.json");
+  InputError e = errorOf([&] { rootOf(source)["x"].number(); });
+  EXPECT_STREQ(e.what(), "f.json:1:2: at /x: expected a number, got \"text\"");
+}
+
+TEST(JsonSource, SyntaxErrorsGiveLineColumnAndThePrefix) {
+  InputError plain = errorOf([] { JsonSource("{\n  \"a\": 1,\n}", "s.json"); });
+  EXPECT_EQ(plain.where().line, 3);
+  EXPECT_EQ(plain.where().column, 1);
+  EXPECT_EQ(std::string(plain.what()).rfind("s.json:3:1: syntax error while parsing object key", 0),
+            0u)
+      << plain.what();
+  InputError prefixed =
+      errorOf([] { JsonSource("{\n  \"a\": 1,\n}", "r.json", "invalid JSON: "); });
+  EXPECT_EQ(std::string(prefixed.what()).rfind("r.json:3:1: invalid JSON: syntax error", 0), 0u)
+      << prefixed.what();
+}
+
+TEST(JsonSource, DuplicateKeysAndHugeNumbersAreInputErrors) {
+  InputError duplicate = errorOf([] { JsonSource("{\"a\": 1,\n \"a\": 2}", "d.json"); });
+  EXPECT_STREQ(duplicate.what(),
+               "d.json:2:2: at /a: duplicate key \"a\" (each key may appear once in an object)");
+  InputError huge = errorOf([] { JsonSource("{\"n\": [1, 1e999]}", "n.json"); });
+  EXPECT_EQ(huge.where().jsonPath, "/n/1");
+  EXPECT_EQ(huge.where().column, 11);
+}
+
+TEST(JsonSource, CommentsAreAllowed) {
+  const JsonSource source("// note\n{\"a\": /* one */ 1}", "c.json");
+  EXPECT_EQ(source.root().at("a"), 1);
+  EXPECT_EQ(source.locate("/a").line, 2);
+}
+
+TEST(JsonNode, KeysComeInTheFileOrder) {
+  const JsonSource source(R"({"zeta": 1, "alpha": 2, "mid": 3})", "k.json");
+  EXPECT_EQ(rootOf(source).keys(), (std::vector<std::string>{"zeta", "alpha", "mid"}));
+}
+
+TEST(JsonNode, UnknownKeyIsTheFirstInFileOrder) {
+  const JsonSource source(R"({"b": 1, "$comment": "x", "zz": 2, "aa": 3})", "u.json");
+  const JsonNode root = rootOf(source);
+  EXPECT_EQ(root.unknownKey({"b", "zz", "aa"}, /*dollarComments=*/true), std::nullopt);
+  EXPECT_EQ(root.unknownKey({"b", "zz", "aa"}), "$comment");
+  EXPECT_EQ(root.unknownKey({"b"}, true), "zz");
+}
+
+TEST(JsonNode, ExpectObjectSuggestsTheClosestKey) {
+  const JsonSource source("{\n  \"smaples\": 4}", "o.json");
+  InputError e = errorOf([&] { rootOf(source).expectObject("options", {"samples", "width"}); });
+  EXPECT_STREQ(e.what(),
+               "o.json:2:3: at /smaples: unknown key \"smaples\" in options (did you mean "
+               "\"samples\"?)");
+}
+
+TEST(JsonNode, TypedReadersReturnValues) {
+  const JsonSource source(
+      R"({"f": 0.5, "i": 7, "b": true, "s": "x", "v": [1, 2, 3], "c": [0.1, 0.2, 0.3],
+          "k": "spot"})",
+      "t.json");
+  const JsonNode root = rootOf(source);
+  EXPECT_FLOAT_EQ(root["f"].number(), 0.5f);
+  EXPECT_EQ(root["i"].integer(), 7);
+  EXPECT_TRUE(root["b"].boolean());
+  EXPECT_EQ(root["s"].string(), "x");
+  EXPECT_EQ(root["v"].vec3(), Vec3(1.f, 2.f, 3.f));
+  Color c = root["c"].color();
+  EXPECT_FLOAT_EQ(c.g, 0.2f);
+  EXPECT_FLOAT_EQ(c.a, 1.f);
+  EXPECT_EQ(root["k"].choice({"point", "spot"}), "spot");
+  int absent = 3;
+  root.read("nope", absent);
+  EXPECT_EQ(absent, 3);
+}
+
+TEST(JsonSource, OverridesAreNamedAsTheLocation) {
+  JsonSource source(R"({"options": {"samples": 4}})", "o.json");
+  source.applyOverride("options.samples=9");
+  EXPECT_EQ(source.root()["options"]["samples"], 9);
+  EXPECT_EQ(source.locate("/options/samples").file, "--set options.samples=9");
+}
+
+}  // namespace
+}  // namespace pf
