@@ -1,7 +1,9 @@
-# core: math, the deterministic sampler, errors with locations. Links no other room.
+# core: math, the deterministic sampler, errors with locations, the located JSON reader.
+# Links no other room.
 pf_add_room(core SOURCES
   error.cpp
+  json_source.cpp
   sampler.cpp
   sampling.cpp
 )
-pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp)
+pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp json_source_test.cpp)

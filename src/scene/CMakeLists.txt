@@ -2,7 +2,6 @@
 pf_add_room(scene ROOMS shading io core SOURCES
   obj_loader.cpp
   primitives.cpp
-  json_source.cpp
   scene_parser.cpp
   shader_params_parser.cpp
 )
