@@ -7,6 +7,7 @@ add_executable(passforge
   comp_command.cpp
   sheet_command.cpp
   shaders_command.cpp
+  passes_command.cpp
 )
 target_link_libraries(passforge PRIVATE passforge_lib)
 
@@ -16,6 +17,12 @@ if(PASSFORGE_BUILD_TESTS)
   add_test(NAME shader_reference_doc_is_current
     COMMAND sh -c "\"$1\" shaders --markdown | diff -u \"$2\" -" sh $<TARGET_FILE:passforge>
             ${CMAKE_SOURCE_DIR}/docs/shader-reference.md)
+  # The pass table in docs/passes.md (between its BEGIN/END markers) is generated from the
+  # pass registry; it must be current (regenerate with passforge passes --markdown).
+  add_test(NAME pass_table_doc_is_current
+    COMMAND sh -c "sed -n '/^<!-- BEGIN passforge passes --markdown/,/^<!-- END/p' \"$2\" | sed -e 1d -e '$d' > \"$3\" && \"$1\" passes --markdown | diff -u \"$3\" -"
+            sh $<TARGET_FILE:passforge> ${CMAKE_SOURCE_DIR}/docs/passes.md
+            ${CMAKE_BINARY_DIR}/passes-doc-table.md)
   # passforge info: JSON for a shared EXR, and exit code 2 for a file that is not there.
   add_test(NAME passforge_info_json
     COMMAND passforge info --json ${PASSFORGE_SHARED_DIR}/envmaps/studio.exr)

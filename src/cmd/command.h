@@ -17,5 +17,6 @@ CommandAction setupSheetCommand(CLI::App& sub);
 CommandAction setupDiffCommand(CLI::App& sub);
 CommandAction setupBakeCommand(CLI::App& sub);
 CommandAction setupShadersCommand(CLI::App& sub);
+CommandAction setupPassesCommand(CLI::App& sub);
 
 }  // namespace pf

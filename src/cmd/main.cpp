@@ -32,6 +32,8 @@ const CommandEntry kCommands[] = {
      pf::setupSheetCommand},
     {"shaders", "List the shader library: every shader's parameters, types and defaults",
      pf::setupShadersCommand},
+    {"passes", "List the passes (AOVs) passforge can write: names, classes, channels",
+     pf::setupPassesCommand},
 };
 
 }  // namespace

@@ -2,12 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/pass_registry.h"
+
 namespace pf {
 
 const std::vector<std::string>& canonicalLightingOrder() {
-  static const std::vector<std::string> kOrder = {
-      "ambient",           "diffuse",           "specular", "indirect",
-      "glossy_reflection", "glossy_refraction", "emission", "background"};
+  static const std::vector<std::string> kOrder = lightingPassNamesInSumOrder();
   return kOrder;
 }
 

@@ -6,7 +6,8 @@
 
 namespace pf {
 
-// The lighting passes in the order the renderer sums them into beauty.
+// The lighting passes in the order the renderer sums them into beauty (the
+// pass registry's lighting rows).
 const std::vector<std::string>& canonicalLightingOrder();
 
 // Recipe JSON (see docs/compositing.md) that sums `lightingPassesInOrder` left to right

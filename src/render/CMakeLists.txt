@@ -15,7 +15,7 @@ target_sources(passforge_lib PRIVATE
   tile_renderer.cpp
   uv_baker.cpp
 )
-pf_add_test(render_core_test render_core_test.cpp camera_test.cpp)
+pf_add_test(render_core_test render_core_test.cpp camera_test.cpp pass_registry_test.cpp)
 pf_add_test(environment_test environment_test.cpp)
 # Lights (one file per type) and their factory.
 target_sources(passforge_lib PRIVATE

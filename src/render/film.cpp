@@ -45,7 +45,12 @@ void putData(float* dst, DataField field, const DataSample& d) {
 }  // namespace
 
 Film::Film(const PassLayout& layout, int x0, int y0, int width, int height)
-    : layout_(layout), x0_(x0), y0_(y0), width_(width), height_(height) {
+    : layout_(layout),
+      x0_(x0),
+      y0_(y0),
+      width_(width),
+      height_(height),
+      lightingSumOrder_(lightingTermsInSumOrder()) {
   for (const PassDef& p : layout.passes())
     buffers_.emplace_back(static_cast<size_t>(width) * height * p.channels.size(), 0.f);
 }
@@ -64,8 +69,9 @@ void Film::store(int x, int y, const TermSink& terms, float alpha, const DataSam
       case PassDef::Source::Beauty: {
         // Summed in the registry's lighting order: comp's default recipe adds
         // the same float passes in the same order and gets the same bits.
-        Color sum = terms.get(static_cast<Term>(0));
-        for (int t = 1; t < kLightingTermCount; ++t) sum += terms.get(static_cast<Term>(t));
+        Color sum = terms.get(lightingSumOrder_[0]);
+        for (size_t t = 1; t < lightingSumOrder_.size(); ++t)
+          sum += terms.get(lightingSumOrder_[t]);
         sum.a = alpha;
         putColor(dst, sum, p.channels.size());
         break;

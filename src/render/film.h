@@ -41,6 +41,7 @@ class Film {
   const PassLayout& layout_;
   int x0_, y0_, width_, height_;
   std::vector<std::vector<float>> buffers_;  // one per layout pass
+  std::vector<Term> lightingSumOrder_;       // the registry's lighting rows
   std::array<std::atomic<bool>, kTermCount> nonzero_{};
 };
 

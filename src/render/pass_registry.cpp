@@ -1,5 +1,7 @@
 #include "render/pass_registry.h"
 
+#include <stdexcept>
+
 namespace pf {
 namespace {
 
@@ -8,49 +10,143 @@ const std::vector<std::string> kRgba{"R", "G", "B", "A"};
 const std::vector<std::string> kRgb{"R", "G", "B"};
 const std::vector<std::string> kXyz{"X", "Y", "Z"};
 
-PassDef lighting(const char* name, Term t, const char* doc) {
-  return {name, kRgb, PassClass::Lighting, PixelType::Float, S::Term, t, DataField::Depth, -1, doc};
-}
-PassDef utility(const char* name, Term t, const char* doc) {
-  return {name, kRgba, PassClass::Utility, PixelType::Float, S::Term, t, DataField::Depth, -1, doc};
-}
-PassDef data(const char* name, std::vector<std::string> ch, DataField f, const char* doc) {
-  return {name, std::move(ch), PassClass::Data, PixelType::Float, S::Data, Term::Ambient, f, -1,
-          doc};
-}
-
 }  // namespace
 
 const std::vector<PassDef>& builtinPasses() {
+  // Lighting rows are in the order beauty sums them; the Term enum lists the
+  // lighting terms in the same order (pass_registry_test checks the tie).
   static const std::vector<PassDef> passes{
-      {"beauty", kRgba, PassClass::Beauty, PixelType::Float, S::Beauty, Term::Ambient,
-       DataField::Depth, -1,
-       "RGB: the sum of the lighting passes in this table's order; A: pixel coverage"},
-      lighting("ambient", Term::Ambient, "ambience x ambient of the illumination shaders"),
-      lighting("diffuse", Term::Diffuse, "direct diffuse light, summed over lights"),
-      lighting("specular", Term::Specular, "direct specular/glossy highlights, summed over lights"),
-      lighting("indirect", Term::Indirect, "final-gather irradiance x diffuse"),
-      lighting("glossy_reflection", Term::GlossyReflection,
-               "what mib_glossy_reflection adds on top of its base material"),
-      lighting("glossy_refraction", Term::GlossyRefraction,
-               "what mib_glossy_refraction adds on top of its top material"),
-      lighting("emission", Term::Emission,
-               "results of materials that are not illumination shaders (textures, occlusion)"),
-      lighting("background", Term::Background, "the environment seen directly by the camera"),
-      utility("occlusion", Term::Occlusion, "mib_amb_occlusion (reflective off) at camera hits"),
-      utility("reflection_occlusion", Term::ReflectionOcclusion,
-              "mib_amb_occlusion (reflective on) at camera hits"),
-      utility("bent_normal", Term::BentNormal,
-              "bent normals encoded (b + 1) / 2, occlusion in alpha"),
-      data("depth", {"Z"}, DataField::Depth,
-           "camera-space distance along the view axis; 0 where no surface"),
-      data("N", kXyz, DataField::Normal, "world-space shading normal, facing the camera"),
-      data("P", kXyz, DataField::Position, "world-space position; 0 where no surface"),
-      data("uv", {"U", "V"}, DataField::Uv, "surface uv coordinates"),
-      data("instance_id", {"id"}, DataField::InstanceId,
-           "1 + index of the instance in the scene file; 0 = none"),
-      data("material_id", {"id"}, DataField::MaterialId,
-           "1 + index of the material (scene materials, then OBJ materials); 0 = none"),
+      {.name = "beauty",
+       .channels = kRgba,
+       .passClass = PassClass::Beauty,
+       .defaultType = PixelType::Float,
+       .source = S::Beauty,
+       .doc = "sum of the lighting passes below; A = pixel coverage"},
+      {.name = "ambient",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Ambient,
+       .doc = "`ambience × ambient` of the illumination shaders"},
+      {.name = "diffuse",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Diffuse,
+       .splitByLightGroup = true,
+       .doc = "direct diffuse light, summed over lights"},
+      {.name = "specular",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Specular,
+       .splitByLightGroup = true,
+       .doc = "direct specular / glossy (Ward) highlights"},
+      {.name = "indirect",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Indirect,
+       .doc = "final-gather irradiance × diffuse"},
+      {.name = "glossy_reflection",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::GlossyReflection,
+       .doc = "what `mib_glossy_reflection` adds on its base material"},
+      {.name = "glossy_refraction",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::GlossyRefraction,
+       .doc = "what `mib_glossy_refraction` adds on its top material (deep material included)"},
+      {.name = "emission",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Emission,
+       .doc = "the result of a material that is not an illumination/glossy shader (a texture or "
+              "`mib_amb_occlusion` used as the material)"},
+      {.name = "background",
+       .channels = kRgb,
+       .passClass = PassClass::Lighting,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Background,
+       .doc = "the environment seen directly by camera rays (alpha 0 there)"},
+      {.name = "occlusion",
+       .channels = kRgba,
+       .passClass = PassClass::Utility,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::Occlusion,
+       .doc = "`mib_amb_occlusion` with `reflective` off, at camera hits, however it is wired"},
+      {.name = "reflection_occlusion",
+       .channels = kRgba,
+       .passClass = PassClass::Utility,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::ReflectionOcclusion,
+       .doc = "the same with `reflective` on"},
+      {.name = "bent_normal",
+       .channels = kRgba,
+       .passClass = PassClass::Utility,
+       .defaultType = PixelType::Float,
+       .source = S::Term,
+       .term = Term::BentNormal,
+       .doc = "world-space bent normal of a `mib_amb_occlusion` with `reflective` off, in any "
+              "`output_mode` (it has the probe directions anyway), encoded `(b + 1) / 2` like "
+              "output mode 2, occlusion in A"},
+      {.name = "depth",
+       .channels = {"Z"},
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::Depth,
+       .doc = "camera-space distance along the view axis; 0 where no surface"},
+      {.name = "N",
+       .channels = kXyz,
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::Normal,
+       .doc = "world-space shading normal, flipped to face the camera"},
+      {.name = "P",
+       .channels = kXyz,
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::Position,
+       .doc = "world-space position; 0 where no surface"},
+      {.name = "uv",
+       .channels = {"U", "V"},
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::Uv,
+       .doc = "surface uv (OBJ `vt`, primitive parameterization, else barycentrics)"},
+      {.name = "instance_id",
+       .channels = {"id"},
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::InstanceId,
+       .doc = "1 + index of the instance in the scene's `instances`; 0 = none"},
+      {.name = "material_id",
+       .channels = {"id"},
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::MaterialId,
+       .doc = "1 + index of the material (scene `materials`, then generated OBJ/default "
+              "materials); 0 = none"},
   };
   return passes;
 }
@@ -61,13 +157,32 @@ const PassDef* findBuiltinPass(const std::string& name) {
   return nullptr;
 }
 
+std::vector<Term> lightingTermsInSumOrder() {
+  std::vector<Term> terms;
+  for (const PassDef& p : builtinPasses())
+    if (p.passClass == PassClass::Lighting) terms.push_back(p.term);
+  return terms;
+}
+
+std::vector<std::string> lightingPassNamesInSumOrder() {
+  std::vector<std::string> names;
+  for (const PassDef& p : builtinPasses())
+    if (p.passClass == PassClass::Lighting) names.push_back(p.name);
+  return names;
+}
+
 std::vector<PassDef> lightGroupPasses(const std::string& group, int groupIndex) {
   std::vector<PassDef> out;
-  for (Term t : {Term::Diffuse, Term::Specular}) {
-    PassDef p = *findBuiltinPass(t == Term::Diffuse ? "diffuse" : "specular");
+  for (const PassDef& row : builtinPasses()) {
+    if (!row.splitByLightGroup) continue;
+    if (!hasLightGroupShare(row.term))
+      throw std::logic_error("pass '" + row.name +
+                             "' is split by light group, but its term is not");
+    PassDef p = row;
     p.name += "_" + group;
     p.passClass = PassClass::LightGroup;
     p.source = PassDef::Source::GroupTerm;
+    p.splitByLightGroup = false;
     p.group = groupIndex;
     p.doc = "share of light group '" + group + "'";
     out.push_back(p);

@@ -23,7 +23,10 @@ struct PassDef {
   Source source;
   Term term = Term::Ambient;           // Source::Term / GroupTerm (Diffuse or Specular)
   DataField field = DataField::Depth;  // Source::Data
-  int group = -1;                      // Source::GroupTerm
+  // The row also has one pass per light group (<name>_<group>); its term must
+  // have a per-group share in TermSink (hasLightGroupShare).
+  bool splitByLightGroup = false;
+  int group = -1;  // Source::GroupTerm
   std::string doc;
 };
 
@@ -31,7 +34,13 @@ struct PassDef {
 const std::vector<PassDef>& builtinPasses();
 const PassDef* findBuiltinPass(const std::string& name);
 
-// The two light-group passes of a group: diffuse_<group>, specular_<group>.
+// The terms and names of the lighting rows, in the registry's order: the order
+// beauty sums them in (Film) and comp's default recipe adds them in.
+std::vector<Term> lightingTermsInSumOrder();
+std::vector<std::string> lightingPassNamesInSumOrder();
+
+// The light-group passes of a group, one per row split by light group, in
+// registry order: diffuse_<group>, specular_<group>.
 std::vector<PassDef> lightGroupPasses(const std::string& group, int groupIndex);
 
 }  // namespace pf

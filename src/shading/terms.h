@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/color.h"
@@ -33,6 +35,12 @@ inline bool isLightingTerm(Term t) {
   return static_cast<int>(t) < kLightingTermCount;
 }
 
+// The terms TermSink also splits per light group; the registry rows of exactly
+// these terms are split by light group (pass_registry_test ties the two).
+inline bool hasLightGroupShare(Term t) {
+  return t == Term::Diffuse || t == Term::Specular;
+}
+
 // What one camera sample's primary hit contributed, per term and light group.
 class TermSink {
  public:
@@ -43,21 +51,34 @@ class TermSink {
   // Utility terms hold one value per hit: the last shader that computed it wins.
   void set(Term t, const Color& c) { terms_[static_cast<int>(t)] = c; }
   // Per-light-group share of the diffuse/specular terms (group < 0: none).
+  // Any other term throws std::logic_error: it has no light-group passes.
   void addGroup(Term t, int group, const Color& c);
 
   const Color& get(Term t) const { return terms_[static_cast<int>(t)]; }
-  const std::vector<Color>& groupTerms(Term t) const {
-    return t == Term::Specular ? groupSpecular_ : groupDiffuse_;
-  }
+  // Throws std::logic_error for a term without light-group share.
+  const std::vector<Color>& groupTerms(Term t) const;
   int lightGroupCount() const { return static_cast<int>(groupDiffuse_.size()); }
   void clear();
 
  private:
+  [[noreturn]] static void throwNoLightGroupShare(Term t);
+
   std::array<Color, kTermCount> terms_{};
   std::vector<Color> groupDiffuse_, groupSpecular_;
 };
 
+inline void TermSink::throwNoLightGroupShare(Term t) {
+  throw std::logic_error("term " + std::to_string(static_cast<int>(t)) +
+                         " has no light-group share (only diffuse and specular do)");
+}
+
+inline const std::vector<Color>& TermSink::groupTerms(Term t) const {
+  if (!hasLightGroupShare(t)) throwNoLightGroupShare(t);
+  return t == Term::Specular ? groupSpecular_ : groupDiffuse_;
+}
+
 inline void TermSink::addGroup(Term t, int group, const Color& c) {
+  if (!hasLightGroupShare(t)) throwNoLightGroupShare(t);
   if (group < 0 || group >= lightGroupCount()) return;
   (t == Term::Specular ? groupSpecular_ : groupDiffuse_)[group] += c;
 }
