@@ -33,6 +33,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
 pf_add_test(render_test LINKS pf_passes SOURCES
   render_core_test.cpp
   camera_test.cpp
+  pass_registry_test.cpp
   environment_test.cpp
   lights/lights_test.cpp
   final_gather_test.cpp
