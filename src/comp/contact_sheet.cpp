@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -19,10 +18,11 @@
 #include "comp/chunk_rows.h"
 #include "comp/thumbnail.h"
 #include "core/error.h"
-#include "core/hash.h"
 #include "io/color_manager.h"
 #include "io/display_image.h"
 #include "io/exr_reader.h"
+#include "io/id_palette.h"
+#include "io/layer_class.h"
 
 namespace pf {
 namespace {
@@ -36,27 +36,21 @@ class Unchanged final : public ColorConversion {
 
 enum class TileKind { Color, Range, Ids };
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 TileKind tileKind(const LayerInfo& layer) {
-  switch (layer.passClass) {
-    case PassClass::Beauty:
-    case PassClass::Lighting:
-    case PassClass::LightGroup:
+  std::vector<std::string> channels;
+  for (const ChannelInfo& c : layer.channels) channels.push_back(c.shortName);
+  switch (layerContent(layer.name, layer.passClass, channels)) {
+    case LayerContent::Color:
       return TileKind::Color;
-    case PassClass::Utility:
-      return TileKind::Range;
-    case PassClass::Data:
+    case LayerContent::Id:
+      return TileKind::Ids;
+    case LayerContent::Utility:
+    case LayerContent::Normal:
+    case LayerContent::Uv:
+    case LayerContent::OtherData:
       break;
   }
-  std::string name = lower(layer.name.substr(layer.name.rfind('.') + 1));
-  bool idName = name.size() >= 2 && name.compare(name.size() - 2, 2, "id") == 0;
-  bool idChannel = layer.channels.size() == 1 && lower(layer.channels[0].shortName) == "id";
-  return idName || idChannel || name.find("index") != std::string::npos ? TileKind::Ids
-                                                                        : TileKind::Range;
+  return TileKind::Range;
 }
 
 int channelNamed(const LayerInfo& layer, const char* name) {
@@ -191,11 +185,8 @@ void finishTile(LayerTile& tile, const ColorConversion& displayView) {
     }
     case TileKind::Ids:
       for (size_t p = 0; p < n; ++p) {
-        const float v = values[p * nch + std::max(shown[0], 0)];
-        const uint64_t h = mixBits(uint64_t(std::llround(v)) + 1);
-        for (int k = 0; k < 3; ++k)
-          tile.rgba[p * 4 + k] =
-              v == 0.f ? 0.f : 0.25f + 0.75f * float((h >> (8 * k)) & 255) / 255.f;
+        const std::array<float, 3> rgb = idColor(values[p * nch + std::max(shown[0], 0)]);
+        std::copy(rgb.begin(), rgb.end(), &tile.rgba[p * 4]);
       }
       detail = empty ? std::string("no finite values")
                      : fmt::format("ids {}..{}", number(lo), number(hi));

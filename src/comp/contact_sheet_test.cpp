@@ -3,12 +3,14 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 
 #include "comp/comp_test_support.h"
 #include "core/error.h"
 #include "io/exr_writer.h"
+#include "io/id_palette.h"
 
 namespace pf {
 namespace {
@@ -112,6 +114,26 @@ TEST(ContactSheet, LightingGoesThroughTheViewTransform) {
   // 18% gray is neither left linear (46) nor clipped; a display transform lifts it.
   EXPECT_GT(px[0], 60);
   EXPECT_LT(px[0], 200);
+}
+
+// The id tile uses the shared palette (io/id_palette.h), as the diff thumbnails do.
+TEST(ContactSheet, IdTilesUseTheIdPalette) {
+  TempDir dir;
+  writeExr(dir.file("in.exr"), sheetImage(), {});
+  SheetOptions options;
+  options.input = dir.file("in.exr");
+  options.output = dir.file("sheet.png");
+  SheetReport report = runSheet(options);
+  Picture sheet = readPng(dir.file("sheet.png"));
+  const SheetTile& ids = tileOf(report, "instance_id");
+  const std::array<float, 3> one = idColor(1.f), seven = idColor(7.f);
+  const uint8_t* left = sheet.at(ids.x + 2, ids.y + 2);
+  const uint8_t* right = sheet.at(ids.x + 60, ids.y + 2);
+  for (int k = 0; k < 3; ++k) {  // the sheet dithers: within one step of the exact value
+    EXPECT_NEAR(left[k], one[k] * 255.f, 1.f) << k;
+    EXPECT_NEAR(right[k], seven[k] * 255.f, 1.f) << k;
+  }
+  EXPECT_EQ(left[0], 87);  // idColor(1) red is exactly 87/255: no dither step
 }
 
 TEST(ContactSheet, BadInputIsAnInputErrorAndWritesNothing) {

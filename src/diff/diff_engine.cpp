@@ -255,8 +255,8 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     }
     if (options.thumbnails) {
       job.thumbnail = int(out.thumbnails.size());
-      out.thumbnails.push_back(makeLayerThumbnail(pair.name, layer.passClass, pair.channels.size(),
-                                                  out.thumbnailGeometry));
+      out.thumbnails.push_back(
+          makeLayerThumbnail(pair.name, layer.passClass, job.channelNames, out.thumbnailGeometry));
     }
     if (out.difference) {
       job.difference = int(out.difference->layers.size());

@@ -4,6 +4,8 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -13,7 +15,9 @@
 #include "core/math.h"
 #include "diff/diff_command_run.h"
 #include "diff/diff_test_support.h"
+#include "diff/thumbnail.h"
 #include "io/exr_reader.h"
+#include "io/id_palette.h"
 
 namespace pf {
 namespace {
@@ -525,6 +529,39 @@ TEST_F(DiffEngine, HtmlReportAndDifferenceImage) {
   EXPECT_NEAR(values[changedIndex], 0.25f, 1e-6);
   EXPECT_EQ(values[changedIndex + 1], 0.f);
   EXPECT_EQ(d->parts()[0].dataX, 4);
+}
+
+class NoConversion final : public ColorConversion {
+ public:
+  void apply(float*, size_t) const override {}
+  bool isNoOp() const override { return true; }
+};
+
+// Id thumbnails use the shared palette (io/id_palette.h), as the contact sheet does.
+TEST(DiffThumbnail, IdLayersUseTheIdPalette) {
+  const ThumbnailGeometry g = thumbnailGeometry(2, 1, 16);
+  LayerThumbnail t = makeLayerThumbnail("instance_id", PassClass::Data, {"id"}, g);
+  ASSERT_EQ(t.style, ThumbnailStyle::Id);
+  t.reference = {1.f, 1.f, 1.f, 1.f, 0.f, 0.f, 0.f, 1.f};  // id 1, then no id
+  const DisplayImage image = renderThumbnail(t, g, true, NoConversion());
+  const std::array<float, 3> one = idColor(1.f);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(image.values[size_t(k)], std::lround(one[k] * 255.f)) << k;
+    EXPECT_EQ(image.values[size_t(image.channels + k)], 0) << k;
+  }
+  EXPECT_EQ(image.values[0], 87);  // idColor(1) red, the same 87/255 as on the contact sheet
+}
+
+TEST(DiffThumbnail, StylesFollowTheLayerClassifier) {
+  EXPECT_EQ(thumbnailStyle("beauty", PassClass::Beauty, {"R", "G", "B", "A"}),
+            ThumbnailStyle::Display);
+  EXPECT_EQ(thumbnailStyle("occlusion", PassClass::Utility, {"R", "G", "B", "A"}),
+            ThumbnailStyle::Unit);
+  EXPECT_EQ(thumbnailStyle("N", PassClass::Data, {"X", "Y", "Z"}), ThumbnailStyle::Normal);
+  EXPECT_EQ(thumbnailStyle("uv", PassClass::Data, {"U", "V"}), ThumbnailStyle::Unit);
+  EXPECT_EQ(thumbnailStyle("depth", PassClass::Data, {"Z"}), ThumbnailStyle::Range);
+  EXPECT_EQ(thumbnailStyle("material_id", PassClass::Data, {"id"}), ThumbnailStyle::Id);
+  EXPECT_EQ(thumbnailStyle("ViewLayer.IndexOB", PassClass::Data, {"X"}), ThumbnailStyle::Id);
 }
 
 TEST_F(DiffEngine, ResultsDoNotDependOnStripSize) {

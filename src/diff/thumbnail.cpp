@@ -1,9 +1,12 @@
 #include "diff/thumbnail.h"
 
 #include <algorithm>
-#include <bit>
+#include <array>
 #include <cmath>
 #include <limits>
+
+#include "io/id_palette.h"
+#include "io/layer_class.h"
 
 namespace pf {
 
@@ -16,18 +19,6 @@ class Identity final : public ColorConversion {
   bool isNoOp() const override { return true; }
 };
 
-void idColor(float id, float rgb[3]) {
-  if (id == 0.f || !std::isfinite(id)) {
-    rgb[0] = rgb[1] = rgb[2] = 0.f;
-    return;
-  }
-  uint32_t h = std::bit_cast<uint32_t>(id) * 2654435761u;
-  h ^= h >> 15;
-  h *= 2246822519u;
-  h ^= h >> 13;
-  for (int c = 0; c < 3; ++c) rgb[c] = 0.25f + 0.75f * float((h >> (8 * c)) & 255u) / 255.f;
-}
-
 }  // namespace
 
 ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize) {
@@ -39,29 +30,31 @@ ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize) 
   return g;
 }
 
-ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass) {
-  switch (passClass) {
-    case PassClass::Lighting:
-    case PassClass::LightGroup:
-    case PassClass::Beauty:
+ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass,
+                              const std::vector<std::string>& channels) {
+  switch (layerContent(layer, passClass, channels)) {
+    case LayerContent::Color:
       return ThumbnailStyle::Display;
-    case PassClass::Utility:
+    case LayerContent::Utility:
+    case LayerContent::Uv:
       return ThumbnailStyle::Unit;
-    case PassClass::Data:
+    case LayerContent::Normal:
+      return ThumbnailStyle::Normal;
+    case LayerContent::Id:
+      return ThumbnailStyle::Id;
+    case LayerContent::OtherData:
       break;
   }
-  if (layer == "N") return ThumbnailStyle::Normal;
-  if (layer == "uv") return ThumbnailStyle::Unit;
-  if (layer.size() >= 2 && layer.compare(layer.size() - 2, 2, "id") == 0) return ThumbnailStyle::Id;
   return ThumbnailStyle::Range;
 }
 
 LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
-                                  size_t channelCount, const ThumbnailGeometry& g) {
+                                  const std::vector<std::string>& channels,
+                                  const ThumbnailGeometry& g) {
   LayerThumbnail t;
   t.layer = layer;
-  t.style = thumbnailStyle(layer, passClass);
-  t.channels = int(std::min<size_t>(channelCount, 3));
+  t.style = thumbnailStyle(layer, passClass, channels);
+  t.channels = int(std::min<size_t>(channels.size(), 3));
   const size_t n = size_t(g.width) * size_t(g.height);
   t.reference.assign(n * 4, 0.f);
   t.actual.assign(n * 4, 0.f);
@@ -154,7 +147,10 @@ DisplayImage renderThumbnail(const LayerThumbnail& t, const ThumbnailGeometry& g
       break;
     }
     case ThumbnailStyle::Id:
-      for (size_t i = 0; i < n; ++i) idColor(src[i * 4], &rgba[i * 4]);
+      for (size_t i = 0; i < n; ++i) {
+        const std::array<float, 3> rgb = idColor(src[i * 4]);
+        std::copy(rgb.begin(), rgb.end(), &rgba[i * 4]);
+      }
       break;
   }
   return makeDisplayImage(rgba.data(), g.width, g.height, identity);

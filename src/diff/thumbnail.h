@@ -22,11 +22,13 @@ ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize);
 enum class ThumbnailStyle {
   Display,  // scene-linear colour through the OCIO display/view (lighting, beauty)
   Unit,     // values clamped to [0, 1] (utility passes, uv)
-  Normal,   // [-1, 1] mapped to [0, 1] (N)
+  Normal,   // [-1, 1] mapped to [0, 1] (N, Normal)
   Range,    // the layer's finite min..max mapped to [0, 1] (depth, P, other data)
-  Id,       // a hashed colour per id value, point-sampled (instance_id, material_id)
+  Id,       // idColor() per id value, point-sampled (instance_id, material_id, ObjectID)
 };
-ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass);
+// `channels`: the layer's short channel names (a lone "id" channel makes an id layer).
+ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass,
+                              const std::vector<std::string>& channels);
 
 struct LayerThumbnail {
   std::string layer;
@@ -37,7 +39,8 @@ struct LayerThumbnail {
 };
 
 LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
-                                  size_t channelCount, const ThumbnailGeometry& g);
+                                  const std::vector<std::string>& channels,
+                                  const ThumbnailGeometry& g);
 
 // Adds data-window rows [row0, row0 + rows): row0 must be a multiple of g.factor and rows
 // too unless the strip ends the image, so every box lies in one strip (strips can run

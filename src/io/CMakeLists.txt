@@ -1,5 +1,7 @@
 target_sources(passforge_lib PRIVATE
   image_types.cpp
+  layer_class.cpp
+  id_palette.cpp
   color_manager.cpp
   display_image.cpp
   preview_writer.cpp
@@ -25,7 +27,8 @@ if(PASSFORGE_BUILD_TESTS AND OCIOCHECK_EXECUTABLE)
   set_tests_properties(ociocheck_bundled_config PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
 endif()
 install(FILES ${CMAKE_SOURCE_DIR}/config/passforge.ocio DESTINATION share/passforge/config)
-pf_add_test(exr_io_test exr_writer_test.cpp exr_reader_test.cpp exr_describe_test.cpp)
+pf_add_test(exr_io_test exr_writer_test.cpp exr_reader_test.cpp exr_describe_test.cpp
+  layer_class_test.cpp id_palette_test.cpp)
 if(TARGET exr_io_test)
   target_link_libraries(exr_io_test PRIVATE GTest::gmock)  # matchers (HasSubstr, ElementsAre)
 endif()

@@ -7,16 +7,15 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "core/error.h"
 #include "io/exr_core_scanlines.h"
+#include "io/layer_class.h"
 
 namespace pf {
 namespace {
@@ -67,42 +66,6 @@ ImageMetadata readMetadata(const OIIO::ImageSpec& spec,
     }
   }
   return meta;
-}
-
-// Splits "ObjectID", "instance_id", "IndexOB" into lower-case words.
-std::vector<std::string> nameWords(const std::string& name) {
-  std::vector<std::string> words;
-  std::string word;
-  for (size_t i = 0; i < name.size(); ++i) {
-    unsigned char c = static_cast<unsigned char>(name[i]);
-    bool camelBreak =
-        i > 0 && std::isupper(c) && std::islower(static_cast<unsigned char>(name[i - 1]));
-    if (!std::isalnum(c) || camelBreak) {
-      if (!word.empty()) words.push_back(word);
-      word.clear();
-    }
-    if (std::isalnum(c)) word += char(std::tolower(c));
-  }
-  if (!word.empty()) words.push_back(word);
-  return words;
-}
-
-// For files without passforge metadata: Blender, Nuke, Arnold naming conventions.
-PassClass guessPassClass(const std::string& layerName) {
-  std::string last = layerName.substr(layerName.rfind('.') + 1);  // ViewLayer.Depth -> Depth
-  std::string lower;
-  for (char c : last) lower += char(std::tolower(static_cast<unsigned char>(c)));
-  static const std::set<std::string> kUtility = {"ao", "occlusion", "reflection_occlusion",
-                                                 "bent_normal", "bentnormal"};
-  if (lower == "combined" || lower == "rgba" || lower == "beauty") return PassClass::Beauty;
-  if (kUtility.count(lower)) return PassClass::Utility;
-  if (lower.rfind("crypto", 0) == 0) return PassClass::Data;
-  static const std::set<std::string> kDataWords = {
-      "depth",   "z",      "n",      "p",    "uv", "position", "normal",
-      "normals", "vector", "motion", "mist", "id", "index"};
-  for (const std::string& word : nameWords(last))
-    if (kDataWords.count(word)) return PassClass::Data;
-  return PassClass::Lighting;
 }
 
 struct PassEntry {

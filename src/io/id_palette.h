@@ -1,0 +1,13 @@
+// The colour of an id value, the same in the contact sheet and the diff thumbnails.
+#pragma once
+
+#include <array>
+
+namespace pf {
+
+// 0 (no object) and non-finite values are black; any other id gets a colour hashed from
+// its integer value (the float is rounded), each component in [0.25, 1] so no id is black.
+// Display-referred: quantize as is, without a view transform.
+std::array<float, 3> idColor(float id);
+
+}  // namespace pf
