@@ -1,6 +1,8 @@
 # io: EXR read/write, OCIO color management, the texture cache, display images.
 pf_add_room(io ROOMS core SOURCES
   image_types.cpp
+  layer_class.cpp
+  id_palette.cpp
   color_manager.cpp
   display_image.cpp
   preview_writer.cpp
@@ -25,6 +27,8 @@ pf_add_test(io_test LINKS pf_io SOURCES
   exr_writer_test.cpp
   exr_reader_test.cpp
   exr_describe_test.cpp
+  layer_class_test.cpp
+  id_palette_test.cpp
   exr_strip_writer_test.cpp
   exr_core/zip_bytes_test.cpp
   exr_core/exr_core_scanlines_test.cpp
