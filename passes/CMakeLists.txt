@@ -10,6 +10,7 @@ target_sources(passforge_lib PRIVATE
   mib_illum_blinn.cpp
   texture_lookup.cpp
   glossy_sampling.cpp
+  glossy_inputs.cpp
   mib_glossy_reflection.cpp
   mib_glossy_refraction.cpp
   passforge_environment.cpp
@@ -17,7 +18,7 @@ target_sources(passforge_lib PRIVATE
   mib_fg_occlusion.cpp
   mib_bent_normal_env.cpp
 )
-pf_add_test(illumination_test illumination_test.cpp)
+pf_add_test(illumination_test illumination_test.cpp shaders_doc_test.cpp)
 pf_add_test(texture_test texture_lookup_test.cpp)
 pf_add_test(glossy_test glossy_reflection_test.cpp glossy_refraction_test.cpp
   glossy_sampling_test.cpp)

@@ -188,15 +188,7 @@ class MibAmbOcclusion final : public Shader {
 };
 
 std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildContext&) {
-  const int samples = inputs.get("samples").integer();
-  if (samples < 1 || samples > 65536)
-    throw InputError(fmt::format("samples {} is not in 1..65536", samples));
-  const int mode = inputs.get("output_mode").integer();
-  if (mode < 0 || mode > 4)
-    throw InputError(
-        fmt::format("output_mode {} is not one of 0 (occlusion), 1 (environment), "
-                    "2, 3, 4 (bent normals in world, camera, object space)",
-                    mode));
+  // samples and output_mode are in their table ranges (ShaderInputs checks them).
   return std::make_unique<MibAmbOcclusion>(inputs);
 }
 
@@ -208,7 +200,7 @@ const ShaderType& mibAmbOcclusionType() {
       "Ambient / reflection occlusion by probe rays (version 2): occlusion mix, environment "
       "sampling or bent normals; also usable as a texture, material or user-light shader.",
       {
-          integerParam("samples", 16, "Number of probe rays (1-65536)."),
+          integerParam("samples", 16, {1, 65536}, "Number of probe rays (1-65536)."),
           colorParam("bright", Color(1.f, 1.f, 1.f, 1.f), "Color where nothing occludes."),
           colorParam("dark", Color(0.f, 0.f, 0.f, 0.f), "Color where everything occludes."),
           scalarParam("spread", 0.8f,
@@ -219,7 +211,7 @@ const ShaderType& mibAmbOcclusionType() {
                       "occlude more the nearer they are and nothing beyond it occludes."),
           booleanParam("reflective", false,
                        "Probe around the mirror direction instead of N (reflection occlusion)."),
-          integerParam("output_mode", 0,
+          integerParam("output_mode", 0, {0, 4},
                        "0 occlusion (bright/dark mix), 1 environment sampling (dark + bright x "
                        "the unoccluded environment), 2/3/4 bent normal encoded (b + 1) / 2 in "
                        "world / camera / object space."),

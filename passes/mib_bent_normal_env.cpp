@@ -88,15 +88,7 @@ class MibBentNormalEnv final : public Shader {
 };
 
 std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildContext&) {
-  const int space = inputs.get("coordinate_space").integer();
-  if (space < 0 || space > 4)
-    throw InputError(
-        fmt::format("coordinate_space {} is not one of 0 (none), 1 (matrix), "
-                    "2 (world), 3 (camera), 4 (object)",
-                    space));
-  const int samples = inputs.get("env_samples").integer();
-  if (samples < 0 || samples > 65536)
-    throw InputError(fmt::format("env_samples {} is not in 0..65536", samples));
+  // coordinate_space and env_samples are in their table ranges (ShaderInputs checks them).
   return std::make_unique<MibBentNormalEnv>(inputs);
 }
 
@@ -119,10 +111,10 @@ const ShaderType& mibBentNormalEnvType() {
           shaderParam("environment",
                       "Environment node to look up; none: the material's environment, else the "
                       "scene environment."),
-          integerParam("coordinate_space", 2,
+          integerParam("coordinate_space", 2, {0, 4},
                        "Space of the bent normal: 0 none (taken as world), 1 by `matrix`, "
                        "2 world, 3 camera, 4 object (as output_mode of mib_amb_occlusion)."),
-          integerParam("env_samples", 1,
+          integerParam("env_samples", 1, {0, 65536},
                        "Environment lookups; <= 1 one lookup along the bent normal."),
           scalarParam("samples_spread", 0.f,
                       "Spread of the lookups around the bent normal: 0 a single direction, 1 "

@@ -3,7 +3,7 @@
 // that fades to the environment, per-sample edge weighting and dispersion.
 #include <algorithm>
 
-#include "passes/glossy_sampling.h"
+#include "passes/glossy_inputs.h"
 #include "passes/shader_types.h"
 #include "shading/shading_context.h"
 
@@ -19,23 +19,14 @@ class NoEnvironment final : public Shader {
 class MibGlossyReflection final : public Shader {
  public:
   MibGlossyReflection(const ShaderInputs& in, GlossyPattern pattern)
-      : base_(in.get("base_material")),
+      : glossy_(in),
+        base_(in.get("base_material")),
         reflectionColor_(in.get("reflection_color")),
-        maxDistance_(in.get("max_distance")),
-        falloff_(in.get("falloff")),
         environmentColor_(in.get("environment_color")),
         baseWeight_(in.get("reflection_base_weight")),
         edgeWeight_(in.get("reflection_edge_weight")),
-        edgeFactor_(in.get("edge_factor")),
         environment_(in.get("environment")),
-        samples_(in.get("samples")),
-        uSpread_(in.get("u_spread")),
-        vSpread_(in.get("v_spread")),
-        uAxis_(in.get("u_axis")),
-        vAxis_(in.get("v_axis")),
-        dispersion_(in.get("dispersion")),
         singleEnvSample_(in.get("single_env_sample").boolean()),
-        spectrum_(in.get("spectrum").value.colors),
         pattern_(pattern) {}
 
   bool writesLightingTerms() const override { return true; }
@@ -54,15 +45,14 @@ class MibGlossyReflection final : public Shader {
   Color reflection(ShadingContext& ctx) const {
     const float baseWeight = baseWeight_.scalar(ctx), edgeWeight = edgeWeight_.scalar(ctx);
     if (baseWeight <= 0.f && edgeWeight <= 0.f) return Color(0.f, 0.f, 0.f, 0.f);
-    const GlossySampling s =
-        glossySampling(ctx, samples_.integer(), uSpread_.scalar(ctx), vSpread_.scalar(ctx));
+    const GlossySetup setup = glossy_.setup(ctx);
+    const GlossySampling& s = setup.sampling;
     const SurfacePoint& hit = ctx.hit;
-    const TangentFrame frame =
-        glossyFrame(hit, s.uSpread != s.vSpread, uAxis_.vector(ctx), vAxis_.vector(ctx));
-    const float maxDistance = std::max(0.f, maxDistance_.scalar(ctx));
-    const float falloff = falloff_.scalar(ctx);
-    const float edgeFactor = edgeFactor_.scalar(ctx);
-    const float dispersion = std::clamp(dispersion_.scalar(ctx), 0.f, 1.f);
+    const TangentFrame& frame = setup.frame;
+    const float maxDistance = setup.maxDistance;
+    const float falloff = setup.falloff;
+    const float edgeFactor = setup.edgeFactor;
+    const float dispersion = setup.dispersion;
     const Shader* environment = environment_.link;  // else the material's, else the camera's
 
     // The context the rays start from: misses see this shader's environment
@@ -98,8 +88,7 @@ class MibGlossyReflection final : public Shader {
       }
       ++counted;
       const float w = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
-      const Color tint = dispersion > 0.f ? dispersionTint(spectrum_, dispersion, offset)
-                                          : Color(1.f, 1.f, 1.f, 1.f);
+      const Color tint = glossy_.tint(dispersion, offset);
       const TraceResult tr =
           ctx.scene().trace(from, d, RayKind::Reflection, maxDistance, glossyTraceId(nodeId(), i));
       float envShare = w;
@@ -124,11 +113,9 @@ class MibGlossyReflection final : public Shader {
            rgbProduct(envPart, environmentColor_.color(ctx));
   }
 
-  Input base_, reflectionColor_, maxDistance_, falloff_, environmentColor_, baseWeight_,
-      edgeWeight_, edgeFactor_, environment_, samples_, uSpread_, vSpread_, uAxis_, vAxis_,
-      dispersion_;
+  GlossyInputs glossy_;
+  Input base_, reflectionColor_, environmentColor_, baseWeight_, edgeWeight_, environment_;
   bool singleEnvSample_;
-  std::vector<Color> spectrum_;
   GlossyPattern pattern_;
   NoEnvironment noEnvironment_;
 };
@@ -147,21 +134,19 @@ const ShaderType& mibGlossyReflectionType() {
   static const ShaderType type{
       "mib_glossy_reflection",
       "Multi-sampled glossy reflection added on top of a base material.",
-      {
+      glossyParams({
           shaderParam("base_material", "Surface the reflections are added to (its own passes)."),
           colorParam("reflection_color", Color(0.f, 0.f, 0.f, 0.f),
                      "Multiplier of reflected objects."),
           scalarParam("max_distance", 0.f,
                       "Reach of reflection rays; 0 = unlimited. Hits fade to the environment "
                       "as their distance approaches it."),
-          scalarParam("falloff", 2.f,
-                      "Power of the fade: (1 - t / max_distance)^falloff; <= 0 means 2."),
+          glossyFalloffParam(),
           colorParam("environment_color", Color(0.f, 0.f, 0.f, 0.f),
                      "Multiplier of the environment seen by missing or faded rays."),
           scalarParam("reflection_base_weight", 0.2f, "Weight where the surface faces the ray."),
           scalarParam("reflection_edge_weight", 1.f, "Weight at grazing angles (edges)."),
-          scalarParam("edge_factor", 5.f,
-                      "Narrowness of the edge: edge = (1 + min(dot(I, n), 0))^edge_factor."),
+          glossyEdgeFactorParam(),
           shaderParam("environment",
                       "Environment for this shader; else the material's, else the scene's."),
           booleanParam("single_env_sample", true,
@@ -171,14 +156,7 @@ const ShaderType& mibGlossyReflectionType() {
           scalarParam("u_spread", 0.5f, "Normal perturbation along u."),
           scalarParam("v_spread", 0.5f,
                       "Normal perturbation along v; differing spreads are anisotropic."),
-          vectorParam("u_axis", Vec3(0.f),
-                      "Anisotropy u direction (world); 0 = dP/du, else the object's Z axis."),
-          vectorParam("v_axis", Vec3(0.f), "Anisotropy v direction (world); 0 = cross(N, u)."),
-          scalarParam("dispersion", 0.f,
-                      "Faux chromatic aberration, 0 (none) to 1 (the full spectrum)."),
-          colorArrayParam("spectrum", defaultGlossySpectrum(),
-                          "Colors of the dispersion \"rainbow\", interpolated linearly."),
-      },
+      }),
       create,
   };
   return type;

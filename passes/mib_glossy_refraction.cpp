@@ -3,7 +3,7 @@
 // with distance; a separate back material for rays that hit the back face.
 #include <algorithm>
 
-#include "passes/glossy_sampling.h"
+#include "passes/glossy_inputs.h"
 #include "passes/shader_types.h"
 #include "shading/shading_context.h"
 
@@ -13,24 +13,15 @@ namespace {
 class MibGlossyRefraction final : public Shader {
  public:
   MibGlossyRefraction(const ShaderInputs& in, GlossyPattern pattern)
-      : top_(in.get("top_material")),
+      : glossy_(in),
+        top_(in.get("top_material")),
         deep_(in.get("deep_material")),
         back_(in.get("back_material")),
         refractionColor_(in.get("refraction_color")),
-        maxDistance_(in.get("max_distance")),
-        falloff_(in.get("falloff")),
         baseWeight_(in.get("refraction_base_weight")),
         edgeWeight_(in.get("refraction_edge_weight")),
-        edgeFactor_(in.get("edge_factor")),
         ior_(in.get("ior")),
-        samples_(in.get("samples")),
-        uSpread_(in.get("u_spread")),
-        vSpread_(in.get("v_spread")),
-        uAxis_(in.get("u_axis")),
-        vAxis_(in.get("v_axis")),
-        dispersion_(in.get("dispersion")),
         reverseBack_(in.get("render_reverse_of_back_material").boolean()),
-        spectrum_(in.get("spectrum").value.colors),
         pattern_(pattern) {}
 
   bool writesLightingTerms() const override { return true; }
@@ -64,14 +55,13 @@ class MibGlossyRefraction final : public Shader {
     if (!perturbDirection && hit.backside) ior = 1.f / ior;
     const float eta = perturbDirection ? 1.f : 1.f / ior;
 
-    const GlossySampling s =
-        glossySampling(ctx, samples_.integer(), uSpread_.scalar(ctx), vSpread_.scalar(ctx));
-    const TangentFrame frame =
-        glossyFrame(hit, s.uSpread != s.vSpread, uAxis_.vector(ctx), vAxis_.vector(ctx));
-    const float maxDistance = std::max(0.f, maxDistance_.scalar(ctx));
-    const float falloff = falloff_.scalar(ctx);
-    const float edgeFactor = edgeFactor_.scalar(ctx);
-    const float dispersion = std::clamp(dispersion_.scalar(ctx), 0.f, 1.f);
+    const GlossySetup setup = glossy_.setup(ctx);
+    const GlossySampling& s = setup.sampling;
+    const TangentFrame& frame = setup.frame;
+    const float maxDistance = setup.maxDistance;
+    const float falloff = setup.falloff;
+    const float edgeFactor = setup.edgeFactor;
+    const float dispersion = setup.dispersion;
 
     ShadingContext from = ctx;
     from.setTermSink(nullptr);
@@ -105,8 +95,7 @@ class MibGlossyRefraction final : public Shader {
       }
       ++counted;
       const float w = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
-      const Color tint = dispersion > 0.f ? dispersionTint(spectrum_, dispersion, offset)
-                                          : Color(1.f, 1.f, 1.f, 1.f);
+      const Color tint = glossy_.tint(dispersion, offset);
       const TraceResult tr =
           ctx.scene().trace(from, d, RayKind::Refraction, maxDistance, glossyTraceId(nodeId(), i));
       if (tr.hit) {
@@ -131,10 +120,9 @@ class MibGlossyRefraction final : public Shader {
     return rgbProduct(work, refractionColor_.color(ctx));
   }
 
-  Input top_, deep_, back_, refractionColor_, maxDistance_, falloff_, baseWeight_, edgeWeight_,
-      edgeFactor_, ior_, samples_, uSpread_, vSpread_, uAxis_, vAxis_, dispersion_;
+  GlossyInputs glossy_;
+  Input top_, deep_, back_, refractionColor_, baseWeight_, edgeWeight_, ior_;
   bool reverseBack_;
-  std::vector<Color> spectrum_;
   GlossyPattern pattern_;
 };
 
@@ -152,7 +140,7 @@ const ShaderType& mibGlossyRefractionType() {
   static const ShaderType type{
       "mib_glossy_refraction",
       "Multi-sampled glossy refraction added on top of a top material, fading to a deep material.",
-      {
+      glossyParams({
           shaderParam("top_material", "Surface of the top layer, added as it is (its own passes)."),
           shaderParam("deep_material",
                       "Interior seen where refraction rays reach max_distance (max_distance > 0)."),
@@ -166,26 +154,17 @@ const ShaderType& mibGlossyRefractionType() {
           scalarParam("max_distance", 0.f,
                       "Reach of refraction rays; 0 = unlimited. Hits fade to deep_material as "
                       "their distance approaches it; misses are deep_material."),
-          scalarParam("falloff", 2.f,
-                      "Power of the fade: (1 - t / max_distance)^falloff; <= 0 means 2."),
+          glossyFalloffParam(),
           scalarParam("refraction_base_weight", 1.f, "Weight where the surface faces the ray."),
           scalarParam("refraction_edge_weight", 0.2f, "Weight at grazing angles (edges)."),
-          scalarParam("edge_factor", 5.f,
-                      "Narrowness of the edge: edge = (1 + min(dot(I, n), 0))^edge_factor."),
+          glossyEdgeFactorParam(),
           scalarParam("ior", 1.f,
                       "Index of refraction (inverted on the back side); 0 = perturb the ray "
                       "direction instead of the normal."),
           integerParam("samples", 16, "Glossy rays per shading point; 0 = one unperturbed ray."),
           scalarParam("u_spread", 0.5f, "Perturbation along u."),
           scalarParam("v_spread", 0.5f, "Perturbation along v; differing spreads are anisotropic."),
-          vectorParam("u_axis", Vec3(0.f),
-                      "Anisotropy u direction (world); 0 = dP/du, else the object's Z axis."),
-          vectorParam("v_axis", Vec3(0.f), "Anisotropy v direction (world); 0 = cross(N, u)."),
-          scalarParam("dispersion", 0.f,
-                      "Faux chromatic aberration, 0 (none) to 1 (the full spectrum)."),
-          colorArrayParam("spectrum", defaultGlossySpectrum(),
-                          "Colors of the dispersion \"rainbow\", interpolated linearly."),
-      },
+      }),
       create,
   };
   return type;

@@ -21,9 +21,6 @@ std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildCont
   desc.colorSpace = inputs.get("colorspace").value.string;
   desc.intensity = inputs.get("intensity").value.scalar;
   desc.rotationDegrees = inputs.get("rotation").value.scalar;
-  if (desc.type != "none" && desc.type != "constant" && desc.type != "latlong")
-    throw InputError(fmt::format("shader '{}': type '{}' is not one of none, constant, latlong",
-                                 node, desc.type));
   if (desc.type == "latlong" && desc.file.empty())
     throw InputError(fmt::format("shader '{}': a latlong environment needs `file`", node));
   const std::string directory = build.scene ? build.scene->directory : std::string();
@@ -41,11 +38,11 @@ const ShaderType& passforgeEnvironmentType() {
       "passforge_environment",
       "An environment (none, constant color or lat-long HDR image) as a shader node.",
       {
-          stringParam("type", "none",
+          choiceParam("type", "none", environmentTypes(),
                       "none (black, alpha 0), constant (`color`) or latlong (the image `file`)."),
           colorParam("color", Color(0.f, 0.f, 0.f, 0.f), "constant: the color."),
-          stringParam("file", "",
-                      "latlong: a lat-long (equirectangular) image; relative to the scene file."),
+          fileParam("file",
+                    "latlong: a lat-long (equirectangular) image; relative to the scene file."),
           stringParam("colorspace", "",
                       "Color space of the image; \"\" = the config's file rules, \"raw\" = none."),
           scalarParam("intensity", 1.f, "Multiplier."),

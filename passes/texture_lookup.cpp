@@ -126,15 +126,16 @@ const ShaderType& textureLookupType() {
       "texture_lookup",
       "Filtered, mip-mapped image lookup in the working space (color) or raw (data).",
       {
-          stringParam("file", "", "Image file; relative paths are relative to the scene file."),
+          fileParam("file", "Image file; relative paths are relative to the scene file."),
           stringParam("colorspace", "",
                       "Color space of the file; \"\" = the config's file rules, \"raw\" (or any "
                       "data space) = no conversion."),
           booleanParam("data", false, "Data texture (normals, masks): values stay raw."),
-          stringParam("wrap", "periodic", "Outside [0,1]: periodic, clamp, black or mirror."),
-          stringParam("filter", "smartcubic",
+          choiceParam("wrap", "periodic", {"periodic", "clamp", "black", "mirror"},
+                      "Outside [0,1]: periodic, clamp, black or mirror."),
+          choiceParam("filter", "smartcubic", {"smartcubic", "bicubic", "bilinear", "closest"},
                       "Interpolation within a mip level: smartcubic, bicubic, bilinear, closest."),
-          stringParam("projection", "uv",
+          choiceParam("projection", "uv", {"uv", "planar_xy", "planar_xz", "planar_yz"},
                       "Coordinates: the surface uv, or planar_xy / planar_xz / planar_yz of the "
                       "object-space position."),
           vectorParam("uv_scale", Vec3(1.f, 1.f, 0.f), "Multiplies the coordinates (x, y)."),

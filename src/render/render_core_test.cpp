@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "passes/shader_types.h"
 #include "render/pass_layout.h"
 #include "render/render_job.h"
 #include "scene/scene_builder.h"
@@ -157,6 +158,29 @@ TEST(PassLayout, GroupsExpandAndUnknownPassesAreErrors) {
     EXPECT_NE(std::string(e.what()).find("unknown pass 'difuse'"), std::string::npos);
   }
   EXPECT_THROW(PassLayout::resolve({{"depth"}, {{"depth", PixelType::Half}}, {}}), InputError);
+}
+
+TEST(GeneratedMaterials, PhongLiteralsMustNameDeclaredParameters) {
+  // The builder fills generated mib_illum_phong nodes (OBJ materials, the
+  // default material) by parameter name; building them must not throw.
+  SceneDesc d = testing::cornellTestScene(8, 6, 1);
+  d.instances[1].material.clear();  // the ball gets the default material
+  EXPECT_NO_THROW(buildScene(d, testing::testShaders()));
+
+  const std::vector<ParamDecl>& phong = mibIllumPhongType().params;
+  std::vector<Input> in = literalInputs(phong, {{"exponent", ParamValue::ofScalar(3.f)}});
+  ASSERT_EQ(in.size(), phong.size());
+  for (size_t i = 0; i < phong.size(); ++i) {
+    EXPECT_FALSE(in[i].isSet);
+    if (phong[i].name == "exponent")
+      EXPECT_EQ(in[i].value.scalar, 3.f);
+    else
+      EXPECT_EQ(in[i].value.describe(), phong[i].defaultValue.describe()) << phong[i].name;
+  }
+  // A renamed or retyped parameter is an error, not a value silently left at its default.
+  EXPECT_THROW(literalInputs(phong, {{"specular_exponent", ParamValue::ofScalar(3.f)}}),
+               std::logic_error);
+  EXPECT_THROW(literalInputs(phong, {{"exponent", ParamValue::ofInteger(3)}}), std::logic_error);
 }
 
 }  // namespace

@@ -128,17 +128,13 @@ class Builder {
                           const Color& specular, float exponent) {
     const ShaderType* type = registry_.find("mib_illum_phong");
     if (!type) throw RuntimeError("built-in shader mib_illum_phong is missing");
-    std::vector<Input> inputs;
-    for (const ParamDecl& decl : type->params) {
-      Input in;
-      in.value = decl.defaultValue;
-      if (decl.name == "ambient") in.value.color = ambient;
-      if (decl.name == "diffuse") in.value.color = diffuse;
-      if (decl.name == "specular") in.value.color = specular;
-      if (decl.name == "exponent") in.value.scalar = exponent;
-      if (decl.name == "mode") in.value.integer = 4;  // the instance's (or every) light
-      inputs.push_back(std::move(in));
-    }
+    std::vector<Input> inputs = literalInputs(
+        type->params,
+        {{"ambient", ParamValue::ofColor(ambient.r, ambient.g, ambient.b, ambient.a)},
+         {"diffuse", ParamValue::ofColor(diffuse.r, diffuse.g, diffuse.b, diffuse.a)},
+         {"specular", ParamValue::ofColor(specular.r, specular.g, specular.b, specular.a)},
+         {"exponent", ParamValue::ofScalar(exponent)},
+         {"mode", ParamValue::ofInteger(4)}});  // the instance's (or every) light
     auto shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
     shader->setIdentity(name, nodeIdOf(name));
     return scene_->addShader(std::move(shader));

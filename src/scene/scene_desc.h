@@ -43,6 +43,13 @@ struct CameraDesc {
   SourceLocation where;
 };
 
+// The environment types: the scene's `environment` section and the
+// passforge_environment node (its `type` choices) accept exactly these.
+inline const std::vector<std::string>& environmentTypes() {
+  static const std::vector<std::string> types{"none", "constant", "latlong"};
+  return types;
+}
+
 // The scene ("camera") environment, also usable as a shader node.
 struct EnvironmentDesc {
   std::string type = "none";  // none, constant, latlong

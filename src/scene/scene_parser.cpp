@@ -298,7 +298,7 @@ class SceneParser {
                    {"type", "color", "file", "colorspace", "intensity", "rotation"});
     EnvironmentDesc e;
     e.where = n.where();
-    if (n.has("type")) e.type = n["type"].choice({"none", "constant", "latlong"});
+    if (n.has("type")) e.type = n["type"].choice(environmentTypes());
     n.read("color", e.color);
     if (n.has("file")) e.file = readExistingFile(n["file"], refs_.directory);
     n.read("colorspace", e.colorSpace);

@@ -25,7 +25,19 @@ const ShaderType kEveryType{
      integerParam("integer", 3, ""), booleanParam("boolean", false, ""),
      vectorParam("vector", Vec3(0.f, 0.f, 1.f), ""), transformParam("matrix", ""),
      shaderParam("input", ""), lightArrayParam("lights", ""), colorArrayParam("colors", {}, ""),
-     stringParam("file", "", ""), stringParam("colorspace", "", "")},
+     fileParam("file", ""), stringParam("colorspace", "", "")},
+    nullptr};
+
+// Parameters with table-driven constraints: choices and ranges.
+const ShaderType kConstrained{
+    "test_constrained",
+    "choices and ranges",
+    {choiceParam("wrap", "clamp", {"clamp", "mirror"}, ""), integerParam("samples", 4, {1, 64}, ""),
+     [] {
+       ParamDecl d = scalarParam("weight", 0.5f, "");
+       d.range = ParamRange{0.0, 1.0};
+       return d;
+     }()},
     nullptr};
 
 // Mirrors of the real tables the bad-scene corpus relies on (names and types).
@@ -50,7 +62,8 @@ const ShaderType kOcclusionMirror{
     nullptr};
 
 const ShaderRegistry& testShaders() {
-  static const ShaderRegistry registry({&kEveryType, &kPhongMirror, &kOcclusionMirror});
+  static const ShaderRegistry registry(
+      {&kEveryType, &kPhongMirror, &kOcclusionMirror, &kConstrained});
   return registry;
 }
 
@@ -365,6 +378,52 @@ TEST_F(SceneParserTest, ShaderParamsOfEveryType) {
   EXPECT_EQ(c.at("vector").connection, "n");
   EXPECT_EQ(c.at("integer").value.integer, 2);  // integral written as a float
   EXPECT_TRUE(s.shaders[0].params.empty());     // defaults stay in the table
+}
+
+TEST_F(SceneParserTest, ChoicesAndRangesComeFromTheTable) {
+  SceneDesc s = parse(R"({"shaders": [{"name": "n", "type": "test_constrained",
+    "params": {"wrap": "mirror", "samples": 64, "weight": 0}}]})");
+  EXPECT_EQ(s.shaders[0].params.at("wrap").value.string, "mirror");
+  EXPECT_EQ(s.shaders[0].params.at("samples").value.integer, 64);
+
+  struct Case {
+    std::string params, jsonPath, fragment;
+  };
+  for (const Case& c : std::vector<Case>{
+           {R"({"wrap": "mirorr"})", "/shaders/0/params/wrap",
+            "unknown value \"mirorr\" (did you mean \"mirror\"?); expected one of: clamp, "
+            "mirror"},
+           {R"({"samples": 0})", "/shaders/0/params/samples", "samples 0 is not in [1, 64]"},
+           {R"({"samples": 65})", "/shaders/0/params/samples", "samples 65 is not in [1, 64]"},
+           {R"({"weight": 1.5})", "/shaders/0/params/weight", "weight 1.5 is not in [0, 1]"},
+       }) {
+    const std::string scene =
+        R"({"shaders": [{"name": "n", "type": "test_constrained", "params": )" + c.params + "}]}";
+    InputError e = parseError(scene);
+    EXPECT_EQ(e.where().jsonPath, c.jsonPath) << c.params;
+    EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos)
+        << c.params << " gave: " << e.what();
+  }
+  // The same table check guards inputs that do not come from a scene file.
+  std::vector<Input> inputs = literalInputs(kConstrained.params, {});
+  inputs[1].value.integer = 0;
+  try {
+    ShaderInputs("node", kConstrained.params, inputs);
+    FAIL() << "samples 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "shader 'node': samples 0 is not in [1, 64]");
+  }
+}
+
+TEST_F(SceneParserTest, FileParametersMustNameAnExistingFile) {
+  InputError e = parseError(R"({"shaders": [{"name": "n", "type": "test_every_type",
+    "params": {"file": "assets/missing.png"}}]})");
+  EXPECT_EQ(e.where().jsonPath, "/shaders/0/params/file");
+  EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what();
+  // Only the file type is checked: another string parameter may name anything.
+  SceneDesc s = parse(R"({"shaders": [{"name": "n", "type": "test_every_type",
+    "params": {"colorspace": "assets/missing.png"}}]})");
+  EXPECT_EQ(s.shaders[0].params.at("colorspace").value.string, "assets/missing.png");
 }
 
 TEST_F(SceneParserTest, OverridesApplyBeforeParsing) {

@@ -59,10 +59,15 @@ ParamBinding readBinding(const JsonNode& node, const ParamDecl& decl, const Scen
       for (size_t i = 0; i < node.size(); ++i) b.value.colors.push_back(node[i].color());
       break;
     case ParamType::String:
-      // Texture-like nodes name their image "file": checked like every other scene file.
-      b.value.string = decl.name == "file" ? readExistingFile(node, refs.directory) : node.string();
+      b.value.string = decl.choices.empty() ? node.string() : node.choice(decl.choices);
+      break;
+    case ParamType::File:
+      b.value.string = readExistingFile(node, refs.directory);
       break;
   }
+  // The table's range (choices were checked above, with a did-you-mean).
+  const std::string outside = paramValueError(decl, b.value);
+  if (!outside.empty()) node.fail(outside);
   return b;
 }
 

@@ -1,6 +1,9 @@
 #include "shading/param.h"
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 
 namespace pf {
 
@@ -26,6 +29,8 @@ const char* toString(ParamType t) {
       return "array color";
     case ParamType::String:
       return "string";
+    case ParamType::File:
+      return "file";
   }
   return "?";
 }
@@ -90,53 +95,109 @@ std::string ParamValue::describe() const {
     case ParamType::ColorArray:
       return colors.empty() ? "[]" : fmt::format("{} colors", colors.size());
     case ParamType::String:
+    case ParamType::File:
       return "\"" + string + "\"";
   }
+  return "";
+}
+
+std::string paramValueError(const ParamDecl& d, const ParamValue& v) {
+  if (d.type == ParamType::String && !d.choices.empty() &&
+      std::find(d.choices.begin(), d.choices.end(), v.string) == d.choices.end())
+    return fmt::format("{} \"{}\" is not one of {}", d.name, v.string, fmt::join(d.choices, ", "));
+  if (d.range && (d.type == ParamType::Integer || d.type == ParamType::Scalar)) {
+    const double x = d.type == ParamType::Integer ? v.integer : v.scalar;
+    if (!(x >= d.range->min && x <= d.range->max))
+      return fmt::format("{} {} is not in [{}, {}]", d.name, x, d.range->min, d.range->max);
+  }
+  return "";
+}
+
+std::string constraintText(const ParamDecl& d) {
+  if (!d.choices.empty()) return fmt::format("one of {}", fmt::join(d.choices, ", "));
+  if (d.range) return fmt::format("in [{}, {}]", d.range->min, d.range->max);
   return "";
 }
 
 ParamDecl colorParam(std::string name, Color def, std::string doc) {
   ParamValue v = ParamValue::ofType(ParamType::Color);
   v.color = def;
-  return {std::move(name), ParamType::Color, v, std::move(doc)};
+  return {
+      .name = std::move(name), .type = ParamType::Color, .defaultValue = v, .doc = std::move(doc)};
 }
 ParamDecl scalarParam(std::string name, float def, std::string doc) {
-  return {std::move(name), ParamType::Scalar, ParamValue::ofScalar(def), std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::Scalar,
+          .defaultValue = ParamValue::ofScalar(def),
+          .doc = std::move(doc)};
 }
 ParamDecl integerParam(std::string name, int def, std::string doc) {
-  return {std::move(name), ParamType::Integer, ParamValue::ofInteger(def), std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::Integer,
+          .defaultValue = ParamValue::ofInteger(def),
+          .doc = std::move(doc)};
 }
 ParamDecl booleanParam(std::string name, bool def, std::string doc) {
-  return {std::move(name), ParamType::Boolean, ParamValue::ofBoolean(def), std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::Boolean,
+          .defaultValue = ParamValue::ofBoolean(def),
+          .doc = std::move(doc)};
 }
 ParamDecl vectorParam(std::string name, Vec3 def, std::string doc) {
-  return {std::move(name), ParamType::Vector, ParamValue::ofVector(def.x, def.y, def.z),
-          std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::Vector,
+          .defaultValue = ParamValue::ofVector(def.x, def.y, def.z),
+          .doc = std::move(doc)};
 }
 ParamDecl transformParam(std::string name, std::string doc) {
-  return {std::move(name), ParamType::Transform, ParamValue::ofType(ParamType::Transform),
-          std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::Transform,
+          .defaultValue = ParamValue::ofType(ParamType::Transform),
+          .doc = std::move(doc)};
 }
 ParamDecl shaderParam(std::string name, std::string doc) {
-  return {std::move(name), ParamType::Shader, ParamValue::ofType(ParamType::Shader),
-          std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::Shader,
+          .defaultValue = ParamValue::ofType(ParamType::Shader),
+          .doc = std::move(doc)};
 }
 ParamDecl lightArrayParam(std::string name, std::string doc) {
-  return {std::move(name), ParamType::LightArray, ParamValue::ofType(ParamType::LightArray),
-          std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::LightArray,
+          .defaultValue = ParamValue::ofType(ParamType::LightArray),
+          .doc = std::move(doc)};
 }
 ParamDecl colorArrayParam(std::string name, std::vector<Color> def, std::string doc) {
   ParamValue v = ParamValue::ofType(ParamType::ColorArray);
   v.colors = std::move(def);
-  return {std::move(name), ParamType::ColorArray, v, std::move(doc)};
+  return {.name = std::move(name),
+          .type = ParamType::ColorArray,
+          .defaultValue = v,
+          .doc = std::move(doc)};
 }
 
-}  // namespace pf
-
-namespace pf {
 ParamDecl stringParam(std::string name, std::string def, std::string doc) {
   ParamValue v = ParamValue::ofType(ParamType::String);
   v.string = std::move(def);
-  return {std::move(name), ParamType::String, v, std::move(doc)};
+  return {
+      .name = std::move(name), .type = ParamType::String, .defaultValue = v, .doc = std::move(doc)};
 }
+ParamDecl choiceParam(std::string name, std::string def, std::vector<std::string> choices,
+                      std::string doc) {
+  ParamDecl d = stringParam(std::move(name), std::move(def), std::move(doc));
+  d.choices = std::move(choices);
+  return d;
+}
+ParamDecl fileParam(std::string name, std::string doc) {
+  return {.name = std::move(name),
+          .type = ParamType::File,
+          .defaultValue = ParamValue::ofType(ParamType::File),
+          .doc = std::move(doc)};
+}
+ParamDecl integerParam(std::string name, int def, ParamRange range, std::string doc) {
+  ParamDecl d = integerParam(std::move(name), def, std::move(doc));
+  d.range = range;
+  return d;
+}
+
 }  // namespace pf

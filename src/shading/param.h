@@ -1,7 +1,8 @@
 // Shader parameter declarations: the single table per shader that drives scene
-// parsing, validation, `passforge shaders` listings and docs/shaders.md.
+// parsing, validation, `passforge shaders` listings and docs/shader-reference.md.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,8 @@ enum class ParamType {
   Shader,      // the name of another shader node
   LightArray,  // names of lights
   ColorArray,
-  String,  // file names, color space names (texture nodes)
+  String,  // color space names, keywords (see ParamDecl::choices)
+  File,    // a file name, resolved against the scene file's folder; must exist
 };
 
 const char* toString(ParamType t);
@@ -50,12 +52,27 @@ struct ParamValue {
   std::string describe() const;           // for docs and errors
 };
 
+// Inclusive bounds of an Integer or Scalar parameter.
+struct ParamRange {
+  double min;
+  double max;
+};
+
 struct ParamDecl {
   std::string name;
   ParamType type;
   ParamValue defaultValue;
   std::string doc;
+  std::vector<std::string> choices = {};           // String: the values allowed (empty: any)
+  std::optional<ParamRange> range = std::nullopt;  // Integer, Scalar: the values allowed
 };
+
+// Why `v` is not a value `d` allows (its choices or range), e.g.
+// "samples 0 is not in [1, 65536]"; "" when it is. Scene parsing reports this
+// at the value's location; ShaderInputs throws it for any other source.
+std::string paramValueError(const ParamDecl& d, const ParamValue& v);
+// The constraint for docs: "one of a, b, c", "in [0, 4]", or "" when none.
+std::string constraintText(const ParamDecl& d);
 
 // Helpers to write parameter tables compactly.
 ParamDecl colorParam(std::string name, Color def, std::string doc);
@@ -68,5 +85,9 @@ ParamDecl shaderParam(std::string name, std::string doc);
 ParamDecl lightArrayParam(std::string name, std::string doc);
 ParamDecl colorArrayParam(std::string name, std::vector<Color> def, std::string doc);
 ParamDecl stringParam(std::string name, std::string def, std::string doc);
+ParamDecl choiceParam(std::string name, std::string def, std::vector<std::string> choices,
+                      std::string doc);
+ParamDecl fileParam(std::string name, std::string doc);
+ParamDecl integerParam(std::string name, int def, ParamRange range, std::string doc);
 
 }  // namespace pf

@@ -36,8 +36,10 @@ struct Input {
 
 class ShaderInputs {
  public:
-  ShaderInputs(std::string nodeName, const std::vector<ParamDecl>& decls, std::vector<Input> inputs)
-      : nodeName_(std::move(nodeName)), decls_(&decls), inputs_(std::move(inputs)) {}
+  // Throws InputError ("shader '<node>': ...") when a literal is outside its
+  // declaration's choices or range (paramValueError): factories never see one.
+  ShaderInputs(std::string nodeName, const std::vector<ParamDecl>& decls,
+               std::vector<Input> inputs);
   // `name` must be in the shader's table (a programming error otherwise).
   // ShaderInputs lives only while the factory runs: shaders keep copies.
   const Input& get(std::string_view name) const;
@@ -48,6 +50,18 @@ class ShaderInputs {
   const std::vector<ParamDecl>* decls_;
   std::vector<Input> inputs_;
 };
+
+// Inputs for a node generated in code rather than read from a scene: every
+// parameter at its default, then `literals` by name (isSet stays false). A
+// name the table does not declare, or a value of another type, throws
+// std::logic_error: renaming a parameter breaks the code that fills it at its
+// first run instead of leaving the value silently at its default.
+struct NamedLiteral {
+  std::string name;
+  ParamValue value;
+};
+std::vector<Input> literalInputs(const std::vector<ParamDecl>& decls,
+                                 const std::vector<NamedLiteral>& literals);
 
 // What a shader factory may use besides its inputs.
 struct ShaderBuildContext {

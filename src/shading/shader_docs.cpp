@@ -12,6 +12,13 @@ std::string defaultText(const ParamDecl& p) {
   return d.empty() ? "\"\"" : d;
 }
 
+// "integer", or with the table's constraint: "string, one of a, b", "integer in [0, 4]".
+std::string typeText(const ParamDecl& p) {
+  const std::string constraint = constraintText(p);
+  if (constraint.empty()) return toString(p.type);
+  return fmt::format("{}{} {}", toString(p.type), p.choices.empty() ? "" : ",", constraint);
+}
+
 }  // namespace
 
 std::string shaderReferenceMarkdown(const ShaderRegistry& registry) {
@@ -28,8 +35,7 @@ std::string shaderReferenceMarkdown(const ShaderRegistry& registry) {
     }
     out += "| parameter | type | default | meaning |\n|---|---|---|---|\n";
     for (const ParamDecl& p : t->params)
-      out +=
-          fmt::format("| `{}` | {} | {} | {} |\n", p.name, toString(p.type), defaultText(p), p.doc);
+      out += fmt::format("| `{}` | {} | {} | {} |\n", p.name, typeText(p), defaultText(p), p.doc);
   }
   return out;
 }
@@ -49,8 +55,8 @@ std::string shaderListing(const ShaderRegistry& registry, const std::string& nam
   }
   out += fmt::format("{}: {}\n\n", t->name, t->summary);
   for (const ParamDecl& p : t->params)
-    out += fmt::format("  {:<26} {:<12} default {:<14} {}\n", p.name, toString(p.type),
-                       defaultText(p), p.doc);
+    out += fmt::format("  {:<26} {:<12} default {:<14} {}\n", p.name, typeText(p), defaultText(p),
+                       p.doc);
   return out;
 }
 
