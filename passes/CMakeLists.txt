@@ -10,6 +10,7 @@ pf_add_room(passes ROOMS render scene shading io core SOURCES
   mib_illum_blinn.cpp
   texture_lookup.cpp
   glossy_sampling.cpp
+  glossy_inputs.cpp
   mib_glossy_reflection.cpp
   mib_glossy_refraction.cpp
   passforge_environment.cpp
@@ -19,6 +20,7 @@ pf_add_room(passes ROOMS render scene shading io core SOURCES
 )
 pf_add_test(passes_test LINKS pf_passes SOURCES
   illumination_test.cpp
+  shaders_doc_test.cpp
   texture_lookup_test.cpp
   glossy_reflection_test.cpp
   glossy_refraction_test.cpp
