@@ -29,6 +29,17 @@ add_test(NAME render_cli_bad_resolution_exits_2
   COMMAND sh -c "\"$1\" render examples/cornell.json --resolution 0x10 -o /tmp/pf-never.exr; test $? -eq 2"
           sh $<TARGET_FILE:passforge>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Resolutions sscanf used to accept (trailing junk, a third size, an int overflow) and one
+# over the scene's 2^28-pixel limit: each exits 2 with the reason and writes nothing.
+foreach(bad 10x10x10 32x24junk 4294967328x24 65536x65536 8x-8 " 8x8")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  add_test(NAME render_cli_resolution_${id}_exits_2
+    COMMAND sh -c "\"$1\" render examples/cornell.json --resolution \"$2\" -o /tmp/pf-never-res.exr 2>&1; code=$?; test $code -eq 2 && test ! -e /tmp/pf-never-res.exr || echo WRONG-EXIT-OR-FILE" sh $<TARGET_FILE:passforge> "${bad}"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(render_cli_resolution_${id}_exits_2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "passforge: error: .*(is not WIDTHxHEIGHT|too many pixels)"
+    FAIL_REGULAR_EXPRESSION "WRONG-EXIT-OR-FILE")
+endforeach()
 add_test(NAME comp_cli_errors
   COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge>
           -DWORK=${CMAKE_BINARY_DIR}/comp-cli-errors
@@ -55,3 +66,32 @@ add_test(NAME comp_cli_verbose_names_fast_path_fallbacks
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(comp_cli_verbose_names_fast_path_fallbacks PROPERTIES
   PASS_REGULAR_EXPRESSION "note: read '[^']*in.exr' through OpenImageIO, not the fast path: part 0: its compression is not none, zips or zip")
+
+# A legal EXR whose `owner` string is Latin-1 (older tools write them): info --json and
+# diff --json write U+FFFD for the byte instead of failing on invalid UTF-8.
+find_program(OIIOTOOL_EXECUTABLE oiiotool)
+if(OIIOTOOL_EXECUTABLE)
+  add_test(NAME latin1_header_string_reads_in_info_and_diff_json
+    COMMAND sh -c "rm -rf \"$3\" && mkdir -p \"$3\" && \"$2\" --create 4x4 3 --attrib owner \"$(printf 'caf\\351')\" -o \"$3/latin1.exr\" && \"$1\" info --json \"$3/latin1.exr\" > \"$3/info.json\" && \"$1\" diff \"$3/latin1.exr\" \"$3/latin1.exr\" --json \"$3/diff.json\" -q && grep -q \"$(printf 'caf\\357\\277\\275')\" \"$3/info.json\" && echo LATIN1-OK"
+            sh $<TARGET_FILE:passforge> ${OIIOTOOL_EXECUTABLE} ${CMAKE_BINARY_DIR}/test-out/latin1
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(latin1_header_string_reads_in_info_and_diff_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "LATIN1-OK")
+endif()
+
+# Usage errors of the command line carry the same prefix as every other error, and exit 2.
+add_test(NAME cli_usage_error_has_the_error_prefix
+  COMMAND sh -c "\"$1\" render examples/cornell.json --no-such-option 2>&1; test $? -eq 2 || echo WRONG-EXIT"
+          sh $<TARGET_FILE:passforge>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_usage_error_has_the_error_prefix PROPERTIES
+  PASS_REGULAR_EXPRESSION "^passforge: error: The following argument was not expected: --no-such-option"
+  FAIL_REGULAR_EXPRESSION "WRONG-EXIT")
+
+# A mistyped shader name suggests the closest one.
+add_test(NAME shaders_unknown_name_suggests_the_closest
+  COMMAND sh -c "\"$1\" shaders mib_illum_phon 2>&1; test $? -eq 2 || echo WRONG-EXIT"
+          sh $<TARGET_FILE:passforge>)
+set_tests_properties(shaders_unknown_name_suggests_the_closest PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown shader type 'mib_illum_phon' \\(did you mean \"mib_illum_phong\"\\?\\)"
+  FAIL_REGULAR_EXPRESSION "WRONG-EXIT")

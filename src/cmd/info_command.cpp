@@ -42,7 +42,8 @@ CommandAction setupInfoCommand(CLI::App& sub) {
     }
     nlohmann::json description = describeExr(*file);
     if (options->json)
-      fmt::print("{}\n", description.dump(2));
+      // Header strings of older tools may be Latin-1: invalid UTF-8 bytes print as U+FFFD.
+      fmt::print("{}\n", description.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
     else
       fmt::print("{}", formatExrDescription(description));
     return 0;

@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
                "pass-wise diff for multilayer OpenEXR"};
   app.set_version_flag("--version", "passforge " PASSFORGE_VERSION);
   app.require_subcommand(1);
+  // Usage errors read like every other error (subcommands copy this when added).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "passforge: error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
+  });
   app.footer(
       "Run 'passforge <command> --help' for a command's options.\n"
       "Exit codes: 0 success, 1 runtime failure, 2 bad input (usage, scene, recipe);\n"

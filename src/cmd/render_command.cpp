@@ -1,9 +1,11 @@
 // passforge render: scene file -> multilayer EXR + color-managed preview.
 #include <fmt/core.h>
 
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "cmd/command.h"
 #include "core/error.h"
@@ -31,17 +33,34 @@ struct RenderArgs {
   bool quiet = false;
 };
 
-void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
+// "WIDTHxHEIGHT", both whole numbers from 1 to 65536 and nothing else.
+void parseResolution(const std::string& text, int& width, int& height) {
+  const size_t x = text.find_first_of("xX");
+  auto whole = [](std::string_view digits, int& out) {
+    const char* end = digits.data() + digits.size();
+    auto [stop, ec] = std::from_chars(digits.data(), end, out);
+    return !digits.empty() && digits.front() != '-' && ec == std::errc() && stop == end &&
+           out >= 1 && out <= 65536;
+  };
+  if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), width) ||
+      !whole(std::string_view(text).substr(x + 1), height))
+    throw InputError("--resolution '" + text + "' is not WIDTHxHEIGHT with sizes from 1 to 65536");
+}
+
+// --resolution becomes options.width/height overrides, so the scene's own limits (the
+// pixel count) judge it exactly as they judge the scene file.
+std::vector<std::string> overridesWithResolution(const RenderArgs& args) {
+  std::vector<std::string> overrides = args.overrides;
   if (!args.resolution.empty()) {
-    int w = 0, h = 0;
-    char x = 0;
-    if (std::sscanf(args.resolution.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') ||
-        w <= 0 || h <= 0 || w > 65536 || h > 65536)
-      throw InputError("--resolution '" + args.resolution +
-                       "' is not WIDTHxHEIGHT with sizes from 1 to 65536");
-    desc.options.width = w;
-    desc.options.height = h;
+    int width = 0, height = 0;
+    parseResolution(args.resolution, width, height);
+    overrides.push_back(fmt::format("options.width={}", width));
+    overrides.push_back(fmt::format("options.height={}", height));
   }
+  return overrides;
+}
+
+void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
   if (args.samples != 0) {
     if (args.samples < 0 || args.samples > 65536)
       throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
@@ -75,7 +94,7 @@ int runRender(const RenderArgs& args) {
     return std::chrono::duration<double>(Clock::now() - since).count();
   };
 
-  SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders());
+  SceneDesc desc = loadSceneFile(args.scene, overridesWithResolution(args), builtinShaders());
   applyCommandLine(args, desc);
   ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
   validateExrWriteOptions(exrOptions);

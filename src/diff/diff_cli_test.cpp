@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -132,6 +133,25 @@ TEST_F(DiffCli, UpdateAcceptsTheNewRender) {
   EXPECT_EQ(diffAgainst(changed, "--update").code, 0);
   EXPECT_EQ(slurp(dir.file("ref.exr")), slurp(dir.file("new.exr")));
   EXPECT_EQ(diffAgainst(changed).code, 0);
+}
+
+TEST_F(DiffCli, UpdateRefusesToCreateAReferenceFromAnUnreadableFile) {
+  std::ofstream(dir.file("garbage.exr"), std::ios::binary) << "not an EXR at all";
+  const std::string whole = slurp(dir.file("ref.exr"));
+  std::ofstream(dir.file("truncated.exr"), std::ios::binary) << whole.substr(0, whole.size() / 2);
+  for (const char* bad : {"garbage.exr", "truncated.exr"}) {
+    const ProcessResult r =
+        passforge("diff " + dir.file("missing-ref.exr") + " " + dir.file(bad) + " --update");
+    EXPECT_EQ(r.code, 4) << bad << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("created reference"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("missing-ref.exr"))) << bad;
+  }
+  EXPECT_EQ(passforge("diff " + dir.file("missing-ref.exr") + " " + dir.file("ref.exr") +
+                      " --update")
+                .code,
+            0);
+  EXPECT_EQ(slurp(dir.file("missing-ref.exr")), whole);
 }
 
 }  // namespace

@@ -51,8 +51,9 @@ int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream&
   std::error_code ec;
   const bool referenceExists = std::filesystem::exists(o.reference, ec);
   if (o.update && !referenceExists) {
-    // A new scene: its first render becomes the reference.
+    // A new scene: its first render becomes the reference, once it reads back whole.
     try {
+      checkWholeExr(o.actual);
       copyOverReference(o.actual, o.reference);
     } catch (const RuntimeError& e) {
       err << "passforge diff: error: " << e.what() << "\n";

@@ -186,7 +186,10 @@ json diffReportJson(const DiffResult& r, bool warnIsError) {
 }
 
 void writeDiffJson(const std::string& path, const DiffResult& r, bool warnIsError) {
-  writeTextAtomically(path, diffReportJson(r, warnIsError).dump(2) + "\n");
+  // Header strings of older tools may be Latin-1: invalid UTF-8 bytes are written as U+FFFD.
+  writeTextAtomically(
+      path, diffReportJson(r, warnIsError).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                "\n");
 }
 
 }  // namespace pf

@@ -3,9 +3,13 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "core/error.h"
+#include "io/exr_reader.h"
 
 namespace pf {
 
@@ -20,6 +24,19 @@ bool referenceNeedsUpdate(const DiffResult& r, bool referenceExists) {
   for (const LayerResult& layer : r.layers)
     if (layer.status == DiffStatus::Skipped || !layer.identical) return true;
   return false;
+}
+
+void checkWholeExr(const std::string& path) {
+  const std::unique_ptr<ExrFile> file = ExrFile::open(path);
+  if (file->layers().empty()) throw RuntimeError(fmt::format("'{}' has no layers", path));
+  constexpr int kRows = 64;  // bounded memory whatever the file's size
+  std::vector<float> rows;
+  for (const LayerInfo& layer : file->layers())
+    for (const ChannelInfo& channel : layer.channels) {
+      const int height = file->parts()[size_t(channel.part)].dataHeight;
+      for (int y = 0; y < height; y += kRows)
+        file->readChannels({&channel}, y, std::min(y + kRows, height), rows);
+    }
 }
 
 void copyOverReference(const std::string& newPath, const std::string& referencePath) {

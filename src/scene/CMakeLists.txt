@@ -6,4 +6,4 @@ pf_add_room(scene ROOMS shading io core SOURCES
   shader_params_parser.cpp
 )
 # The parser tests read scenes against the built-in shader tables (passes links scene).
-pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp)
+pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp)

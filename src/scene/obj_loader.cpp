@@ -1,3 +1,5 @@
+// Wavefront OBJ/MTL into triangle meshes and phong materials (tinyobjloader), every index
+// checked against what the file declares.
 #include "scene/obj_loader.h"
 
 #include <tiny_obj_loader.h>
@@ -12,6 +14,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A regular file of at most kMaxObjFileBytes: a device or FIFO (`mtllib /dev/zero`) would
+// be read forever, and a larger file is not a mesh anyone renders here.
+bool isReadableInput(const fs::path& path, std::string& why) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    why = "not a regular file";
+    return false;
+  }
+  const uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > kMaxObjFileBytes) {
+    why = ec ? "cannot read its size"
+             : "larger than " + std::to_string(kMaxObjFileBytes >> 20) + " MiB";
+    return false;
+  }
+  return true;
+}
+
 // Resolves mtllib relative to the OBJ, falling back to the bare file name.
 class BesideObjMaterialReader : public tinyobj::MaterialReader {
  public:
@@ -21,6 +40,13 @@ class BesideObjMaterialReader : public tinyobj::MaterialReader {
                   std::map<std::string, int>* matMap, std::string* warn,
                   std::string* err) override {
     for (const fs::path& candidate : {dir_ / matId, dir_ / fs::path(matId).filename()}) {
+      std::error_code ec;
+      if (!fs::exists(candidate, ec)) continue;
+      std::string why;
+      if (!isReadableInput(candidate, why)) {
+        if (err) *err += "material library '" + candidate.string() + "': " + why + "\n";
+        return false;
+      }
       std::ifstream in(candidate);
       if (!in) continue;
       tinyobj::LoadMtl(matMap, materials, &in, warn, err);
@@ -41,8 +67,11 @@ Color toColor(const tinyobj::real_t c[3]) {
 }  // namespace
 
 TriangleMesh loadObj(const std::string& path) {
+  const SourceLocation where{path, "", 0, 0};
+  std::string why;
+  if (!isReadableInput(path, why)) throw InputError(where, "cannot read OBJ file: " + why);
   std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path, "", 0, 0}, "cannot open OBJ file");
+  if (!in) throw InputError(where, "cannot open OBJ file");
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
@@ -51,7 +80,7 @@ TriangleMesh loadObj(const std::string& path) {
   BesideObjMaterialReader reader(fs::path(path).parent_path());
   bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &reader,
                              /*triangulate=*/true);
-  if (!ok || !err.empty()) throw InputError(SourceLocation{path, "", 0, 0}, "invalid OBJ: " + err);
+  if (!ok || !err.empty()) throw InputError(where, "invalid OBJ: " + err);
 
   TriangleMesh mesh;
   mesh.positions.reserve(attrib.vertices.size() / 3);
@@ -75,22 +104,32 @@ TriangleMesh loadObj(const std::string& path) {
       allUvs = allUvs && idx.texcoord_index >= 0;
     }
 
+  const size_t normalCount = attrib.normals.size() / 3, uvCount = attrib.texcoords.size() / 2;
+  size_t face = 0;  // counted over all shapes, as the file numbers them
+  // An index outside what the file declares: tinyobjloader passes it on unchecked.
+  auto checkIndex = [&](int index, size_t count, const char* what) {
+    if (index < 0 || static_cast<size_t>(index) >= count)
+      throw InputError(where, "face " + std::to_string(face + 1) + " refers to " + what + " " +
+                                  std::to_string(int64_t(index) + 1) + " of " +
+                                  std::to_string(count));
+  };
   for (const auto& shape : shapes) {
     const auto& sm = shape.mesh;
-    for (size_t f = 0; f < sm.num_face_vertices.size(); ++f) {
+    if (sm.indices.size() != 3 * sm.num_face_vertices.size())
+      throw InputError(where, "shape '" + shape.name + "' was not triangulated");
+    for (size_t f = 0; f < sm.num_face_vertices.size(); ++f, ++face) {
       for (int k = 0; k < 3; ++k) {
         const tinyobj::index_t& idx = sm.indices[3 * f + k];
-        if (idx.vertex_index < 0 || static_cast<size_t>(idx.vertex_index) >= mesh.positions.size())
-          throw InputError(SourceLocation{path, "", 0, 0},
-                           "face refers to vertex " + std::to_string(idx.vertex_index + 1) +
-                               " of " + std::to_string(mesh.positions.size()));
+        checkIndex(idx.vertex_index, mesh.positions.size(), "vertex");
         mesh.indices.push_back(static_cast<uint32_t>(idx.vertex_index));
         if (allNormals) {
-          const float* n = &attrib.normals[3 * idx.normal_index];
+          checkIndex(idx.normal_index, normalCount, "normal");
+          const float* n = &attrib.normals[3 * static_cast<size_t>(idx.normal_index)];
           mesh.cornerNormals.emplace_back(n[0], n[1], n[2]);
         }
         if (allUvs) {
-          const float* t = &attrib.texcoords[2 * idx.texcoord_index];
+          checkIndex(idx.texcoord_index, uvCount, "uv");
+          const float* t = &attrib.texcoords[2 * static_cast<size_t>(idx.texcoord_index)];
           mesh.cornerUvs.emplace_back(t[0], t[1]);
         }
       }
@@ -100,7 +139,7 @@ TriangleMesh loadObj(const std::string& path) {
     }
   }
   if (mesh.indices.empty())
-    throw InputError(SourceLocation{path, "", 0, 0}, "OBJ file has no faces");
+    throw InputError(where, "OBJ file has no faces");
   return mesh;
 }
 

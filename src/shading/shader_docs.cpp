@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "core/error.h"
+#include "core/json_source.h"
 
 namespace pf {
 namespace {
@@ -50,8 +51,13 @@ std::string shaderListing(const ShaderRegistry& registry, const std::string& nam
   const ShaderType* t = registry.find(name);
   if (!t) {
     std::string valid;
-    for (const ShaderType* s : registry.types()) valid += (valid.empty() ? "" : ", ") + s->name;
-    throw InputError("unknown shader type '" + name + "' (valid: " + valid + ")");
+    std::vector<std::string> names;
+    for (const ShaderType* s : registry.types()) {
+      valid += (valid.empty() ? "" : ", ") + s->name;
+      names.push_back(s->name);
+    }
+    throw InputError("unknown shader type '" + name + "'" + didYouMean(name, names) +
+                     " (valid: " + valid + ")");
   }
   out += fmt::format("{}: {}\n\n", t->name, t->summary);
   for (const ParamDecl& p : t->params)
