@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
                                              "indirect", "glossy_reflection", "glossy_refraction",
                                              "emission"};
   pf::RenderImage image;
-  image.fullWidth = image.dataWidth = width;
-  image.fullHeight = image.dataHeight = height;
+  image.displayWindow = image.dataWindow = pf::Box2i::fromOriginSize(0, 0, width, height);
   image.colorInteropId = "lin_ap1_scene";
   const size_t n = size_t(width) * size_t(height);
 

@@ -41,8 +41,7 @@ pf::ImageLayer layer(const std::string& name, std::vector<std::string> channels,
 // A render-like frame: smooth shading plus a little sampling noise (`seed` picks it).
 pf::RenderImage makeFrame(int width, int height, uint32_t seed, bool perturbAll) {
   pf::RenderImage image;
-  image.fullWidth = image.dataWidth = width;
-  image.fullHeight = image.dataHeight = height;
+  image.displayWindow = image.dataWindow = pf::Box2i::fromOriginSize(0, 0, width, height);
   image.colorInteropId = "lin_ap1_scene";
   const size_t n = size_t(width) * size_t(height);
   auto smooth = [&](size_t l, size_t p, size_t c) {

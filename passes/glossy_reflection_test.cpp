@@ -205,7 +205,7 @@ struct Spread {
   double xx = 0, yy = 0, total = 0;
 };
 Spread spreadOf(const RenderImage& image) {
-  const int w = image.dataWidth, h = image.dataHeight;
+  const int w = image.dataWindow.width(), h = image.dataWindow.height();
   double sx = 0, sy = 0, s = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {

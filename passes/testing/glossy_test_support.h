@@ -104,7 +104,7 @@ inline const ImageLayer& layerNamed(const RenderImage& image, const std::string&
 inline Color pixelOf(const RenderImage& image, const std::string& layer, int x, int y) {
   const ImageLayer& l = layerNamed(image, layer);
   size_t nc = l.channels.size();
-  size_t i = (static_cast<size_t>(y) * image.dataWidth + x) * nc;
+  size_t i = (static_cast<size_t>(y) * image.dataWindow.width() + x) * nc;
   return Color(l.pixels[i], nc > 1 ? l.pixels[i + 1] : 0.f, nc > 2 ? l.pixels[i + 2] : 0.f,
                nc > 3 ? l.pixels[i + 3] : 0.f);
 }

@@ -95,23 +95,15 @@ const ChannelInfo* channelInfo(const ExrFile& file, const ChannelRef& ref) {
   return nullptr;  // compileRecipe only names channels the catalog listed
 }
 
-struct Window {
-  int x = 0, y = 0, width = 0, height = 0;
-};
-
-Window dataWindowOf(const PartInfo& part) {
-  return {part.dataX, part.dataY, part.dataWidth, part.dataHeight};
-}
-
 // What to read from one file for every strip, and where its pixels sit against the input.
 struct FileReader {
   const ExrFile* file = nullptr;
   std::vector<const ChannelInfo*> channels;
-  Window window;
+  Box2i window;
   bool sameWindow = true;  // as the input's: read rows straight into the strip
 
   // Rows [y0, y1) of the input's data window into `out` (zero where this file has no pixels).
-  void read(const Window& input, int y0, int y1, std::vector<float>& scratch,
+  void read(const Box2i& input, int y0, int y1, std::vector<float>& scratch,
             std::vector<float>& out) const {
     const size_t n = channels.size();
     try {
@@ -119,17 +111,16 @@ struct FileReader {
         file->readChannels(channels, y0, y1, out);
         return;
       }
-      out.assign(size_t(input.width) * size_t(y1 - y0) * n, 0.f);
-      const int top = std::max(input.y + y0, window.y);
-      const int bottom = std::min(input.y + y1, window.y + window.height);
-      const int left = std::max(input.x, window.x);
-      const int right = std::min(input.x + input.width, window.x + window.width);
-      if (top >= bottom || left >= right) return;
-      file->readChannels(channels, top - window.y, bottom - window.y, scratch);
-      for (int y = top; y < bottom; ++y)
-        for (int x = left; x < right; ++x) {
-          const float* src = &scratch[(size_t(y - top) * window.width + (x - window.x)) * n];
-          float* dst = &out[(size_t(y - input.y - y0) * input.width + (x - input.x)) * n];
+      out.assign(size_t(input.width()) * size_t(y1 - y0) * n, 0.f);
+      const Box2i rows{input.minX, input.minY + y0, input.maxX, input.minY + y1};
+      const Box2i overlap = intersect(rows, window);
+      if (overlap.empty()) return;
+      file->readChannels(channels, overlap.minY - window.minY, overlap.maxY - window.minY, scratch);
+      for (int y = overlap.minY; y < overlap.maxY; ++y)
+        for (int x = overlap.minX; x < overlap.maxX; ++x) {
+          const float* src =
+              &scratch[(size_t(y - overlap.minY) * window.width() + (x - window.minX)) * n];
+          float* dst = &out[(size_t(y - input.minY - y0) * input.width() + (x - input.minX)) * n];
           std::copy(src, src + n, dst);
         }
     } catch (const RuntimeError& e) {
@@ -203,23 +194,17 @@ std::vector<FileReader> makeReaders(const CompProgram& program, const ExrCatalog
     for (const ChannelRef& ref : program.fileChannels[f])
       r.channels.push_back(channelInfo(*r.file, ref));
     const int part = r.channels.empty() ? 0 : r.channels.front()->part;
-    r.window = dataWindowOf(r.file->parts()[part]);
+    r.window = r.file->parts()[part].dataWindow;
     for (const ChannelInfo* c : r.channels) {
-      Window w = dataWindowOf(r.file->parts()[c->part]);
-      if (w.x != r.window.x || w.y != r.window.y || w.width != r.window.width ||
-          w.height != r.window.height)
+      if (r.file->parts()[c->part].dataWindow != r.window)
         throw InputError(
             fmt::format("'{}': channel '{}' lies in a part with another data window "
                         "than '{}'",
                         r.file->path(), c->fullName, r.channels.front()->fullName));
     }
   }
-  const Window& input = readers[0].window;
-  for (size_t f = 1; f < readers.size(); ++f) {
-    const Window& w = readers[f].window;
-    readers[f].sameWindow =
-        w.x == input.x && w.y == input.y && w.width == input.width && w.height == input.height;
-  }
+  const Box2i& input = readers[0].window;
+  for (size_t f = 1; f < readers.size(); ++f) readers[f].sameWindow = readers[f].window == input;
   return readers;
 }
 
@@ -227,19 +212,13 @@ std::unique_ptr<CompOutput> openOutput(const CompOptions& options, int bits,
                                        const ChosenRecipe& recipe, const CompProgram& program,
                                        const FileReader& input) {
   const std::vector<std::string>& channels = program.outputChannels();
-  const Window& window = input.window;
+  const Box2i& window = input.window;
   if (isExrPath(options.output)) {
     const PartInfo& part =
         input.file->parts()[input.channels.empty() ? 0 : input.channels.front()->part];
     ExrStripSpec spec;
-    spec.dataX = window.x;
-    spec.dataY = window.y;
-    spec.dataWidth = window.width;
-    spec.dataHeight = window.height;
-    spec.fullX = part.fullX;
-    spec.fullY = part.fullY;
-    spec.fullWidth = part.fullWidth;
-    spec.fullHeight = part.fullHeight;
+    spec.dataWindow = window;
+    spec.displayWindow = part.displayWindow;
     spec.channelNames = channels;
     for (const std::string& c : channels)
       spec.channelTypes.push_back(outputType(*input.file, c, input.channels));
@@ -253,8 +232,8 @@ std::unique_ptr<CompOutput> openOutput(const CompOptions& options, int bits,
   settings.view = options.view;
   std::unique_ptr<ColorManager> cm = ColorManager::load(settings);
   DisplayOutputSettings display;
-  display.width = window.width;
-  display.height = window.height;
+  display.width = window.width();
+  display.height = window.height();
   display.channels = channels;
   display.bits = bits;
   display.displayView = cm->displayView(options.display, options.view);
@@ -270,7 +249,7 @@ int stripRowsFor(const CompOptions& options, const CompProgram& program,
   for (const FileReader& r : readers)
     for (const ChannelInfo* c : r.channels)
       chunk = std::max(chunk, chunkRows(r.file->parts()[c->part].compression));
-  return chooseStripRows(options.stripRows, readers[0].window.width, channelsPerPixel, chunk,
+  return chooseStripRows(options.stripRows, readers[0].window.width(), channelsPerPixel, chunk,
                          output.rowAlignment());
 }
 
@@ -278,7 +257,7 @@ int stripRowsFor(const CompOptions& options, const CompProgram& program,
 // out in order, read (decoded) and computed in parallel, and written in order.
 int runStrips(const CompProgram& program, const std::vector<FileReader>& readers, int rows,
               int threads, CompOutput& output) {
-  const Window& window = readers[0].window;
+  const Box2i& window = readers[0].window;
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   const int tokens = arena.max_concurrency() + 1;
   std::vector<Strip> pool(tokens);
@@ -292,14 +271,14 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
   int nextRow = 0;
   int strips = 0;
   auto nextStrip = [&](tbb::flow_control& fc) -> Strip* {
-    if (nextRow >= window.height) {
+    if (nextRow >= window.height()) {
       fc.stop();
       return nullptr;
     }
     Strip* s = nullptr;
     idle.try_pop(s);  // never empty: the pipeline keeps at most `tokens` strips in flight
     s->y0 = nextRow;
-    s->y1 = nextRow = std::min(nextRow + rows, window.height);
+    s->y1 = nextRow = std::min(nextRow + rows, window.height());
     ++strips;
     return s;
   };
@@ -308,7 +287,7 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
       readers[f].read(window, s->y0, s->y1, s->scratch, s->fileData[f]);
     std::vector<float*> pointers;
     for (std::vector<float>& data : s->fileData) pointers.push_back(data.data());
-    s->result = s->evaluator->run(pointers, size_t(window.width) * size_t(s->y1 - s->y0));
+    s->result = s->evaluator->run(pointers, size_t(window.width()) * size_t(s->y1 - s->y0));
     return s;
   };
   auto write = [&](Strip* s) {
@@ -343,8 +322,8 @@ CompReport runComp(const CompOptions& options) {
   output->commit();
 
   CompReport report;
-  report.width = readers[0].window.width;
-  report.height = readers[0].window.height;
+  report.width = readers[0].window.width();
+  report.height = readers[0].window.height();
   report.channels = program.outputChannels();
   report.recipeOrigin = recipe.recipe.origin;
   report.strips = strips;

@@ -35,7 +35,7 @@ std::vector<float> readLayer(const std::string& path, const std::string& layer,
     if (types) types->push_back(c.type);
   }
   std::vector<float> out;
-  file->readChannels(channels, 0, file->parts()[channels[0]->part].dataHeight, out);
+  file->readChannels(channels, 0, file->parts()[channels[0]->part].dataWindow.height(), out);
   return out;
 }
 
@@ -90,11 +90,11 @@ TEST(CompRun, OutputKeepsWindowsAndMetadataAndRecordsWhatWasDone) {
   auto out = ExrFile::open(dir.file("out.exr"));
   ASSERT_EQ(out->parts().size(), 1u);
   const PartInfo& part = out->parts()[0];
-  EXPECT_EQ(part.dataX, image.dataX);
-  EXPECT_EQ(part.dataY, image.dataY);
-  EXPECT_EQ(part.dataWidth, image.dataWidth);
-  EXPECT_EQ(part.fullWidth, image.fullWidth);
-  EXPECT_EQ(part.fullHeight, image.fullHeight);
+  EXPECT_EQ(part.dataWindow.minX, image.dataWindow.minX);
+  EXPECT_EQ(part.dataWindow.minY, image.dataWindow.minY);
+  EXPECT_EQ(part.dataWindow.width(), image.dataWindow.width());
+  EXPECT_EQ(part.displayWindow.width(), image.displayWindow.width());
+  EXPECT_EQ(part.displayWindow.height(), image.displayWindow.height());
   EXPECT_EQ(part.compression, "zip");
   const ImageMetadata& meta = part.metadata;
   EXPECT_EQ(meta.strings.at("software"), "passforge test");
@@ -230,13 +230,11 @@ TEST(CompRun, OverAPlateFromAnotherFileWithAnotherDataWindow) {
   RenderImage image = comp_test::makePassforgeImage(8, 6, PixelType::Float);  // data at (2,1)
   writeExr(dir.file("in.exr"), image, {});
   RenderImage plate;
-  plate.fullWidth = image.fullWidth;
-  plate.fullHeight = image.fullHeight;
-  plate.dataWidth = image.fullWidth;  // the whole frame, origin (0,0)
-  plate.dataHeight = image.fullHeight;
+  plate.displayWindow = image.displayWindow;
+  plate.dataWindow = image.displayWindow;  // the whole frame, origin (0,0)
   ImageLayer rgb{"beauty", {"R", "G", "B"}, PixelType::Float, PassClass::Beauty, {}};
-  for (int y = 0; y < plate.dataHeight; ++y)
-    for (int x = 0; x < plate.dataWidth; ++x)
+  for (int y = 0; y < plate.dataWindow.height(); ++y)
+    for (int x = 0; x < plate.dataWindow.width(); ++x)
       rgb.pixels.insert(rgb.pixels.end(), {float(x), float(y), 0.5f});
   plate.layers.push_back(rgb);
   writeExr(dir.file("plate.exr"), plate, {});
@@ -250,11 +248,12 @@ TEST(CompRun, OverAPlateFromAnotherFileWithAnotherDataWindow) {
   runComp(options);
   std::vector<float> out = readLayer(dir.file("out.exr"), "beauty");
   const std::vector<float>& fg = comp_test::layer(image, "beauty").pixels;
-  for (int y = 0; y < image.dataHeight; ++y)
-    for (int x = 0; x < image.dataWidth; ++x) {
-      size_t p = size_t(y * image.dataWidth + x) * 4;
+  for (int y = 0; y < image.dataWindow.height(); ++y)
+    for (int x = 0; x < image.dataWindow.width(); ++x) {
+      size_t p = size_t(y * image.dataWindow.width() + x) * 4;
       float transmit = 1.f - fg[p + 3];
-      float plateRgb[3] = {float(x + image.dataX), float(y + image.dataY), 0.5f};
+      float plateRgb[3] = {float(x + image.dataWindow.minX), float(y + image.dataWindow.minY),
+                           0.5f};
       for (int c = 0; c < 3; ++c) EXPECT_EQ(out[p + c], fg[p + c] + plateRgb[c] * transmit);
       EXPECT_EQ(out[p + 3], fg[p + 3] + transmit);
     }
@@ -271,11 +270,11 @@ TEST(CompRun, DisplayOutputThroughTheView) {
     runComp(options);
     auto in = OIIO::ImageInput::open(dir.file(name));
     ASSERT_TRUE(in) << name;
-    EXPECT_EQ(in->spec().width, image.dataWidth);
-    EXPECT_EQ(in->spec().height, image.dataHeight);
+    EXPECT_EQ(in->spec().width, image.dataWindow.width());
+    EXPECT_EQ(in->spec().height, image.dataWindow.height());
     EXPECT_EQ(in->spec().nchannels, 3);
     EXPECT_EQ(in->spec().format.size(), std::string(name) == "out.tif" ? 2u : 1u) << name;
-    std::vector<float> pixels(size_t(image.dataWidth * image.dataHeight * 3));
+    std::vector<float> pixels(size_t(image.dataWindow.width() * image.dataWindow.height() * 3));
     ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeFloat, pixels.data()));
     float sum = 0.f;
     for (float v : pixels) sum += v;

@@ -31,7 +31,7 @@ inline std::vector<std::string> lightingPasses() {
 // (optionally one pass scaled by `factor`), alpha from beauty.
 inline std::vector<float> beautySum(const RenderImage& image, const std::string& scaled = "",
                                     float factor = 1.f) {
-  const size_t n = size_t(image.dataWidth) * size_t(image.dataHeight);
+  const size_t n = size_t(image.dataWindow.width()) * size_t(image.dataWindow.height());
   const std::vector<float>& beauty = layer(image, "beauty").pixels;
   std::vector<float> out(n * 4, 0.f);
   for (size_t p = 0; p < n; ++p) out[p * 4 + 3] = beauty.empty() ? 1.f : beauty[p * 4 + 3];
@@ -49,12 +49,8 @@ inline std::vector<float> beautySum(const RenderImage& image, const std::string&
 // the metadata the renderer writes (including passforge/recipe).
 inline RenderImage makePassforgeImage(int w, int h, PixelType colorType) {
   RenderImage image;
-  image.fullWidth = w + 5;
-  image.fullHeight = h + 3;
-  image.dataX = 2;
-  image.dataY = 1;
-  image.dataWidth = w;
-  image.dataHeight = h;
+  image.displayWindow = Box2i::fromOriginSize(0, 0, w + 5, h + 3);
+  image.dataWindow = Box2i::fromOriginSize(2, 1, w, h);
   image.colorInteropId = "lin_ap1_scene";
   const size_t n = size_t(w) * size_t(h);
   std::mt19937 random(1234);

@@ -87,14 +87,15 @@ struct LayerTile {
 };
 
 struct ReadGroup {  // layers whose parts share one data window, read together
-  int x = 0, y = 0, width = 0, height = 0;
+  Box2i window;
   std::string compression;
   std::vector<const ChannelInfo*> channels;
 };
 
 void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTile*>& tiles) {
   const size_t stride = group.channels.size();
-  const size_t bytesPerRow = std::max<size_t>(1, size_t(group.width) * stride * sizeof(float));
+  const size_t bytesPerRow =
+      std::max<size_t>(1, size_t(group.window.width()) * stride * sizeof(float));
   const int chunk = chunkRows(group.compression);
   int rows = int(std::clamp<size_t>((16u << 20) / bytesPerRow, 1, 512));
   rows = std::max(chunk, rows / chunk * chunk);
@@ -107,13 +108,13 @@ void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTil
   // Read one strip (OpenEXR decodes its chunks in parallel) while the previous one is
   // folded into the thumbnails, one layer per task.
   auto readNext = [&](tbb::flow_control& fc) -> std::shared_ptr<Strip> {
-    if (next >= group.height) {
+    if (next >= group.window.height()) {
       fc.stop();
       return nullptr;
     }
     auto s = std::make_shared<Strip>();
     s->y0 = next;
-    s->y1 = next = std::min(next + rows, group.height);
+    s->y1 = next = std::min(next + rows, group.window.height());
     try {
       file.readChannels(group.channels, s->y0, s->y1, s->data);
     } catch (const RuntimeError& e) {
@@ -256,28 +257,26 @@ SheetReport runSheet(const SheetOptions& options) {
     const PartInfo& part = file->parts()[layer.channels[0].part];
     int g = 0;
     for (; g < int(groups.size()); ++g)
-      if (groups[g].x == part.dataX && groups[g].y == part.dataY &&
-          groups[g].width == part.dataWidth && groups[g].height == part.dataHeight)
-        break;
-    if (g == int(groups.size()))
-      groups.push_back(
-          {part.dataX, part.dataY, part.dataWidth, part.dataHeight, part.compression, {}});
+      if (groups[g].window == part.dataWindow) break;
+    if (g == int(groups.size())) groups.push_back({part.dataWindow, part.compression, {}});
     LayerTile tile;
     tile.layer = &layer;
     tile.kind = tileKind(layer);
     tile.group = g;
     tile.stripOffset = groups[g].channels.size();
     for (const ChannelInfo& c : layer.channels) groups[g].channels.push_back(&c);
-    int w = std::min(options.tileWidth, part.dataWidth);
-    int h = std::max(1, int(std::lround(double(w) * part.dataHeight / part.dataWidth)));
+    int w = std::min(options.tileWidth, part.dataWindow.width());
+    int h = std::max(
+        1, int(std::lround(double(w) * part.dataWindow.height() / part.dataWindow.width())));
     const int maxHeight = options.tileWidth * 3 / 2;
     if (h > maxHeight) {
       h = maxHeight;
-      w = std::max(1, int(std::lround(double(h) * part.dataWidth / part.dataHeight)));
+      w = std::max(
+          1, int(std::lround(double(h) * part.dataWindow.width() / part.dataWindow.height())));
     }
-    tile.thumbnail = std::make_unique<ThumbnailAccumulator>(part.dataWidth, part.dataHeight, w, h,
-                                                            int(layer.channels.size()),
-                                                            tile.kind == TileKind::Ids);
+    tile.thumbnail = std::make_unique<ThumbnailAccumulator>(
+        part.dataWindow.width(), part.dataWindow.height(), w, h, int(layer.channels.size()),
+        tile.kind == TileKind::Ids);
     tiles.push_back(std::move(tile));
   }
 
@@ -327,10 +326,10 @@ SheetReport runSheet(const SheetOptions& options) {
   OIIO::ImageBuf buf(OIIO::ImageSpec(width, height, 4, OIIO::TypeFloat), canvas.data());
   Labeler labeler;
   const PartInfo& first = file->parts()[0];
-  std::string title =
-      fmt::format("{}  |  {}x{} data window of {}x{}  |  {} layers",
-                  std::filesystem::path(options.input).filename().string(), first.dataWidth,
-                  first.dataHeight, first.fullWidth, first.fullHeight, count);
+  std::string title = fmt::format("{}  |  {}x{} data window of {}x{}  |  {} layers",
+                                  std::filesystem::path(options.input).filename().string(),
+                                  first.dataWindow.width(), first.dataWindow.height(),
+                                  first.displayWindow.width(), first.displayWindow.height(), count);
   bool labeled =
       labeler.draw(buf, kMargin, 24, title, 17, width - 2 * kMargin, {1.f, 1.f, 1.f, 1.f});
   for (int i = 0; labeled && i < count; ++i) {

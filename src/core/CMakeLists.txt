@@ -3,4 +3,4 @@ target_sources(passforge_lib PRIVATE
   sampler.cpp
   sampling.cpp
 )
-pf_add_test(core_test sampler_test.cpp)
+pf_add_test(core_test sampler_test.cpp box2i_test.cpp)

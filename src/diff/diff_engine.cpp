@@ -28,25 +28,20 @@ FileSummary summarize(const ExrFile& f) {
   s.layers = int(f.layers().size());
   if (!f.parts().empty()) {
     const PartInfo& p = f.parts()[0];
-    s.fullWidth = p.fullWidth;
-    s.fullHeight = p.fullHeight;
-    s.dataX = p.dataX;
-    s.dataY = p.dataY;
-    s.dataWidth = p.dataWidth;
-    s.dataHeight = p.dataHeight;
+    s.displayWindow = p.displayWindow;
+    s.dataWindow = p.dataWindow;
   }
   return s;
 }
 
 std::string windowText(const PartInfo& p) {
-  return fmt::format("data window {}x{} at ({}, {}) in a {}x{} display window", p.dataWidth,
-                     p.dataHeight, p.dataX, p.dataY, p.fullWidth, p.fullHeight);
+  return fmt::format("data window {}x{} at ({}, {}) in a {}x{} display window",
+                     p.dataWindow.width(), p.dataWindow.height(), p.dataWindow.minX,
+                     p.dataWindow.minY, p.displayWindow.width(), p.displayWindow.height());
 }
 
 bool sameWindows(const PartInfo& a, const PartInfo& b) {
-  return a.dataX == b.dataX && a.dataY == b.dataY && a.dataWidth == b.dataWidth &&
-         a.dataHeight == b.dataHeight && a.fullX == b.fullX && a.fullY == b.fullY &&
-         a.fullWidth == b.fullWidth && a.fullHeight == b.fullHeight;
+  return a.dataWindow == b.dataWindow && a.displayWindow == b.displayWindow;
 }
 
 // "" when every part has the first part's windows.
@@ -206,17 +201,15 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     if (d.failing) result.status = DiffStatus::Fail;
   if (!layout.sizeMatch) return out;
 
-  const int width = window.dataWidth, height = window.dataHeight;
+  const int width = window.dataWindow.width(), height = window.dataWindow.height();
   if (options.thumbnails)
     out.thumbnailGeometry = thumbnailGeometry(width, height, options.thumbnailSize);
   if (options.differenceImage) {
     RenderImage& d = out.difference.emplace();
-    d.fullWidth = window.fullWidth;
-    d.fullHeight = window.fullHeight;
-    d.dataX = window.dataX;
-    d.dataY = window.dataY;
-    d.dataWidth = width;
-    d.dataHeight = height;
+    // The writer's display window starts at (0, 0), as the difference image always did.
+    d.displayWindow =
+        Box2i::fromOriginSize(0, 0, window.displayWindow.width(), window.displayWindow.height());
+    d.dataWindow = window.dataWindow;
     d.metadata.strings["software"] = "passforge " PASSFORGE_VERSION " diff";
     d.metadata.strings["passforge/diff/reference"] = ref->path();
     d.metadata.strings["passforge/diff/new"] = act->path();
@@ -351,7 +344,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
                 local.stats, local.same);
     const bool identical =
         scanned && std::all_of(local.same.begin(), local.same.end(), [](uint8_t v) { return v; });
-    const StripGeometry g{window.dataX, window.dataY + y0, width, rows};
+    const StripGeometry g{window.dataWindow.minX, window.dataWindow.minY + y0, width, rows};
     local.pixelError.resize(options.thumbnails ? pixelCount : 0);
     float* errorOut = options.thumbnails ? local.pixelError.data() : nullptr;
 

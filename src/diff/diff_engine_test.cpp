@@ -102,8 +102,8 @@ TEST_F(DiffEngine, IdenticalFilesPass) {
     EXPECT_EQ(rc.residual.status, DiffStatus::Pass);
     EXPECT_EQ(rc.residual.worst.x, -1);  // the sum is exact
   }
-  EXPECT_EQ(r.reference.dataX, 4);
-  EXPECT_EQ(r.reference.fullWidth, 48);
+  EXPECT_EQ(r.reference.dataWindow.minX, 4);
+  EXPECT_EQ(r.reference.displayWindow.width(), 48);
 }
 
 TEST_F(DiffEngine, OnePixelChangeFailsNamingLayerPixelAndValue) {
@@ -528,7 +528,7 @@ TEST_F(DiffEngine, HtmlReportAndDifferenceImage) {
   const size_t changedIndex = size_t(13 - 3) * 32 + size_t(11 - 4);
   EXPECT_NEAR(values[changedIndex], 0.25f, 1e-6);
   EXPECT_EQ(values[changedIndex + 1], 0.f);
-  EXPECT_EQ(d->parts()[0].dataX, 4);
+  EXPECT_EQ(d->parts()[0].dataWindow.minX, 4);
 }
 
 class NoConversion final : public ColorConversion {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/box2i.h"
 #include "diff/thresholds.h"
 #include "io/image_types.h"
 
@@ -96,8 +97,8 @@ struct RecombinationResult {
 
 struct FileSummary {
   std::string path;
-  int fullWidth = 0, fullHeight = 0;
-  int dataX = 0, dataY = 0, dataWidth = 0, dataHeight = 0;
+  Box2i displayWindow;  // of the first part
+  Box2i dataWindow;
   int parts = 0;
   int layers = 0;
 };

@@ -49,7 +49,7 @@ inline void recomputeBeauty(RenderImage& image) {
   ImageLayer* beauty = findLayer(image, "beauty");
   const ImageLayer* diffuse = findLayer(image, "diffuse");
   const ImageLayer* specular = findLayer(image, "specular");
-  const size_t n = size_t(image.dataWidth) * size_t(image.dataHeight);
+  const size_t n = size_t(image.dataWindow.width()) * size_t(image.dataWindow.height());
   for (size_t i = 0; i < n; ++i)
     for (size_t c = 0; c < 3; ++c) {
       float sum = 0.f;
@@ -64,12 +64,9 @@ inline void recomputeBeauty(RenderImage& image) {
 inline RenderImage makeRender(int width = 32, int height = 24, int dx = 0, int dy = 0,
                               int fullWidth = 0, int fullHeight = 0) {
   RenderImage image;
-  image.fullWidth = fullWidth ? fullWidth : width + dx;
-  image.fullHeight = fullHeight ? fullHeight : height + dy;
-  image.dataX = dx;
-  image.dataY = dy;
-  image.dataWidth = width;
-  image.dataHeight = height;
+  image.displayWindow = Box2i::fromOriginSize(0, 0, fullWidth ? fullWidth : width + dx,
+                                              fullHeight ? fullHeight : height + dy);
+  image.dataWindow = Box2i::fromOriginSize(dx, dy, width, height);
   image.colorInteropId = "lin_ap1_scene";
   const size_t n = size_t(width) * size_t(height);
   image.layers.push_back(makeLayer("beauty", {"R", "G", "B", "A"}, PassClass::Beauty, n));
@@ -113,7 +110,8 @@ inline RenderImage makeRender(int width = 32, int height = 24, int dx = 0, int d
 inline float& at(RenderImage& image, const std::string& layer, int x, int y, size_t channel) {
   ImageLayer* l = findLayer(image, layer);
   if (!l) throw std::runtime_error("no layer " + layer);
-  const size_t i = size_t(y - image.dataY) * size_t(image.dataWidth) + size_t(x - image.dataX);
+  const size_t i = size_t(y - image.dataWindow.minY) * size_t(image.dataWindow.width()) +
+                   size_t(x - image.dataWindow.minX);
   return l->pixels[i * l->channels.size() + channel];
 }
 

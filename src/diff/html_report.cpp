@@ -143,8 +143,9 @@ void writeDiffHtml(const std::string& dir, const HtmlReportInputs& in) {
   h += fmt::format("<tr><th>reference</th><td>{}</td></tr>", htmlEscape(r.reference.path));
   h += fmt::format("<tr><th>new</th><td>{}</td></tr>", htmlEscape(r.actual.path));
   h += fmt::format("<tr><th>size</th><td>{}x{} (data window {}x{} at {}, {})</td></tr>",
-                   r.reference.fullWidth, r.reference.fullHeight, r.reference.dataWidth,
-                   r.reference.dataHeight, r.reference.dataX, r.reference.dataY);
+                   r.reference.displayWindow.width(), r.reference.displayWindow.height(),
+                   r.reference.dataWindow.width(), r.reference.dataWindow.height(),
+                   r.reference.dataWindow.minX, r.reference.dataWindow.minY);
   h += fmt::format("<tr><th>thresholds</th><td>{}</td></tr>", htmlEscape(r.thresholdsSource));
   h += fmt::format("<tr><th>exit code</th><td>{}</td></tr>", diffExitCode(r, in.warnIsError));
   h += "</table>\n";

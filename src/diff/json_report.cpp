@@ -98,12 +98,16 @@ json layerJson(const LayerResult& l) {
 }
 
 json fileJson(const FileSummary& f) {
-  return {{"path", f.path},
-          {"displayWindow", {{"width", f.fullWidth}, {"height", f.fullHeight}}},
-          {"dataWindow",
-           {{"x", f.dataX}, {"y", f.dataY}, {"width", f.dataWidth}, {"height", f.dataHeight}}},
-          {"parts", f.parts},
-          {"layers", f.layers}};
+  return {
+      {"path", f.path},
+      {"displayWindow", {{"width", f.displayWindow.width()}, {"height", f.displayWindow.height()}}},
+      {"dataWindow",
+       {{"x", f.dataWindow.minX},
+        {"y", f.dataWindow.minY},
+        {"width", f.dataWindow.width()},
+        {"height", f.dataWindow.height()}}},
+      {"parts", f.parts},
+      {"layers", f.layers}};
 }
 
 json optionalString(const std::optional<std::string>& s) {

@@ -438,12 +438,8 @@ ReadImage readBack(const std::string& path, OIIO::TypeDesc type = OIIO::TypeDesc
 // A 3x2 region at (2,1) of an 8x6 render; a diffuse layer first so beauty must be looked up.
 RenderImage regionImage(const std::vector<Color>& beautyPixels) {
   RenderImage image;
-  image.fullWidth = 8;
-  image.fullHeight = 6;
-  image.dataX = 2;
-  image.dataY = 1;
-  image.dataWidth = 3;
-  image.dataHeight = 2;
+  image.displayWindow = Box2i::fromOriginSize(0, 0, 8, 6);
+  image.dataWindow = Box2i::fromOriginSize(2, 1, 3, 2);
   ImageLayer diffuse{"diffuse", {"R", "G", "B"}, PixelType::Float, PassClass::Lighting, {}};
   diffuse.pixels.assign(6 * 3, 0.9f);
   ImageLayer beauty{"beauty", {"R", "G", "B", "A"}, PixelType::Half, PassClass::Beauty, {}};

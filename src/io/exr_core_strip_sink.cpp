@@ -25,6 +25,11 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "EXR pixel data is little-endian");
 
+// EXR's box2i has an inclusive max, Box2i an exclusive one.
+exr_attr_box2i_t exrBox(const Box2i& box) {
+  return {{{box.minX, box.minY}}, {{box.maxX - 1, box.maxY - 1}}};
+}
+
 constexpr int kDefaultZipLevel = 4;  // OpenEXR 3.1's (Imf::Header::zipCompressionLevel)
 
 struct Compression {
@@ -154,9 +159,9 @@ ExrCoreStripSink::ExrCoreStripSink(const std::string& path, const std::string& d
   Impl& impl = *impl_;
   impl.displayPath = displayPath;
   impl.compression = compression;
-  impl.dataY = spec.dataY;
-  impl.width = spec.dataWidth;
-  impl.height = spec.dataHeight;
+  impl.dataY = spec.dataWindow.minY;
+  impl.width = spec.dataWindow.width();
+  impl.height = spec.dataWindow.height();
   lastExrCoreError().clear();
 
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
@@ -165,12 +170,8 @@ ExrCoreStripSink::ExrCoreStripSink(const std::string& path, const std::string& d
       EXR_ERR_SUCCESS)
     impl.fail("cannot create the file");
   int part = 0;
-  const exr_attr_box2i_t data{
-      {{spec.dataX, spec.dataY}},
-      {{spec.dataX + spec.dataWidth - 1, spec.dataY + spec.dataHeight - 1}}};
-  const exr_attr_box2i_t display{
-      {{spec.fullX, spec.fullY}},
-      {{spec.fullX + spec.fullWidth - 1, spec.fullY + spec.fullHeight - 1}}};
+  const exr_attr_box2i_t data = exrBox(spec.dataWindow);
+  const exr_attr_box2i_t display = exrBox(spec.displayWindow);
   const exr_attr_v2f_t center{{{0.f, 0.f}}};
   if (exr_add_part(impl.context, nullptr, EXR_STORAGE_SCANLINE, &part) != EXR_ERR_SUCCESS ||
       exr_initialize_required_attr(impl.context, part, &data, &display, 1.f, &center, 1.f,
@@ -188,7 +189,7 @@ ExrCoreStripSink::ExrCoreStripSink(const std::string& path, const std::string& d
                         half ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LOGARITHMIC, 1,
                         1) != EXR_ERR_SUCCESS)
       impl.fail("cannot add channel '" + spec.channelNames[c] + "'");
-    impl.rowBytes += size_t(spec.dataWidth) * (half ? 2 : 4);
+    impl.rowBytes += size_t(spec.dataWindow.width()) * (half ? 2 : 4);
   }
   // EXR stores channels sorted by name; Core keeps them so.
   impl.fileOrder.resize(spec.channelNames.size());

@@ -33,12 +33,8 @@ constexpr int kWidth = 23, kHeight = 41;  // 41 rows: two whole 16-row chunks an
 
 ExrStripSpec richSpec(const std::string& compression) {
   ExrStripSpec spec;
-  spec.dataX = -2;
-  spec.dataY = 3;
-  spec.dataWidth = kWidth;
-  spec.dataHeight = kHeight;
-  spec.fullWidth = 30;
-  spec.fullHeight = 50;
+  spec.dataWindow = Box2i::fromOriginSize(-2, 3, kWidth, kHeight);
+  spec.displayWindow = Box2i::fromOriginSize(0, 0, 30, 50);
   spec.channelNames = {"R", "G", "B", "A", "depth.Z"};  // not in the file's (sorted) order
   spec.channelTypes = {PixelType::Half, PixelType::Half, PixelType::Half, PixelType::Float,
                        PixelType::Float};
@@ -100,7 +96,7 @@ std::vector<float> readAll(const ExrFile& file) {
   for (const LayerInfo& layer : file.layers())
     for (const ChannelInfo& c : layer.channels) channels.push_back(&c);
   std::vector<float> out;
-  file.readChannels(channels, 0, file.parts()[0].dataHeight, out);
+  file.readChannels(channels, 0, file.parts()[0].dataWindow.height(), out);
   return out;
 }
 
@@ -110,14 +106,14 @@ void expectSameFile(const std::string& path, const std::string& referencePath) {
   auto reference = ExrFile::open(referencePath);
   const PartInfo& a = file->parts()[0];
   const PartInfo& b = reference->parts()[0];
-  EXPECT_EQ(a.dataX, b.dataX);
-  EXPECT_EQ(a.dataY, b.dataY);
-  EXPECT_EQ(a.dataWidth, b.dataWidth);
-  EXPECT_EQ(a.dataHeight, b.dataHeight);
-  EXPECT_EQ(a.fullX, b.fullX);
-  EXPECT_EQ(a.fullY, b.fullY);
-  EXPECT_EQ(a.fullWidth, b.fullWidth);
-  EXPECT_EQ(a.fullHeight, b.fullHeight);
+  EXPECT_EQ(a.dataWindow.minX, b.dataWindow.minX);
+  EXPECT_EQ(a.dataWindow.minY, b.dataWindow.minY);
+  EXPECT_EQ(a.dataWindow.width(), b.dataWindow.width());
+  EXPECT_EQ(a.dataWindow.height(), b.dataWindow.height());
+  EXPECT_EQ(a.displayWindow.minX, b.displayWindow.minX);
+  EXPECT_EQ(a.displayWindow.minY, b.displayWindow.minY);
+  EXPECT_EQ(a.displayWindow.width(), b.displayWindow.width());
+  EXPECT_EQ(a.displayWindow.height(), b.displayWindow.height());
   // Both writers stamp DateTime with the time of writing, which may differ by a second.
   auto undated = [](std::map<std::string, std::string> strings) {
     strings.erase("DateTime");
@@ -269,8 +265,7 @@ TEST(ExrCoreStripSink, AttributesSurviveExactlyFromOpenEXRToOpenEXR) {
   for (const char* compression : {"zip", "piz"}) {  // Core's writer, then OIIO's
     SCOPED_TRACE(compression);
     ExrStripSpec spec;
-    spec.dataWidth = spec.fullWidth = 4;
-    spec.dataHeight = spec.fullHeight = 3;
+    spec.dataWindow = spec.displayWindow = Box2i::fromOriginSize(0, 0, 4, 3);
     spec.channelNames = {"R"};
     spec.channelTypes = {PixelType::Float};
     spec.compression = compression;

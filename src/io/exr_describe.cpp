@@ -23,8 +23,8 @@ json floatJson(float value) {
   return std::stod(std::string(text, end));
 }
 
-json windowJson(int x, int y, int width, int height) {
-  return {{"x", x}, {"y", y}, {"width", width}, {"height", height}};
+json windowJson(const Box2i& w) {
+  return {{"x", w.minX}, {"y", w.minY}, {"width", w.width()}, {"height", w.height()}};
 }
 
 json metadataJson(const PartInfo& part) {
@@ -126,15 +126,14 @@ json describeExr(const ExrFile& file) {
     json channelNames = json::array();
     for (const json& c : channels) channelNames.push_back(c[1]);
 
-    parts.push_back(
-        {{"index", int(p)},
-         {"name", part.name},
-         {"compression", part.compression},
-         {"tiled", part.tiled},
-         {"dataWindow", windowJson(part.dataX, part.dataY, part.dataWidth, part.dataHeight)},
-         {"displayWindow", windowJson(part.fullX, part.fullY, part.fullWidth, part.fullHeight)},
-         {"channels", channelNames},
-         {"metadata", metadataJson(part)}});
+    parts.push_back({{"index", int(p)},
+                     {"name", part.name},
+                     {"compression", part.compression},
+                     {"tiled", part.tiled},
+                     {"dataWindow", windowJson(part.dataWindow)},
+                     {"displayWindow", windowJson(part.displayWindow)},
+                     {"channels", channelNames},
+                     {"metadata", metadataJson(part)}});
   }
 
   json layers = json::array();

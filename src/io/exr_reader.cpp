@@ -173,14 +173,9 @@ void ExrFileImpl::readParts(OIIO::ImageInput& in) {
     PartInfo part;
     part.name = spec.get_string_attribute("name");
     part.compression = spec.get_string_attribute("compression");
-    part.dataX = spec.x;
-    part.dataY = spec.y;
-    part.dataWidth = spec.width;
-    part.dataHeight = spec.height;
-    part.fullX = spec.full_x;
-    part.fullY = spec.full_y;
-    part.fullWidth = spec.full_width;
-    part.fullHeight = spec.full_height;
+    part.dataWindow = Box2i::fromOriginSize(spec.x, spec.y, spec.width, spec.height);
+    part.displayWindow =
+        Box2i::fromOriginSize(spec.full_x, spec.full_y, spec.full_width, spec.full_height);
     part.tiled = spec.tile_width > 0;
     part.metadata = readMetadata(spec, part.otherAttributes);
     parts_.push_back(std::move(part));
@@ -279,20 +274,22 @@ void ExrFileImpl::readPartRows(OIIO::ImageInput& in, int part, int chBegin, int 
                                int y1, std::vector<float>& buffer) const {
   const PartInfo& info = parts_[part];
   const size_t span = size_t(chEnd - chBegin);
-  const size_t rowValues = size_t(info.dataWidth) * span;
+  const size_t rowValues = size_t(info.dataWindow.width()) * span;
   const int tileHeight = layouts_[part].tileHeight;
   bool ok = true;
   if (tileHeight == 0) {
     buffer.resize(rowValues * size_t(y1 - y0));
-    ok = in.read_scanlines(part, 0, info.dataY + y0, info.dataY + y1, 0, chBegin, chEnd,
-                           OIIO::TypeFloat, buffer.data());
+    ok = in.read_scanlines(part, 0, info.dataWindow.minY + y0, info.dataWindow.minY + y1, 0,
+                           chBegin, chEnd, OIIO::TypeFloat, buffer.data());
   } else {
     // Tiles must be read whole: cover [y0, y1) with tile rows, then drop the extra rows.
     const int t0 = y0 / tileHeight * tileHeight;
-    const int t1 = std::min((y1 + tileHeight - 1) / tileHeight * tileHeight, info.dataHeight);
+    const int t1 =
+        std::min((y1 + tileHeight - 1) / tileHeight * tileHeight, info.dataWindow.height());
     std::vector<float> tiles(rowValues * size_t(t1 - t0));
-    ok = in.read_tiles(part, 0, info.dataX, info.dataX + info.dataWidth, info.dataY + t0,
-                       info.dataY + t1, 0, 1, chBegin, chEnd, OIIO::TypeFloat, tiles.data());
+    ok = in.read_tiles(part, 0, info.dataWindow.minX, info.dataWindow.maxX,
+                       info.dataWindow.minY + t0, info.dataWindow.minY + t1, 0, 1, chBegin, chEnd,
+                       OIIO::TypeFloat, tiles.data());
     if (ok) {
       auto first = tiles.begin() + std::ptrdiff_t(rowValues * size_t(y0 - t0));
       buffer.assign(first, first + std::ptrdiff_t(rowValues * size_t(y1 - y0)));
@@ -319,20 +316,21 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
                                      channel ? channel->fullName : "<null>"));
     const PartInfo& part = parts_[channel->part];
     if (!window) window = &part;
-    if (part.dataWidth != window->dataWidth || part.dataHeight != window->dataHeight)
+    if (part.dataWindow.width() != window->dataWindow.width() ||
+        part.dataWindow.height() != window->dataWindow.height())
       throw RuntimeError(fmt::format(
           "EXR '{}': channel '{}' lies in a part with another data window ({}x{} vs {}x{})", path_,
-          channel->fullName, part.dataWidth, part.dataHeight, window->dataWidth,
-          window->dataHeight));
+          channel->fullName, part.dataWindow.width(), part.dataWindow.height(),
+          window->dataWindow.width(), window->dataWindow.height()));
     slotsByPart[channel->part].push_back(i);
   }
   out.clear();
   if (!window) return;
-  if (y0 < 0 || y1 > window->dataHeight || y0 > y1)
+  if (y0 < 0 || y1 > window->dataWindow.height() || y0 > y1)
     throw RuntimeError(fmt::format("EXR '{}': rows {}-{} are outside the data window (0-{})", path_,
-                                   y0, y1, window->dataHeight));
+                                   y0, y1, window->dataWindow.height()));
   const size_t n = channels.size();
-  const size_t pixels = size_t(window->dataWidth) * size_t(y1 - y0);
+  const size_t pixels = size_t(window->dataWindow.width()) * size_t(y1 - y0);
   out.assign(pixels * n, 0.f);
   if (pixels == 0) return;
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/box2i.h"
 #include "io/image_types.h"
 
 namespace pf {
@@ -45,8 +46,8 @@ struct AttributeText {
 struct PartInfo {
   std::string name;  // the part's "name" attribute ("" when absent)
   std::string compression;
-  int dataX = 0, dataY = 0, dataWidth = 0, dataHeight = 0;
-  int fullX = 0, fullY = 0, fullWidth = 0, fullHeight = 0;  // display window
+  Box2i dataWindow;
+  Box2i displayWindow;
   bool tiled = false;
   ImageMetadata metadata;  // attributes of this part (string, int, float, m44f)
   std::map<std::string, AttributeText> otherAttributes;
@@ -63,7 +64,7 @@ class ExrFile {
   virtual const std::vector<LayerInfo>& layers() const = 0;
   virtual const LayerInfo* findLayer(const std::string& name) const = 0;
 
-  // Reads scanlines [y0, y1) (data-window coordinates relative to dataY) of the
+  // Reads scanlines [y0, y1) (data-window coordinates relative to dataWindow.minY) of the
   // given channels as float, interleaved in the given order. All channels must come from
   // parts with the same data window. Safe to call from several threads at once (each call
   // uses its own ImageInput). Throws RuntimeError naming the file on read errors

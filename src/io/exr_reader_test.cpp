@@ -46,7 +46,8 @@ const ChannelInfo& channel(const ExrFile& file, const std::string& layer,
 // The value the writer stored for (layer, channel) at data-window pixel (x, y).
 float stored(const RenderImage& image, size_t layer, size_t c, int x, int y) {
   const ImageLayer& l = image.layers[layer];
-  float v = l.pixels[(size_t(y) * size_t(image.dataWidth) + size_t(x)) * l.channels.size() + c];
+  float v =
+      l.pixels[(size_t(y) * size_t(image.dataWindow.width()) + size_t(x)) * l.channels.size() + c];
   return l.type == PixelType::Half && l.passClass != PassClass::Data ? halfRounded(v) : v;
 }
 
@@ -74,10 +75,10 @@ void expectStripValues(const ExrFile& file, const RenderImage& image) {
                                             &channel(file, "diffuse", "R")};
   std::vector<float> out;
   file.readChannels(wanted, 2, 5, out);
-  ASSERT_EQ(out.size(), size_t(image.dataWidth) * 3 * 4);
+  ASSERT_EQ(out.size(), size_t(image.dataWindow.width()) * 3 * 4);
   for (int y = 2; y < 5; ++y)
-    for (int x = 0; x < image.dataWidth; ++x) {
-      const float* px = &out[(size_t(y - 2) * size_t(image.dataWidth) + size_t(x)) * 4];
+    for (int x = 0; x < image.dataWindow.width(); ++x) {
+      const float* px = &out[(size_t(y - 2) * size_t(image.dataWindow.width()) + size_t(x)) * 4];
       EXPECT_EQ(px[0], stored(image, 2, 0, x, y));
       EXPECT_EQ(px[1], stored(image, 0, 3, x, y));
       EXPECT_EQ(px[2], stored(image, 3, 1, x, y));
@@ -97,13 +98,13 @@ TEST(ExrReader, ReadsAPassforgeFile) {
   EXPECT_EQ(part.name, "");
   EXPECT_EQ(part.compression, "zips");
   EXPECT_FALSE(part.tiled);
-  EXPECT_EQ(part.dataX, 3);
-  EXPECT_EQ(part.dataY, 2);
-  EXPECT_EQ(part.dataWidth, 10);
-  EXPECT_EQ(part.dataHeight, 7);
-  EXPECT_EQ(part.fullX, 0);
-  EXPECT_EQ(part.fullWidth, 16);
-  EXPECT_EQ(part.fullHeight, 12);
+  EXPECT_EQ(part.dataWindow.minX, 3);
+  EXPECT_EQ(part.dataWindow.minY, 2);
+  EXPECT_EQ(part.dataWindow.width(), 10);
+  EXPECT_EQ(part.dataWindow.height(), 7);
+  EXPECT_EQ(part.displayWindow.minX, 0);
+  EXPECT_EQ(part.displayWindow.width(), 16);
+  EXPECT_EQ(part.displayWindow.height(), 12);
   EXPECT_EQ(part.metadata.strings.at("software"), "passforge test");
   EXPECT_EQ(part.metadata.strings.at("colorInteropID"), "lin_ap1_scene");
   EXPECT_EQ(part.metadata.ints.at("passforge/nonFinite"), 2);
@@ -309,7 +310,7 @@ std::string openAndReadError(const std::string& path) {
     for (const LayerInfo& layer : file->layers())
       for (const ChannelInfo& c : layer.channels) all.push_back(&c);
     std::vector<float> out;
-    file->readChannels(all, 0, file->parts()[0].dataHeight, out);
+    file->readChannels(all, 0, file->parts()[0].dataWindow.height(), out);
   } catch (const RuntimeError& e) {
     return e.what();
   }

@@ -47,14 +47,14 @@ struct ExrStripWriter::Impl {
 
 void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
   OIIO::ImageSpec spec;
-  spec.x = s.dataX;
-  spec.y = s.dataY;
-  spec.width = s.dataWidth;
-  spec.height = s.dataHeight;
-  spec.full_x = s.fullX;
-  spec.full_y = s.fullY;
-  spec.full_width = s.fullWidth;
-  spec.full_height = s.fullHeight;
+  spec.x = s.dataWindow.minX;
+  spec.y = s.dataWindow.minY;
+  spec.width = s.dataWindow.width();
+  spec.height = s.dataWindow.height();
+  spec.full_x = s.displayWindow.minX;
+  spec.full_y = s.displayWindow.minY;
+  spec.full_width = s.displayWindow.width();
+  spec.full_height = s.displayWindow.height();
   spec.alpha_channel = -1;
   spec.z_channel = -1;
   bool anyFloat = false;
@@ -88,15 +88,15 @@ void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
 
 ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
     : impl_(std::make_unique<Impl>()) {
-  if (s.dataWidth <= 0 || s.dataHeight <= 0 || s.fullWidth <= 0 || s.fullHeight <= 0)
+  if (s.dataWindow.empty() || s.displayWindow.empty())
     throw InputError(fmt::format("EXR '{}': empty data or display window", path));
   if (s.channelNames.empty() || s.channelNames.size() != s.channelTypes.size())
     throw InputError(fmt::format("EXR '{}': no channels, or not one type per channel", path));
 
   Impl& impl = *impl_;
   impl.path = path;
-  impl.dataY = s.dataY;
-  impl.height = s.dataHeight;
+  impl.dataY = s.dataWindow.minY;
+  impl.height = s.dataWindow.height();
   const fs::path target(path);
   std::random_device random;
   impl.tempPath =

@@ -10,16 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "core/box2i.h"
 #include "io/exr_reader.h"
 #include "io/image_types.h"
 
 namespace pf {
 
 struct ExrStripSpec {
-  int dataX = 0, dataY = 0, dataWidth = 0, dataHeight = 0;
-  int fullX = 0, fullY = 0, fullWidth = 0, fullHeight = 0;  // display window
-  std::vector<std::string> channelNames;                    // EXR channel names, e.g. R, G, B, A
-  std::vector<PixelType> channelTypes;                      // one per channel
+  Box2i dataWindow;
+  Box2i displayWindow;
+  std::vector<std::string> channelNames;  // EXR channel names, e.g. R, G, B, A
+  std::vector<PixelType> channelTypes;    // one per channel
   std::string compression = "zip";  // any name OIIO's EXR writer takes: zip, zip:6, piz, dwaa...
   ImageMetadata metadata;
   std::map<std::string, AttributeText> otherAttributes;  // exact values, or parsed from text
@@ -34,8 +35,8 @@ class ExrStripWriter {
   ExrStripWriter(const ExrStripWriter&) = delete;
   ExrStripWriter& operator=(const ExrStripWriter&) = delete;
 
-  // Rows [y0, y1) of the data window (relative to dataY), in increasing order, all channels
-  // interleaved as float. RuntimeError on I/O failure.
+  // Rows [y0, y1) of the data window (relative to dataWindow.minY), in increasing order, all
+  // channels interleaved as float. RuntimeError on I/O failure.
   void writeRows(int y0, int y1, const float* pixels);
   // Closes and renames into place; every row must have been written.
   void commit();

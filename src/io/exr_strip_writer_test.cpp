@@ -15,12 +15,8 @@ namespace fs = std::filesystem;
 
 ExrStripSpec smallSpec() {
   ExrStripSpec spec;
-  spec.dataX = 1;
-  spec.dataY = 2;
-  spec.dataWidth = 5;
-  spec.dataHeight = 7;
-  spec.fullWidth = 8;
-  spec.fullHeight = 10;
+  spec.dataWindow = Box2i::fromOriginSize(1, 2, 5, 7);
+  spec.displayWindow = Box2i::fromOriginSize(0, 0, 8, 10);
   spec.channelNames = {"R", "G", "B", "A"};
   spec.channelTypes = {PixelType::Half, PixelType::Half, PixelType::Half, PixelType::Float};
   spec.metadata.strings["passforge/comp/input"] = "in.exr";
@@ -44,11 +40,11 @@ TEST(ExrStripWriter, WritesStripsWithTypesWindowsAndMetadata) {
   }
   auto file = ExrFile::open(path);
   const PartInfo& part = file->parts()[0];
-  EXPECT_EQ(part.dataX, 1);
-  EXPECT_EQ(part.dataY, 2);
-  EXPECT_EQ(part.dataWidth, 5);
-  EXPECT_EQ(part.fullWidth, 8);
-  EXPECT_EQ(part.fullHeight, 10);
+  EXPECT_EQ(part.dataWindow.minX, 1);
+  EXPECT_EQ(part.dataWindow.minY, 2);
+  EXPECT_EQ(part.dataWindow.width(), 5);
+  EXPECT_EQ(part.displayWindow.width(), 8);
+  EXPECT_EQ(part.displayWindow.height(), 10);
   EXPECT_EQ(part.compression, "zip");
   EXPECT_EQ(part.metadata.strings.at("passforge/comp/input"), "in.exr");
   EXPECT_EQ(part.metadata.ints.at("passforge/nonFinite"), 4);

@@ -48,14 +48,10 @@ inline Mat4 testMatrix(float offset) {
 // A 10x7 region at (3,2) of a 16x12 frame: half beauty and diffuse, float data passes.
 inline RenderImage makeTestImage() {
   RenderImage image;
-  image.fullWidth = 16;
-  image.fullHeight = 12;
-  image.dataX = 3;
-  image.dataY = 2;
-  image.dataWidth = 10;
-  image.dataHeight = 7;
+  image.displayWindow = Box2i::fromOriginSize(0, 0, 16, 12);
+  image.dataWindow = Box2i::fromOriginSize(3, 2, 10, 7);
   image.colorInteropId = "lin_ap1_scene";
-  const size_t n = size_t(image.dataWidth) * size_t(image.dataHeight);
+  const size_t n = size_t(image.dataWindow.width()) * size_t(image.dataWindow.height());
   image.layers.push_back(
       makeLayer(0, "beauty", {"R", "G", "B", "A"}, PixelType::Half, PassClass::Beauty, n));
   image.layers.push_back(

@@ -71,15 +71,15 @@ PixelType writtenType(const ImageLayer& layer) {
 }
 
 void validateImage(const RenderImage& image) {
-  if (image.fullWidth <= 0 || image.fullHeight <= 0)
-    throw InputError(
-        fmt::format("EXR display window {}x{} is empty", image.fullWidth, image.fullHeight));
-  if (image.dataWidth <= 0 || image.dataHeight <= 0)
-    throw InputError(
-        fmt::format("EXR data window {}x{} is empty", image.dataWidth, image.dataHeight));
+  if (image.displayWindow.empty())
+    throw InputError(fmt::format("EXR display window {}x{} is empty", image.displayWindow.width(),
+                                 image.displayWindow.height()));
+  if (image.dataWindow.empty())
+    throw InputError(fmt::format("EXR data window {}x{} is empty", image.dataWindow.width(),
+                                 image.dataWindow.height()));
   if (image.layers.empty()) throw InputError("EXR image has no layers");
 
-  const size_t pixelCount = size_t(image.dataWidth) * size_t(image.dataHeight);
+  const size_t pixelCount = size_t(image.dataWindow.width()) * size_t(image.dataWindow.height());
   std::set<std::string> exrNames;
   for (const ImageLayer& layer : image.layers) {
     if (layer.name.empty()) throw InputError("EXR layer without a name");
@@ -89,7 +89,7 @@ void validateImage(const RenderImage& image) {
       throw InputError(
           fmt::format("EXR layer '{}' holds {} values, expected {} ({}x{} pixels x {} channels)",
                       layer.name, layer.pixels.size(), pixelCount * layer.channels.size(),
-                      image.dataWidth, image.dataHeight, layer.channels.size()));
+                      image.dataWindow.width(), image.dataWindow.height(), layer.channels.size()));
     for (size_t c = 0; c < layer.channels.size(); ++c) {
       const std::string& channel = layer.channels[c];
       // The reader splits layer and channel at the last dot.
@@ -169,14 +169,14 @@ std::string passesJson(const RenderImage& image) {
 OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
                          const std::string& passes) {
   OIIO::ImageSpec spec;
-  spec.x = image.dataX;
-  spec.y = image.dataY;
-  spec.width = image.dataWidth;
-  spec.height = image.dataHeight;
-  spec.full_x = 0;
-  spec.full_y = 0;
-  spec.full_width = image.fullWidth;
-  spec.full_height = image.fullHeight;
+  spec.x = image.dataWindow.minX;
+  spec.y = image.dataWindow.minY;
+  spec.width = image.dataWindow.width();
+  spec.height = image.dataWindow.height();
+  spec.full_x = image.displayWindow.minX;
+  spec.full_y = image.displayWindow.minY;
+  spec.full_width = image.displayWindow.width();
+  spec.full_height = image.displayWindow.height();
   spec.alpha_channel = -1;
   spec.z_channel = -1;
 
@@ -211,7 +211,7 @@ OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
 // Interleaves the part's layers for rows [y0, y1) of the data window.
 void fillStrip(const RenderImage& image, const PartPlan& part, int nchannels, int y0, int y1,
                std::vector<float>& strip) {
-  const size_t width = size_t(image.dataWidth);
+  const size_t width = size_t(image.dataWindow.width());
   strip.resize(width * size_t(y1 - y0) * size_t(nchannels));
   size_t channelOffset = 0;
   for (const ImageLayer* layer : part.layers) {
@@ -251,11 +251,11 @@ std::string writeParts(const std::string& tempPath, const RenderImage& image,
     bool opened = p == 0 ? out->open(tempPath, int(specs.size()), specs.data())
                          : out->open(tempPath, specs[p], OIIO::ImageOutput::AppendSubimage);
     if (!opened) return out->geterror();
-    for (int y0 = 0; y0 < image.dataHeight; y0 += kStripRows) {
-      int y1 = std::min(y0 + kStripRows, image.dataHeight);
+    for (int y0 = 0; y0 < image.dataWindow.height(); y0 += kStripRows) {
+      int y1 = std::min(y0 + kStripRows, image.dataWindow.height());
       fillStrip(image, plans[p], specs[p].nchannels, y0, y1, strip);
-      if (!out->write_scanlines(image.dataY + y0, image.dataY + y1, 0, OIIO::TypeFloat,
-                                strip.data()))
+      if (!out->write_scanlines(image.dataWindow.minY + y0, image.dataWindow.minY + y1, 0,
+                                OIIO::TypeFloat, strip.data()))
         return out->geterror();
     }
     if (afterPart) afterPart(tempPath, int(p));

@@ -50,7 +50,7 @@ int channelIndex(const OIIO::ImageSpec& spec, const std::string& name) {
 
 // Every channel of every layer is somewhere in `parts` with the right type and values.
 void expectLayersStored(const RenderImage& image, const std::vector<OiioPart>& parts) {
-  const size_t pixelCount = size_t(image.dataWidth) * size_t(image.dataHeight);
+  const size_t pixelCount = size_t(image.dataWindow.width()) * size_t(image.dataWindow.height());
   for (const ImageLayer& layer : image.layers) {
     for (size_t c = 0; c < layer.channels.size(); ++c) {
       const std::string name = layer.exrChannelName(c);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/box2i.h"
 #include "core/math.h"
 
 namespace pf {
@@ -45,9 +46,8 @@ struct ImageMetadata {
 };
 
 struct RenderImage {
-  int fullWidth = 0, fullHeight = 0;  // display window
-  int dataX = 0, dataY = 0;           // data window origin (a --region render)
-  int dataWidth = 0, dataHeight = 0;
+  Box2i displayWindow;  // the full frame (origin (0, 0) in renders)
+  Box2i dataWindow;     // the pixels held (a --region render: part of the frame)
   std::vector<ImageLayer> layers;
   ImageMetadata metadata;
   std::string colorInteropId;  // of the working space, for color layers

@@ -54,12 +54,12 @@ void writePreview(const std::string& path, const RenderImage& image, const Color
                   const QuantizeOptions& options) {
   checkDisplayImagePath(path, options.bits);  // before any work
   const ImageLayer& beauty = beautyLayer(path, image);
-  const size_t pixelCount =
-      static_cast<size_t>(image.dataWidth) * static_cast<size_t>(image.dataHeight);
+  const size_t pixelCount = static_cast<size_t>(image.dataWindow.width()) *
+                            static_cast<size_t>(image.dataWindow.height());
   const std::vector<float> rgba = beautyRgba(path, beauty, pixelCount);
   const auto conversion = cm.displayView(display, view);
-  writeDisplayImage(
-      path, makeDisplayImage(rgba.data(), image.dataWidth, image.dataHeight, *conversion, options));
+  writeDisplayImage(path, makeDisplayImage(rgba.data(), image.dataWindow.width(),
+                                           image.dataWindow.height(), *conversion, options));
 }
 
 }  // namespace pf

@@ -50,11 +50,11 @@ TEST(RenderCore, RegionEqualsTheSamePixelsOfTheFullFrame) {
   RenderJobResult full = render(d, RenderJobOptions{std::nullopt, 2, false, false});
   Region r{13, 7, 31, 22};  // not aligned to the 8-pixel tiles
   RenderJobResult part = render(d, RenderJobOptions{r, 2, false, false});
-  EXPECT_EQ(part.image.dataX, 13);
-  EXPECT_EQ(part.image.dataY, 7);
-  EXPECT_EQ(part.image.dataWidth, 18);
-  EXPECT_EQ(part.image.dataHeight, 15);
-  EXPECT_EQ(part.image.fullWidth, 40);
+  EXPECT_EQ(part.image.dataWindow.minX, 13);
+  EXPECT_EQ(part.image.dataWindow.minY, 7);
+  EXPECT_EQ(part.image.dataWindow.width(), 18);
+  EXPECT_EQ(part.image.dataWindow.height(), 15);
+  EXPECT_EQ(part.image.displayWindow.width(), 40);
   for (size_t li = 0; li < full.image.layers.size(); ++li) {
     const ImageLayer& f = full.image.layers[li];
     const ImageLayer& p = part.image.layers[li];

@@ -99,12 +99,8 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   }
 
   RenderImage& image = result.image;
-  image.fullWidth = desc.options.width;
-  image.fullHeight = desc.options.height;
-  image.dataX = region.x0;
-  image.dataY = region.y0;
-  image.dataWidth = region.width();
-  image.dataHeight = region.height();
+  image.displayWindow = Box2i::fromOriginSize(0, 0, desc.options.width, desc.options.height);
+  image.dataWindow = Box2i::fromOriginSize(region.x0, region.y0, region.width(), region.height());
   image.layers = film.takeLayers();
   image.colorInteropId = built.color->colorInteropId();
   addMetadata(image, desc, built, layout, stats);

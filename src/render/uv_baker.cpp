@@ -316,8 +316,7 @@ BakeResult bakeInstance(const RenderScene& scene, int instance, const Shader& sh
   result.dilatedTexels = dilate(texels, filled, res, settings.dilation);
 
   RenderImage& image = result.image;
-  image.fullWidth = image.dataWidth = res;
-  image.fullHeight = image.dataHeight = res;
+  image.displayWindow = image.dataWindow = Box2i::fromOriginSize(0, 0, res, res);
   ImageLayer layer;
   layer.name = "beauty";
   layer.channels = {"R", "G", "B", "A"};

@@ -30,13 +30,13 @@ struct Rendered {
   float at(const std::string& name, int x, int y, int c) const {
     const ImageLayer& l = layer(name);
     const size_t n = l.channels.size();
-    return l.pixels[(static_cast<size_t>(y) * result.image.dataWidth + x) * n + c];
+    return l.pixels[(static_cast<size_t>(y) * result.image.dataWindow.width() + x) * n + c];
   }
   Color rgb(const std::string& name, int x, int y) const {
     return Color(at(name, x, y, 0), at(name, x, y, 1), at(name, x, y, 2), 0.f);
   }
-  int width() const { return result.image.dataWidth; }
-  int height() const { return result.image.dataHeight; }
+  int width() const { return result.image.dataWindow.width(); }
+  int height() const { return result.image.dataWindow.height(); }
 
   // The camera ray of pixel sample `s` of pixel (x, y): the renderer jitters
   // camera samples inside the pixel with this pattern, so this is where that
