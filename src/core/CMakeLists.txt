@@ -6,4 +6,4 @@ pf_add_room(core SOURCES
   sampler.cpp
   sampling.cpp
 )
-pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp json_source_test.cpp)
+pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp json_source_test.cpp box2i_test.cpp)

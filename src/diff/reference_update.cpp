@@ -1,3 +1,4 @@
+// `passforge diff --update`: accepts the new render as the reference.
 #include "diff/reference_update.h"
 
 #include <fmt/core.h>
@@ -33,7 +34,7 @@ void checkWholeExr(const std::string& path) {
   std::vector<float> rows;
   for (const LayerInfo& layer : file->layers())
     for (const ChannelInfo& channel : layer.channels) {
-      const int height = file->parts()[size_t(channel.part)].dataHeight;
+      const int height = file->parts()[size_t(channel.part)].dataWindow.height();
       for (int y = 0; y < height; y += kRows)
         file->readChannels({&channel}, y, std::min(y + kRows, height), rows);
     }
