@@ -1,3 +1,4 @@
+// The benchmark scenes, built as plain SceneDesc from ../shared.
 #include "bench_scenes.h"
 
 namespace pf::bench {

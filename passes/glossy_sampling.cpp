@@ -1,3 +1,4 @@
+// Sample generation and lobe evaluation shared by the two glossy shaders.
 #include "passes/glossy_sampling.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// What the six mib_illum_* shaders share: parameter rows, light loop, ambient term.
 #include "passes/illumination.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// Comp outputs: an EXR written strip by strip, or a display image through OCIO.
 #include "comp/comp_output.h"
 
 #include <fmt/core.h>

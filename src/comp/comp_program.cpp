@@ -1,3 +1,4 @@
+// Compiles a recipe against the layers of its files into read sources and steps.
 #include "comp/comp_program.h"
 
 #include <fmt/core.h>

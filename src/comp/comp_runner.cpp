@@ -1,3 +1,4 @@
+// `passforge comp`: runs a compiled recipe strip by strip over the input EXRs.
 #include "comp/comp_runner.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// `passforge sheet`: lays out one labeled thumbnail per layer of an EXR.
 #include "comp/contact_sheet.h"
 
 #include <OpenImageIO/imagebuf.h>

@@ -1,3 +1,4 @@
+// Tests of the contact sheet: layout, labels and per-class thumbnails.
 #include "comp/contact_sheet.h"
 
 #include <OpenImageIO/imageio.h>

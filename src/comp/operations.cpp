@@ -1,3 +1,4 @@
+// The compositing kernels: free functions on strips of interleaved floats.
 #include "comp/operations.h"
 
 namespace pf {

@@ -1,3 +1,4 @@
+// Recipe JSON -> Recipe, with located errors for every bad key and value.
 #include "comp/recipe_parse.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// Tests of recipe parsing: every operation, and the errors of bad recipes.
 #include "comp/recipe_parse.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Chooses the recipe comp applies: --recipe, the file's own, or the lighting sum.
 #include "comp/recipe_source.h"
 
 #include <fmt/core.h>

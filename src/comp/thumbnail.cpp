@@ -1,3 +1,4 @@
+// Builds a layer's thumbnail and value range from strips of the full image.
 #include "comp/thumbnail.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tests of comp thumbnails: box filtering and value ranges.
 #include "comp/thumbnail.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Source locations in error messages, and the located InputError.
 #include "core/error.h"
 
 namespace pf {

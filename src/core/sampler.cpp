@@ -1,3 +1,4 @@
+// Owen-scrambled Sobol points keyed by pixel, sample, depth and node.
 #include "core/sampler.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tests of the sampler: determinism, stratification and QMC error.
 #include "core/sampler.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Warps from the unit square to directions, discs and spheres.
 #include "core/sampling.h"
 
 namespace pf {

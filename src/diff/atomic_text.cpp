@@ -1,3 +1,4 @@
+// Writes report text to a temporary file beside the target, then renames it.
 #include "diff/atomic_text.h"
 
 #include <fmt/core.h>

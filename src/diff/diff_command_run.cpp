@@ -1,3 +1,4 @@
+// `passforge diff` after its command line: compare, print, write reports.
 #include "diff/diff_command_run.h"
 
 #include <fmt/core.h>

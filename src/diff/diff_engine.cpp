@@ -1,3 +1,4 @@
+// Opens two EXRs, matches their layers and streams both through the metrics.
 #include "diff/diff_engine.h"
 
 #include <fmt/core.h>

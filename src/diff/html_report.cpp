@@ -1,3 +1,4 @@
+// Writes the HTML report of a diff: a row per layer with thumbnails.
 #include "diff/html_report.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// Writes the JSON report of a diff (schema passforge-diff/1).
 #include "diff/json_report.h"
 
 #include <cmath>

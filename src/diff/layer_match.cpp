@@ -1,3 +1,4 @@
+// Pairs the layers of two EXRs by name, whatever their part layout.
 #include "diff/layer_match.h"
 
 #include <algorithm>

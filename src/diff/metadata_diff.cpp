@@ -1,3 +1,4 @@
+// Lists header attribute differences and fails those the thresholds name.
 #include "diff/metadata_diff.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// Per-layer comparison statistics, accumulated strip by strip.
 #include "diff/metrics.h"
 
 #include <bit>

@@ -1,3 +1,4 @@
+// Checks beauty RGB against the float sum of its lighting passes.
 #include "diff/recombination.h"
 
 #include <fmt/core.h>

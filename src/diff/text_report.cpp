@@ -1,3 +1,4 @@
+// The console summary of a diff: a line per layer and the reasons.
 #include "diff/text_report.h"
 
 #include <fmt/core.h>

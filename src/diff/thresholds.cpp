@@ -1,3 +1,4 @@
+// Reads the diff thresholds: per pass class, overridable per layer.
 #include "diff/thresholds.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// Tests of the diff thresholds: defaults, overrides and bad files.
 #include "diff/thresholds.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Reference, new and error-heat-map thumbnails, built while the diff streams.
 #include "diff/thumbnail.h"
 
 #include <algorithm>

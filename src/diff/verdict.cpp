@@ -1,3 +1,4 @@
+// Pass, warn or fail of one compared layer from its statistics.
 #include "diff/verdict.h"
 
 #include <fmt/core.h>

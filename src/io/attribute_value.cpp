@@ -1,3 +1,4 @@
+// An AttributeText as an OIIO ParamValue, exact where the value is known.
 #include "io/attribute_value.h"
 
 #include <vector>

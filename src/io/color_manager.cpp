@@ -1,3 +1,4 @@
+// OpenColorIO: loads the config, builds and caches processors.
 #include "io/color_manager.h"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// Display-referred 8/16-bit images through an OCIO display/view, written atomically.
 #include "io/display_image.h"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// `passforge info`: one JSON description of an EXR's parts and layers.
 #include "io/exr_describe.h"
 
 #include <fmt/core.h>

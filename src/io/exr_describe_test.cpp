@@ -1,3 +1,4 @@
+// Tests of `passforge info`'s EXR description.
 #include "io/exr_describe.h"
 
 #include <gmock/gmock.h>

@@ -1,3 +1,4 @@
+// Tests of ExrFile: layers across parts, classes, strips and read errors.
 #include "io/exr_reader.h"
 
 #include <OpenImageIO/imageio.h>

@@ -1,3 +1,4 @@
+// Tests of the strip writer: both paths, attributes and atomic commit.
 #include "io/exr_strip_writer.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Tests of the render EXR writer: layout, pixel types, metadata and atomicity.
 #include "io/exr_writer.h"
 
 #include <OpenImageIO/imageio.h>

@@ -1,3 +1,4 @@
+// Names of pass classes and pixel types, and EXR channel names of a layer.
 #include "io/image_types.h"
 
 #include "core/error.h"

@@ -1,3 +1,4 @@
+// The render preview: beauty through an OCIO display/view as PNG/JPEG/TIFF.
 #include "io/preview_writer.h"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// Converts textures once into tiled mip-mapped working-space files and looks them up.
 #include "io/texture_cache.h"
 
 #include <OpenImageIO/hash.h>

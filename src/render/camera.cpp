@@ -1,3 +1,4 @@
+// Perspective and orthographic camera rays.
 #include "render/camera.h"
 
 namespace pf {

@@ -1,3 +1,4 @@
+// Tests of the cameras: ray directions, fov and matrices.
 #include "render/camera.h"
 
 #include <gtest/gtest.h>

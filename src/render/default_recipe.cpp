@@ -1,3 +1,4 @@
+// The recipe that rebuilds beauty from the lighting passes, in the film's order.
 #include "render/default_recipe.h"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// Embree 3: one BVH per object, instanced into a top-level scene.
 #include "render/embree_scene.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// What rays that leave the scene see: none, a constant or a lat-long map.
 #include "render/environment.h"
 
 #include <filesystem>

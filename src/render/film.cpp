@@ -1,3 +1,4 @@
+// Pass buffers for the data window; terms become pass values here.
 #include "render/film.h"
 
 namespace pf {

@@ -1,3 +1,4 @@
+// Final gathering: a one-bounce cosine-weighted diffuse gather at camera hits.
 #include "render/final_gather.h"
 
 #include "core/hash.h"

@@ -1,3 +1,4 @@
+// A lat-long environment image looked up through the texture cache.
 #include "render/latlong_environment.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Resolves requested pass names and groups into the passes one render writes.
 #include "render/pass_layout.h"
 
 #include <algorithm>

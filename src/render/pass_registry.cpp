@@ -1,3 +1,4 @@
+// The table of built-in passes.
 #include "render/pass_registry.h"
 
 #include <stdexcept>

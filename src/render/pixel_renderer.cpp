@@ -1,3 +1,4 @@
+// Renders one pixel: camera samples through the shading network into terms.
 #include "render/pixel_renderer.h"
 
 #include <algorithm>

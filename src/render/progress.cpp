@@ -1,3 +1,4 @@
+// Progress of long work: a terminal bar, or plain lines when not a terminal.
 #include "render/progress.h"
 
 #include <fmt/core.h>

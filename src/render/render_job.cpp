@@ -1,3 +1,4 @@
+// One render from a parsed scene to an in-memory multilayer image.
 #include "render/render_job.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// The render-ready scene: its objects, instances, materials, shaders and lights; hit attributes.
 #include "render/render_scene.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Render statistics: phases, rays by kind, memory, formatted for the console.
 #include "render/render_stats.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// SceneDesc (plain data) -> RenderScene (Embree, shader nodes, lights).
 #include "render/scene_builder.h"
 
 #include <filesystem>

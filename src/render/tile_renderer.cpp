@@ -1,3 +1,4 @@
+// Splits the data window into tiles and renders them in parallel with oneTBB.
 #include "render/tile_renderer.h"
 
 #include <tbb/enumerable_thread_specific.h>

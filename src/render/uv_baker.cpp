@@ -1,3 +1,4 @@
+// `passforge bake`: evaluates a shader node over an instance's uv space.
 #include "render/uv_baker.h"
 
 #include <fmt/core.h>

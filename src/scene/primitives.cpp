@@ -1,3 +1,4 @@
+// Built-in primitives as triangle meshes (quad, box).
 #include "scene/primitives.h"
 
 namespace pf {

@@ -1,3 +1,4 @@
+// Parameter values and the row helpers that declare a shader parameter.
 #include "shading/param.h"
 
 #include <fmt/core.h>

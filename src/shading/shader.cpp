@@ -1,3 +1,4 @@
+// Shader inputs (literal or linked) and lookups in shader types and the registry.
 #include "shading/shader.h"
 
 #include <stdexcept>

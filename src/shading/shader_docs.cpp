@@ -1,3 +1,4 @@
+// Shader reference text and Markdown generated from the parameter tables.
 #include "shading/shader_docs.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// The shading context: the hit, the sampler and the scene services a shader sees.
 #include "shading/shading_context.h"
 
 #include <algorithm>

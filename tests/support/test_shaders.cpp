@@ -1,3 +1,4 @@
+// Small test shaders and scenes for render-core tests.
 #include "support/test_shaders.h"
 
 #include <limits>

@@ -1,3 +1,4 @@
+// Puts EXR header attributes into an OpenEXRCore header as OIIO's writer would.
 #include "io/exr_core/exr_core_attributes.h"
 
 #include <OpenImageIO/paramlist.h>

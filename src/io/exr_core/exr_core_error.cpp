@@ -1,3 +1,4 @@
+// Captures OpenEXRCore's per-context error callback as text.
 #include "io/exr_core/exr_core_error.h"
 
 namespace pf {

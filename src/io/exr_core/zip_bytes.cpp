@@ -1,3 +1,4 @@
+// OpenEXR's ZIP predictor and half interleave around deflate (SSE2).
 #include "io/exr_core/zip_bytes.h"
 
 #ifdef __SSE2__

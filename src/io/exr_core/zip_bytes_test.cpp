@@ -1,3 +1,4 @@
+// Tests of the ZIP byte transform against the scalar definition.
 #include "io/exr_core/zip_bytes.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Area-light sampling shared by rect, disc and sphere lights.
 #include "render/lights/area_light.h"
 
 #include "shading/shading_context.h"

@@ -1,3 +1,4 @@
+// What every light shares: color, falloff, the shadow test and its id.
 #include "render/lights/light_common.h"
 
 #include <fmt/core.h>

@@ -1,3 +1,4 @@
+// Builds a render light from its scene description.
 #include "render/lights/light_factory.h"
 
 #include <OpenImageIO/hash.h>
