@@ -12,6 +12,7 @@
 #include "io/attribute_value.h"
 #include "io/exr_core/exr_core_strip_sink.h"
 #include "io/exr_core/fast_path.h"
+#include "io/oiio_windows.h"
 
 namespace pf {
 
@@ -50,14 +51,7 @@ struct ExrStripWriter::Impl {
 
 void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
   OIIO::ImageSpec spec;
-  spec.x = s.dataWindow.minX;
-  spec.y = s.dataWindow.minY;
-  spec.width = s.dataWindow.width();
-  spec.height = s.dataWindow.height();
-  spec.full_x = s.displayWindow.minX;
-  spec.full_y = s.displayWindow.minY;
-  spec.full_width = s.displayWindow.width();
-  spec.full_height = s.displayWindow.height();
+  setOiioWindows(spec, s.dataWindow, s.displayWindow);
   spec.alpha_channel = -1;
   spec.z_channel = -1;
   bool anyFloat = false;

@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "io/exr_writer_internal.h"
+#include "io/oiio_windows.h"
 
 namespace pf {
 namespace {
@@ -169,14 +170,7 @@ std::string passesJson(const RenderImage& image) {
 OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
                          const std::string& passes) {
   OIIO::ImageSpec spec;
-  spec.x = image.dataWindow.minX;
-  spec.y = image.dataWindow.minY;
-  spec.width = image.dataWindow.width();
-  spec.height = image.dataWindow.height();
-  spec.full_x = image.displayWindow.minX;
-  spec.full_y = image.displayWindow.minY;
-  spec.full_width = image.displayWindow.width();
-  spec.full_height = image.displayWindow.height();
+  setOiioWindows(spec, image.dataWindow, image.displayWindow);
   spec.alpha_channel = -1;
   spec.z_channel = -1;
 
