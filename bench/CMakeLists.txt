@@ -3,39 +3,33 @@
 add_library(passforge_bench_scenes STATIC bench_scenes.cpp)
 target_link_libraries(passforge_bench_scenes PUBLIC pf_passes)
 
-add_executable(primary_rays_bench primary_rays_bench.cpp)
-target_link_libraries(primary_rays_bench PRIVATE passforge_bench_scenes)
-target_compile_definitions(primary_rays_bench PRIVATE PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
+# A render bench: links the shared bench scenes and reads ../shared.
+function(pf_add_render_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE passforge_bench_scenes)
+  target_compile_definitions(${name} PRIVATE PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
+endfunction()
 
+pf_add_render_bench(primary_rays_bench)
 # Shading (3 lights, 16-sample area light) against bare Embree on the same camera and shadow rays.
-add_executable(shading_bench shading_bench.cpp)
-target_link_libraries(shading_bench PRIVATE passforge_bench_scenes)
-target_compile_definitions(shading_bench PRIVATE PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
+pf_add_render_bench(shading_bench)
+pf_add_render_bench(glossy_bench)
+pf_add_render_bench(occlusion_bench)
 
-add_executable(glossy_bench glossy_bench.cpp)
-target_link_libraries(glossy_bench PRIVATE passforge_bench_scenes)
-target_compile_definitions(glossy_bench PRIVATE PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
+# A bench against a reference tool: INPUT writes the input files, SCRIPT times passforge and
+# the tool on them (`cmake --build . --target NAME`).
+function(pf_add_tool_bench name input library script comment)
+  add_executable(${input} ${input}.cpp)
+  target_link_libraries(${input} PRIVATE ${library})
+  add_custom_target(${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:passforge>
+            $<TARGET_FILE:${input}> ${CMAKE_CURRENT_BINARY_DIR}/${name}-data
+    DEPENDS passforge ${input}
+    USES_TERMINAL
+    COMMENT "${comment}")
+endfunction()
 
-add_executable(occlusion_bench occlusion_bench.cpp)
-target_link_libraries(occlusion_bench PRIVATE passforge_bench_scenes)
-target_compile_definitions(occlusion_bench PRIVATE PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
-
-# passforge comp against the equivalent oiiotool command line: `cmake --build . --target bench_comp`
-add_executable(comp_bench_input comp_bench_input.cpp)
-target_link_libraries(comp_bench_input PRIVATE pf_comp)
-add_custom_target(bench_comp
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/comp_vs_oiiotool.sh $<TARGET_FILE:passforge>
-          $<TARGET_FILE:comp_bench_input> ${CMAKE_CURRENT_BINARY_DIR}/comp-bench
-  DEPENDS passforge comp_bench_input
-  USES_TERMINAL
-  COMMENT "passforge comp vs oiiotool (1920x1080, 7 float passes)")
-
-# passforge diff against idiff -a on two 1920x1080 12-layer EXRs: `cmake --build . --target bench_diff`
-add_executable(diff_bench_input diff_bench_input.cpp)
-target_link_libraries(diff_bench_input PRIVATE pf_diff)
-add_custom_target(bench_diff
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diff_vs_idiff.sh $<TARGET_FILE:passforge>
-          $<TARGET_FILE:diff_bench_input> ${CMAKE_CURRENT_BINARY_DIR}/diff-bench
-  DEPENDS passforge diff_bench_input
-  USES_TERMINAL
-  COMMENT "passforge diff vs idiff -a (1920x1080, 12 float layers)")
+pf_add_tool_bench(bench_comp comp_bench_input pf_comp comp_vs_oiiotool.sh
+                  "passforge comp vs oiiotool (1920x1080, 7 float passes)")
+pf_add_tool_bench(bench_diff diff_bench_input pf_diff diff_vs_idiff.sh
+                  "passforge diff vs idiff -a (1920x1080, 12 float layers)")

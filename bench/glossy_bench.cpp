@@ -17,6 +17,7 @@
 
 #include "bench_scenes.h"
 #include "core/sampler.h"
+#include "forwarding_services.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 
@@ -34,9 +35,9 @@ struct RecordedRay {
 };
 
 // Delegates everything to the scene and logs the rays trace() and probe() shoot.
-class RecordingServices final : public pf::SceneServices {
+class RecordingServices final : public pf::bench::ForwardingServices {
  public:
-  explicit RecordingServices(const pf::RenderScene& scene) : scene_(scene) {}
+  explicit RecordingServices(const pf::RenderScene& scene) : ForwardingServices(scene) {}
 
   pf::TraceResult trace(const pf::ShadingContext& from, const pf::Vec3& dir, pf::RayKind kind,
                         float maxDistance, uint64_t sampleId) const override {
@@ -56,17 +57,6 @@ class RecordingServices final : public pf::SceneServices {
     ++shadowRays_.local();  // none in this scene (no lights); counted to be sure
     return scene_.occluded(origin, dir, maxDistance);
   }
-  pf::Color environment(const pf::ShadingContext& ctx, const pf::Vec3& dir,
-                        const pf::Shader* shader) const override {
-    return scene_.environment(ctx, dir, shader);
-  }
-  const std::vector<const pf::Light*>& lights() const override { return scene_.lights(); }
-  const std::vector<int>& instanceLights(int i) const override { return scene_.instanceLights(i); }
-  bool shadowsEnabled() const override { return scene_.shadowsEnabled(); }
-  const pf::Mat4& worldToCamera() const override { return scene_.worldToCamera(); }
-  int maxReflectionDepth() const override { return scene_.maxReflectionDepth(); }
-  int maxRefractionDepth() const override { return scene_.maxRefractionDepth(); }
-  bool finalGatherEnabled() const override { return scene_.finalGatherEnabled(); }
 
   std::vector<RecordedRay> takeRays() {
     std::vector<RecordedRay> all;
@@ -80,7 +70,6 @@ class RecordingServices final : public pf::SceneServices {
   }
 
  private:
-  const pf::RenderScene& scene_;
   mutable tbb::enumerable_thread_specific<std::vector<RecordedRay>> rays_;
   mutable tbb::enumerable_thread_specific<uint64_t> shadowRays_{0};
 };

@@ -16,6 +16,7 @@
 
 #include "bench_scenes.h"
 #include "core/sampler.h"
+#include "forwarding_services.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 
@@ -29,36 +30,16 @@ struct ShadowRay {
 };
 
 // Forwards everything to the render scene and logs the shadow queries.
-class RecordingServices final : public pf::SceneServices {
+class RecordingServices final : public pf::bench::ForwardingServices {
  public:
   RecordingServices(const pf::RenderScene& scene, std::vector<ShadowRay>& log)
-      : scene_(scene), log_(log) {}
-  pf::TraceResult trace(const pf::ShadingContext& from, const pf::Vec3& dir, pf::RayKind kind,
-                        float maxDistance, uint64_t sampleId) const override {
-    return scene_.trace(from, dir, kind, maxDistance, sampleId);
-  }
-  bool probe(const pf::Vec3& o, const pf::Vec3& d, float tnear, float tfar, pf::RayKind kind,
-             pf::ProbeHit& out) const override {
-    return scene_.probe(o, d, tnear, tfar, kind, out);
-  }
+      : ForwardingServices(scene), log_(log) {}
   bool occluded(const pf::Vec3& o, const pf::Vec3& d, float maxDistance) const override {
     log_.push_back({o, d, maxDistance});
     return scene_.occluded(o, d, maxDistance);
   }
-  pf::Color environment(const pf::ShadingContext& ctx, const pf::Vec3& dir,
-                        const pf::Shader* shader) const override {
-    return scene_.environment(ctx, dir, shader);
-  }
-  const std::vector<const pf::Light*>& lights() const override { return scene_.lights(); }
-  const std::vector<int>& instanceLights(int i) const override { return scene_.instanceLights(i); }
-  bool shadowsEnabled() const override { return scene_.shadowsEnabled(); }
-  const pf::Mat4& worldToCamera() const override { return scene_.worldToCamera(); }
-  int maxReflectionDepth() const override { return scene_.maxReflectionDepth(); }
-  int maxRefractionDepth() const override { return scene_.maxRefractionDepth(); }
-  bool finalGatherEnabled() const override { return scene_.finalGatherEnabled(); }
 
  private:
-  const pf::RenderScene& scene_;
   std::vector<ShadowRay>& log_;
 };
 
@@ -140,27 +121,27 @@ BareResult bareEmbree(const pf::RenderScene& scene, int width, int height, int s
 // The three lights: the ceiling lamp as a 16-sample rect light, a point fill
 // and a spot on the bunny.
 void addLights(pf::SceneDesc& d) {
+  using V = pf::ParamValue;
   pf::LightDesc ceiling;
   ceiling.name = "ceiling";
   ceiling.type = "rect";
-  ceiling.position = pf::Vec3(-0.005f, 1.97f, -0.03f);
-  ceiling.uAxis = pf::Vec3(0.47f, 0.f, 0.f);
-  ceiling.vAxis = pf::Vec3(0.f, 0.f, 0.38f);
-  ceiling.color = pf::Color(1.f, 0.85f, 0.7f, 1.f);
-  ceiling.samples = 16;
+  ceiling.set("position", V::ofVector(-0.005f, 1.97f, -0.03f))
+      .set("u_axis", V::ofVector(0.47f, 0.f, 0.f))
+      .set("v_axis", V::ofVector(0.f, 0.f, 0.38f))
+      .set("color", V::ofColor(1.f, 0.85f, 0.7f, 1.f))
+      .set("samples", V::ofInteger(16));
   pf::LightDesc fill;
   fill.name = "fill";
   fill.type = "point";
-  fill.position = pf::Vec3(0.6f, 1.5f, 0.8f);
-  fill.intensity = 0.3f;
+  fill.set("position", V::ofVector(0.6f, 1.5f, 0.8f)).set("intensity", V::ofScalar(0.3f));
   pf::LightDesc spot;
   spot.name = "spot";
   spot.type = "spot";
-  spot.position = pf::Vec3(-0.7f, 1.8f, 0.9f);
-  spot.direction = pf::Vec3(0.45f, -1.5f, -0.65f);
-  spot.coneDegrees = 40.f;
-  spot.penumbraDegrees = 8.f;
-  spot.intensity = 0.5f;
+  spot.set("position", V::ofVector(-0.7f, 1.8f, 0.9f))
+      .set("direction", V::ofVector(0.45f, -1.5f, -0.65f))
+      .set("cone", V::ofScalar(40.f))
+      .set("penumbra", V::ofScalar(8.f))
+      .set("intensity", V::ofScalar(0.5f));
   d.lights = {ceiling, fill, spot};
 }
 

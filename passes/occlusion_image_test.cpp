@@ -35,7 +35,8 @@ float mcTolerance(int probesPerPixel, int pixels) {
 
 RenderJobResult render(const json& scene, const ShaderRegistry& registry = builtinShaders(),
                        RenderJobOptions options = RenderJobOptions{std::nullopt, 2, false, false}) {
-  SceneDesc d = parseSceneText(scene.dump(), "occlusion-test.json", ".", {}, registry);
+  SceneDesc d =
+      parseSceneText(scene.dump(), "occlusion-test.json", ".", {}, registry, builtinLights());
   BuiltScene built = buildScene(d, registry);
   return renderBuiltScene(d, built, options);
 }

@@ -5,18 +5,10 @@
 
 namespace pf {
 
-const ShaderType& mibIllumLambertType();
-const ShaderType& mibIllumPhongType();
-const ShaderType& mibIllumWardType();
-const ShaderType& mibIllumWardDerivType();
-const ShaderType& mibIllumCookTorrType();
-const ShaderType& mibIllumBlinnType();
-const ShaderType& textureLookupType();
-const ShaderType& mibGlossyReflectionType();
-const ShaderType& mibGlossyRefractionType();
-const ShaderType& passforgeEnvironmentType();
-const ShaderType& mibAmbOcclusionType();
-const ShaderType& mibFgOcclusionType();
-const ShaderType& mibBentNormalEnvType();
+// One declaration for all (each is defined in passes/<name>.cpp).
+const ShaderType &mibIllumLambertType(), &mibIllumPhongType(), &mibIllumWardType(),
+    &mibIllumWardDerivType(), &mibIllumCookTorrType(), &mibIllumBlinnType(), &textureLookupType(),
+    &mibGlossyReflectionType(), &mibGlossyRefractionType(), &passforgeEnvironmentType(),
+    &mibAmbOcclusionType(), &mibFgOcclusionType(), &mibBentNormalEnvType();
 
 }  // namespace pf

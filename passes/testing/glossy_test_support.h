@@ -82,7 +82,8 @@ inline void useTemporaryTextureCache() {
 }
 
 inline SceneDesc parseTestScene(const std::string& json, const std::string& directory = ".") {
-  return parseSceneText(json, "glossy-test.json", directory, {}, glossyTestShaders());
+  return parseSceneText(json, "glossy-test.json", directory, {}, glossyTestShaders(),
+                        builtinLights());
 }
 
 inline RenderJobResult renderTestScene(const SceneDesc& desc, int threads = 2) {

@@ -1,12 +1,13 @@
 add_executable(passforge
   main.cpp
+  command.cpp
   render_command.cpp
   bake_command.cpp
   info_command.cpp
   diff_command.cpp
   comp_command.cpp
   sheet_command.cpp
-  shaders_command.cpp
+  reference_commands.cpp
   passes_command.cpp
 )
 target_link_libraries(passforge PRIVATE pf_passes pf_comp pf_diff)
@@ -17,6 +18,21 @@ if(PASSFORGE_BUILD_TESTS)
   add_test(NAME shader_reference_doc_is_current
     COMMAND sh -c "\"$1\" shaders --markdown | diff -u \"$2\" -" sh $<TARGET_FILE:passforge>
             ${CMAKE_SOURCE_DIR}/docs/shader-reference.md)
+  # docs/light-reference.md is generated from the light type tables; it must be current
+  # (regenerate: passforge lights --markdown > docs/light-reference.md).
+  add_test(NAME light_reference_doc_is_current
+    COMMAND sh -c "\"$1\" lights --markdown | diff -u \"$2\" -" sh $<TARGET_FILE:passforge>
+            ${CMAKE_SOURCE_DIR}/docs/light-reference.md)
+  # passforge lights NAME: one type with the common keys; an unknown name exits 2 with a suggestion.
+  add_test(NAME passforge_lights_spot
+    COMMAND passforge lights spot)
+  set_tests_properties(passforge_lights_spot PROPERTIES
+    PASS_REGULAR_EXPRESSION "penumbra +scalar >= 0 +default 0 .*every light also has:.*intensity")
+  add_test(NAME passforge_lights_unknown_exits_2
+    COMMAND sh -c "\"$1\" lights spto 2>&1; test $? -eq 2 || echo WRONG-EXIT" sh $<TARGET_FILE:passforge>)
+  set_tests_properties(passforge_lights_unknown_exits_2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "unknown light type 'spto' \\(did you mean \"spot\"\\?\\)"
+    FAIL_REGULAR_EXPRESSION "WRONG-EXIT")
   # The pass table in docs/passes.md (between its BEGIN/END markers) is generated from the
   # pass registry; it must be current (regenerate with passforge passes --markdown).
   add_test(NAME pass_table_doc_is_current

@@ -6,8 +6,8 @@
 #include "cmd/command.h"
 #include "core/error.h"
 #include "io/exr_writer.h"
-#include "render/uv_baker.h"
 #include "render/scene_builder.h"
+#include "render/uv_baker.h"
 #include "scene/scene_parser.h"
 
 namespace pf {
@@ -38,7 +38,7 @@ int instanceIndex(const SceneDesc& desc, const std::string& name) {
 
 int runBake(const BakeArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders());
+  SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders(), builtinLights());
   const int instance = instanceIndex(desc, args.instance);
   std::string node = args.shader;
   if (node.empty()) {

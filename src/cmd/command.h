@@ -4,11 +4,16 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace pf {
 
 // Returns the process exit code (see docs/cli.md).
 using CommandAction = std::function<int()>;
+
+// Under --verbose: where EXR reads left the fast path for OpenImageIO, and why.
+void printFastPathNotes(const std::vector<std::string>& notes);
 
 CommandAction setupRenderCommand(CLI::App& sub);
 CommandAction setupInfoCommand(CLI::App& sub);
@@ -17,6 +22,7 @@ CommandAction setupSheetCommand(CLI::App& sub);
 CommandAction setupDiffCommand(CLI::App& sub);
 CommandAction setupBakeCommand(CLI::App& sub);
 CommandAction setupShadersCommand(CLI::App& sub);
+CommandAction setupLightsCommand(CLI::App& sub);
 CommandAction setupPassesCommand(CLI::App& sub);
 
 }  // namespace pf

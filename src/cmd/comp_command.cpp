@@ -50,8 +50,7 @@ CommandAction setupCompCommand(CLI::App& sub) {
 
   return [options, quiet, verbose] {
     CompReport report = runComp(*options);
-    if (*verbose)
-      for (const std::string& note : report.fastPathNotes) fmt::print(stderr, "note: {}\n", note);
+    if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!*quiet)
       fmt::print("wrote {} ({}x{}, {}) with {}; read {}\n", options->output, report.width,
                  report.height, fmt::join(report.channels, ","), report.recipeOrigin,

@@ -32,6 +32,8 @@ const CommandEntry kCommands[] = {
      pf::setupSheetCommand},
     {"shaders", "List the shader library: every shader's parameters, types and defaults",
      pf::setupShadersCommand},
+    {"lights", "List the light types: every type's keys, types, defaults and ranges",
+     pf::setupLightsCommand},
     {"passes", "List the passes (AOVs) passforge can write: names, classes, channels",
      pf::setupPassesCommand},
 };
@@ -46,7 +48,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // Usage errors read like every other error (subcommands copy this when added).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "passforge: error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
+    return "passforge: error: " + std::string(e.what()) +
+           "\nRun with --help for more information.\n";
   });
   app.footer(
       "Run 'passforge <command> --help' for a command's options.\n"

@@ -94,7 +94,8 @@ int runRender(const RenderArgs& args) {
     return std::chrono::duration<double>(Clock::now() - since).count();
   };
 
-  SceneDesc desc = loadSceneFile(args.scene, overridesWithResolution(args), builtinShaders());
+  SceneDesc desc =
+      loadSceneFile(args.scene, overridesWithResolution(args), builtinShaders(), builtinLights());
   applyCommandLine(args, desc);
   ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
   validateExrWriteOptions(exrOptions);

@@ -39,8 +39,7 @@ CommandAction setupSheetCommand(CLI::App& sub) {
 
   return [options, quiet, verbose] {
     SheetReport report = runSheet(*options);
-    if (*verbose)
-      for (const std::string& note : report.fastPathNotes) fmt::print(stderr, "note: {}\n", note);
+    if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!report.labeled)
       fmt::print(stderr,
                  "passforge: warning: no font could be loaded, the sheet has no labels "

@@ -234,11 +234,8 @@ std::unique_ptr<CompOutput> openOutput(const CompOptions& options, int bits,
     describeOutput(options, recipe, channels, spec.channelTypes, part, spec);
     return openExrOutput(options.output, spec);
   }
-  ColorSettings settings;
-  settings.configPath = options.colorConfig;
-  settings.display = options.display;
-  settings.view = options.view;
-  std::unique_ptr<ColorManager> cm = ColorManager::load(settings);
+  std::unique_ptr<ColorManager> cm = ColorManager::load(
+      ColorSettings::forDisplay(options.colorConfig, options.display, options.view));
   DisplayOutputSettings display;
   display.width = window.width();
   display.height = window.height();
@@ -337,8 +334,8 @@ CompReport runComp(const CompOptions& options) {
   report.strips = strips;
   report.fastPathNotes = catalog.fastPathNotes();
   if (const std::string why = output->fastPathNote(); !why.empty())
-    report.fastPathNotes.push_back(fmt::format(
-        "wrote '{}' through OpenImageIO, not the fast path: {}", options.output, why));
+    report.fastPathNotes.push_back(
+        fmt::format("wrote '{}' through OpenImageIO, not the fast path: {}", options.output, why));
   for (const SourceRead& s : program.sources)
     report.layersRead.push_back(fmt::format("{}{} ({})", s.file ? program.files[s.file] + ":" : "",
                                             s.layer, fmt::join(s.channels, ",")));

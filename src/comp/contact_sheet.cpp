@@ -28,13 +28,6 @@
 namespace pf {
 namespace {
 
-// The canvas is already display-referred: quantizing must not convert it again.
-class Unchanged final : public ColorConversion {
- public:
-  void apply(float*, size_t) const override {}
-  bool isNoOp() const override { return true; }
-};
-
 enum class TileKind { Color, Range, Ids };
 
 TileKind tileKind(const LayerInfo& layer) {
@@ -346,7 +339,7 @@ SheetReport runSheet(const SheetOptions& options) {
   quantize.bits = options.bits;
   quantize.dither = true;
   writeDisplayImage(options.output,
-                    makeDisplayImage(canvas.data(), width, height, Unchanged(), quantize));
+                    makeDisplayImage(canvas.data(), width, height, NoColorConversion(), quantize));
   SheetReport report{width, height, count, labeled, {}, describeReadFallbacks(*file)};
   for (int i = 0; i < count; ++i)
     report.tiles.push_back({tiles[i].layer->name, tiles[i].caption,

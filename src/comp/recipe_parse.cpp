@@ -17,73 +17,49 @@
 
 namespace pf {
 
+namespace {
+
+// Each operation's name and the keys it accepts besides "op" and "out".
+struct OpSyntax {
+  OpKind kind;
+  const char* name;
+  std::set<std::string> keys;
+};
+
+const std::vector<OpSyntax>& opSyntax() {
+  static const std::vector<OpSyntax> table{
+      {OpKind::Plus, "plus", {"inputs"}},
+      {OpKind::Multiply, "multiply", {"inputs"}},
+      {OpKind::Subtract, "subtract", {"a", "b"}},
+      {OpKind::Divide, "divide", {"a", "b"}},
+      {OpKind::MultiplyAdd, "multiply_add", {"a", "b", "c"}},
+      {OpKind::Exposure, "exposure", {"in", "stops"}},
+      {OpKind::Gain, "gain", {"in", "gain"}},
+      {OpKind::Remix, "remix", {"terms"}},
+      {OpKind::AoMultiply, "ao", {"in", "occlusion", "strength"}},
+      {OpKind::Over, "over", {"in", "plate"}},
+      {OpKind::CopyAlpha, "copy_alpha", {"in", "from"}},
+      {OpKind::Shuffle, "shuffle", {"in", "channels", "names"}},
+  };
+  return table;
+}
+
+const OpSyntax* syntaxOf(OpKind kind) {
+  for (const OpSyntax& op : opSyntax())
+    if (op.kind == kind) return &op;
+  return nullptr;
+}
+
+}  // namespace
+
 const char* toString(OpKind kind) {
-  switch (kind) {
-    case OpKind::Plus:
-      return "plus";
-    case OpKind::Multiply:
-      return "multiply";
-    case OpKind::Subtract:
-      return "subtract";
-    case OpKind::Divide:
-      return "divide";
-    case OpKind::MultiplyAdd:
-      return "multiply_add";
-    case OpKind::Exposure:
-      return "exposure";
-    case OpKind::Gain:
-      return "gain";
-    case OpKind::Remix:
-      return "remix";
-    case OpKind::AoMultiply:
-      return "ao";
-    case OpKind::Over:
-      return "over";
-    case OpKind::CopyAlpha:
-      return "copy_alpha";
-    case OpKind::Shuffle:
-      return "shuffle";
-  }
-  return "?";
+  const OpSyntax* op = syntaxOf(kind);
+  return op ? op->name : "?";
 }
 
 namespace {
 
 using nlohmann::json;
-
-constexpr OpKind kAllOps[] = {OpKind::Plus,   OpKind::Multiply,    OpKind::Subtract,
-                              OpKind::Divide, OpKind::MultiplyAdd, OpKind::Exposure,
-                              OpKind::Gain,   OpKind::Remix,       OpKind::AoMultiply,
-                              OpKind::Over,   OpKind::CopyAlpha,   OpKind::Shuffle};
-
-// The keys each operation accepts besides "op" and "out".
-std::set<std::string> keysOf(OpKind kind) {
-  switch (kind) {
-    case OpKind::Plus:
-    case OpKind::Multiply:
-      return {"inputs"};
-    case OpKind::Subtract:
-    case OpKind::Divide:
-      return {"a", "b"};
-    case OpKind::MultiplyAdd:
-      return {"a", "b", "c"};
-    case OpKind::Exposure:
-      return {"in", "stops"};
-    case OpKind::Gain:
-      return {"in", "gain"};
-    case OpKind::Remix:
-      return {"terms"};
-    case OpKind::AoMultiply:
-      return {"in", "occlusion", "strength"};
-    case OpKind::Over:
-      return {"in", "plate"};
-    case OpKind::CopyAlpha:
-      return {"in", "from"};
-    case OpKind::Shuffle:
-      return {"in", "channels", "names"};
-  }
-  return {};
-}
 
 class Parser {
  public:
@@ -246,15 +222,17 @@ class Parser {
     std::string opName = string(v["op"]);
     Operation op;
     op.jsonPath = path;
-    bool known = false;
-    for (OpKind k : kAllOps)
-      if (opName == toString(k)) op.kind = k, known = true;
-    if (!known) {
-      std::string list;
-      for (OpKind k : kAllOps) list += (list.empty() ? "" : ", ") + std::string(toString(k));
-      fail(v["op"], "unknown operation \"" + opName + "\" (known: " + list + ")");
+    const OpSyntax* syntax = nullptr;
+    std::vector<std::string> known;
+    for (const OpSyntax& candidate : opSyntax()) {
+      if (opName == candidate.name) syntax = &candidate;
+      known.push_back(candidate.name);
     }
-    std::set<std::string> allowed = keysOf(op.kind);
+    if (!syntax)
+      fail(v["op"],
+           fmt::format("unknown operation \"{}\" (known: {})", opName, fmt::join(known, ", ")));
+    op.kind = syntax->kind;
+    std::set<std::string> allowed = syntax->keys;
     allowed.insert({"op", "out"});
     checkKeys(v, allowed);
 

@@ -24,11 +24,8 @@ void writeOutputs(const DiffCommandOptions& o, const DiffOutputs& d) {
   if (!o.diffExrPath.empty() && d.difference)
     writeExr(o.diffExrPath, *d.difference, ExrWriteOptions{"zip", false});
   if (!o.htmlDir.empty()) {
-    ColorSettings settings;
-    settings.configPath = o.ocioConfig;
-    settings.display = o.display;
-    settings.view = o.view;
-    std::unique_ptr<ColorManager> cm = ColorManager::load(settings);
+    std::unique_ptr<ColorManager> cm =
+        ColorManager::load(ColorSettings::forDisplay(o.ocioConfig, o.display, o.view));
     HtmlReportInputs in;
     in.result = &d.result;
     in.warnIsError = o.warnIsError;

@@ -2,6 +2,7 @@
 #include "diff/text_report.h"
 
 #include <fmt/core.h>
+#include <cctype>
 
 #include <algorithm>
 
@@ -23,18 +24,11 @@ std::string shortened(const std::optional<std::string>& s) {
   return "'" + s->substr(0, 57) + "...'";
 }
 
+// PASS, WARN, FAIL, SKIP: four letters, so the columns line up.
 std::string upper(DiffStatus s) {
-  switch (s) {
-    case DiffStatus::Pass:
-      return "PASS";
-    case DiffStatus::Warn:
-      return "WARN";
-    case DiffStatus::Fail:
-      return "FAIL";
-    case DiffStatus::Skipped:
-      return "SKIP";
-  }
-  return "PASS";
+  std::string word = std::string(toString(s)).substr(0, 4);
+  for (char& ch : word) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return word;
 }
 
 std::string layerLine(const LayerResult& l, size_t nameWidth) {

@@ -1,5 +1,6 @@
 // Reads the diff thresholds: per pass class, overridable per layer.
 #include "diff/thresholds.h"
+#include "core/enum_names.h"
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -15,16 +16,16 @@
 
 namespace pf {
 
+namespace {
+
+constexpr EnumName<CompareMode> kModeNames[] = {{CompareMode::Exact, "exact"},
+                                                {CompareMode::Tolerance, "tolerance"},
+                                                {CompareMode::Angular, "angular"}};
+
+}  // namespace
+
 const char* toString(CompareMode m) {
-  switch (m) {
-    case CompareMode::Exact:
-      return "exact";
-    case CompareMode::Tolerance:
-      return "tolerance";
-    case CompareMode::Angular:
-      return "angular";
-  }
-  return "tolerance";
+  return nameOf(kModeNames, m, "tolerance");
 }
 
 namespace {
@@ -144,15 +145,12 @@ class ConfigParser {
       const JsonNode mode = j["mode"];
       if (!mode.json().is_string())
         error(mode, fmt::format("expected a string, got {}", mode.json().type_name()));
-      std::string m = mode.json().get<std::string>();
-      if (m == "exact")
-        o.mode = CompareMode::Exact;
-      else if (m == "tolerance")
-        o.mode = CompareMode::Tolerance;
-      else if (m == "angular")
-        o.mode = CompareMode::Angular;
-      else
-        error(mode, fmt::format("unknown mode '{}' (expected exact, tolerance or angular)", m));
+      const std::string m = mode.json().get<std::string>();
+      const std::optional<CompareMode> named = valueNamed(kModeNames, m);
+      if (!named)
+        error(mode, fmt::format("unknown mode '{}' (expected one of {})", m,
+                                fmt::join(allNames(kModeNames), ", ")));
+      o.mode = *named;
     }
     parseTolerances(j, o.fail, o.warn);
     if (j.has("skip")) o.skip = boolean(j["skip"]);

@@ -104,8 +104,8 @@ TEST(DiffThresholds, ErrorsNameTheFileAndJsonPath) {
   EXPECT_EQ(apply(R"({"layers": {"depth": {"fail": -1}}})"),
             "cfg.json:1:23: at /layers/depth/fail: expected a number >= 0, got -1");
   EXPECT_EQ(apply(R"({"layers": {"N": {"mode": "angle"}}})"),
-            "cfg.json:1:19: at /layers/N/mode: unknown mode 'angle' (expected exact, tolerance or "
-            "angular)");
+            "cfg.json:1:19: at /layers/N/mode: unknown mode 'angle' (expected one of exact, "
+            "tolerance, angular)");
   EXPECT_EQ(apply(R"({"classes": {"lightning": {}}})")
                 .rfind("cfg.json:1:14: at /classes/lightning: "
                        "unknown pass class 'lightning'",

@@ -11,16 +11,7 @@
 
 namespace pf {
 
-namespace {
-
-// Display-referred already: quantize as is.
-class Identity final : public ColorConversion {
- public:
-  void apply(float*, size_t) const override {}
-  bool isNoOp() const override { return true; }
-};
-
-}  // namespace
+namespace {}  // namespace
 
 ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize) {
   ThumbnailGeometry g;
@@ -123,7 +114,7 @@ DisplayImage renderThumbnail(const LayerThumbnail& t, const ThumbnailGeometry& g
   const std::vector<float>& src = reference ? t.reference : t.actual;
   const size_t n = size_t(g.width) * size_t(g.height);
   std::vector<float> rgba(src);
-  const Identity identity;
+  const NoColorConversion identity;
   switch (t.style) {
     case ThumbnailStyle::Display:
       return makeDisplayImage(rgba.data(), g.width, g.height, displayView);
@@ -161,7 +152,7 @@ DisplayImage renderHeatMap(const LayerThumbnail& t, const ThumbnailGeometry& g) 
   const size_t n = size_t(g.width) * size_t(g.height);
   std::vector<float> rgba(n * 4, 1.f);
   for (size_t i = 0; i < n; ++i) heatColor(t.error[i], &rgba[i * 4]);
-  return makeDisplayImage(rgba.data(), g.width, g.height, Identity());
+  return makeDisplayImage(rgba.data(), g.width, g.height, NoColorConversion());
 }
 
 }  // namespace pf

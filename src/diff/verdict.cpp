@@ -1,5 +1,6 @@
 // Pass, warn or fail of one compared layer from its statistics.
 #include "diff/verdict.h"
+#include "core/enum_names.h"
 
 #include <fmt/core.h>
 
@@ -8,17 +9,11 @@
 namespace pf {
 
 const char* toString(DiffStatus s) {
-  switch (s) {
-    case DiffStatus::Pass:
-      return "pass";
-    case DiffStatus::Warn:
-      return "warn";
-    case DiffStatus::Fail:
-      return "fail";
-    case DiffStatus::Skipped:
-      return "skipped";
-  }
-  return "pass";
+  static constexpr EnumName<DiffStatus> kNames[] = {{DiffStatus::Pass, "pass"},
+                                                    {DiffStatus::Warn, "warn"},
+                                                    {DiffStatus::Fail, "fail"},
+                                                    {DiffStatus::Skipped, "skipped"}};
+  return nameOf(kNames, s, "pass");
 }
 
 int diffExitCode(const DiffResult& r, bool warnIsError) {

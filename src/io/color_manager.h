@@ -15,6 +15,15 @@ struct ColorSettings {
   std::string sceneColorSpace;  // space of colors written in the scene; "" = working space
   std::string display;          // "" = the config's default display (sRGB)
   std::string view;             // "" = the display's default view (ACES SDR)
+
+  // What comp, sheet and diff's reports take from the command line.
+  static ColorSettings forDisplay(std::string config, std::string display, std::string view) {
+    ColorSettings s;
+    s.configPath = std::move(config);
+    s.display = std::move(display);
+    s.view = std::move(view);
+    return s;
+  }
 };
 
 // Applies one OCIO conversion to RGBA float pixels in place (alpha untouched).
@@ -27,6 +36,14 @@ class ColorConversion {
     apply(&c.r, 1);
     return c;
   }
+};
+
+// Pixels that are display-referred already (a composed canvas, remapped data):
+// quantizing them must not convert them again.
+class NoColorConversion final : public ColorConversion {
+ public:
+  void apply(float*, size_t) const override {}
+  bool isNoOp() const override { return true; }
 };
 
 // The config a ColorManager loads: settings.configPath, else $OCIO, else the bundled

@@ -1,5 +1,6 @@
 // Names of pass classes and pixel types, and EXR channel names of a layer.
 #include "io/image_types.h"
+#include "core/enum_names.h"
 
 #include "core/error.h"
 
@@ -9,28 +10,26 @@ const char* toString(PixelType t) {
   return t == PixelType::Half ? "half" : "float";
 }
 
+namespace {
+
+constexpr EnumName<PassClass> kPassClassNames[] = {{PassClass::Lighting, "lighting"},
+                                                   {PassClass::LightGroup, "light_group"},
+                                                   {PassClass::Utility, "utility"},
+                                                   {PassClass::Data, "data"},
+                                                   {PassClass::Beauty, "beauty"}};
+
+}  // namespace
+
 const char* toString(PassClass c) {
-  switch (c) {
-    case PassClass::Lighting:
-      return "lighting";
-    case PassClass::LightGroup:
-      return "light_group";
-    case PassClass::Utility:
-      return "utility";
-    case PassClass::Data:
-      return "data";
-    case PassClass::Beauty:
-      return "beauty";
-  }
-  return "lighting";
+  return nameOf(kPassClassNames, c, "lighting");
 }
 
 PassClass passClassFromString(const std::string& s) {
-  for (PassClass c : {PassClass::Lighting, PassClass::LightGroup, PassClass::Utility,
-                      PassClass::Data, PassClass::Beauty})
-    if (s == toString(c)) return c;
-  throw InputError("unknown pass class '" + s +
-                   "' (expected lighting, light_group, utility, data or beauty)");
+  if (const std::optional<PassClass> c = valueNamed(kPassClassNames, s)) return *c;
+  std::string expected;
+  for (const std::string& name : allNames(kPassClassNames))
+    expected += (expected.empty() ? "" : ", ") + name;
+  throw InputError("unknown pass class '" + s + "' (expected one of " + expected + ")");
 }
 
 std::string ImageLayer::exrChannelName(size_t c) const {

@@ -17,10 +17,10 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   scene_builder.cpp
   tile_renderer.cpp
   uv_baker.cpp
-  # Lights (one file per type) and their factory.
+  # Lights: one file per type (its table and light), the list of types, the factory.
+  lights/light_registry.cpp
   lights/light_factory.cpp
-  lights/light_common.cpp
-  lights/area_light.cpp
+  lights/light_bases.cpp
   lights/point_light.cpp
   lights/spot_light.cpp
   lights/directional_light.cpp

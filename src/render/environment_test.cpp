@@ -52,9 +52,7 @@ class EnvironmentTest : public ::testing::Test {
     color_ = ColorManager::load(settings);
     cache_ = std::make_unique<TextureCache>(*color_, dir_ / "cache");
   }
-  void TearDown() override {
-    cache_.reset();
-  }
+  void TearDown() override { cache_.reset(); }
 
   // A 64x32 float image whose R, G hold the texel center's (s, t), B 0.25.
   std::string writeCoordinateMap() {
@@ -197,7 +195,8 @@ TEST_F(EnvironmentTest, CameraBackgroundIsTheLatLongEnvironment) {
     "environment": {"type": "latlong", "file": "coords.exr", "colorspace": "raw", "intensity": 1},
     "outputs": {"passes": ["beauty", "lighting"]}
   })";
-  SceneDesc desc = parseSceneText(text, "env.json", dir_.string(), {}, builtinShaders());
+  SceneDesc desc =
+      parseSceneText(text, "env.json", dir_.string(), {}, builtinShaders(), builtinLights());
   RenderJobResult r = runRenderJob(desc, RenderJobOptions{std::nullopt, 1, false, false});
   const ImageLayer* background = nullptr;
   for (const ImageLayer& l : r.image.layers)

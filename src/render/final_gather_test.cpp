@@ -54,7 +54,7 @@ float tolerance(float range, int pixels = kPixels) {
 
 RenderJobResult render(const json& scene) {
   const ShaderRegistry& reg = registry();
-  SceneDesc d = parseSceneText(scene.dump(), "fg-test.json", ".", {}, reg);
+  SceneDesc d = parseSceneText(scene.dump(), "fg-test.json", ".", {}, reg, builtinLights());
   BuiltScene built = buildScene(d, reg);
   return renderBuiltScene(d, built, RenderJobOptions{std::nullopt, 2, false, false});
 }

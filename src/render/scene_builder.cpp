@@ -232,7 +232,7 @@ void Builder::buildLights() {
   ctx.color = color_;
   ctx.findShader = [this](const std::string& name) { return shaderNamed(name); };
   for (const LightDesc& l : desc_.lights) {
-    std::string group = l.group.empty() ? "default" : l.group;
+    std::string group = l.group().empty() ? "default" : l.group();
     auto it = std::find(groups.begin(), groups.end(), group);
     ctx.group = it == groups.end() ? -1 : static_cast<int>(it - groups.begin());
     scene_->addLight(createLight(l, ctx));
@@ -247,10 +247,11 @@ std::vector<std::string> lightGroupNames(const SceneDesc& desc) {
   std::vector<std::string> groups;
   bool ungrouped = false;
   for (const LightDesc& l : desc.lights) {
-    if (l.group.empty())
+    const std::string group = l.group();
+    if (group.empty())
       ungrouped = true;
-    else if (std::find(groups.begin(), groups.end(), l.group) == groups.end())
-      groups.push_back(l.group);
+    else if (std::find(groups.begin(), groups.end(), group) == groups.end())
+      groups.push_back(group);
   }
   if (!groups.empty() && ungrouped) groups.push_back("default");
   return groups;

@@ -92,7 +92,8 @@ class BakeTest : public ::testing::Test {
   }
 
   SceneDesc parse(const json& s) {
-    return parseSceneText(s.dump(), "bake-test.json", dir_.string(), {}, registry());
+    return parseSceneText(s.dump(), "bake-test.json", dir_.string(), {}, registry(),
+                          builtinLights());
   }
   BakeResult bake(const SceneDesc& d, const std::string& instance, const std::string& shader,
                   BakeSettings settings) {

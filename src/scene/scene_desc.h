@@ -61,32 +61,26 @@ struct EnvironmentDesc {
   SourceLocation where;
 };
 
+// A light: its name, its type (a row of the light registry, shading/light_type.h)
+// and the values written for the keys of that type's table; the others keep
+// their defaults from the table.
 struct LightDesc {
   std::string name;
-  std::string type;  // point, spot, directional, rect, disc, sphere, user
-  Color color{1.f, 1.f, 1.f, 1.f};
-  float intensity = 1.f;
-  Vec3 position{0.f};
-  Vec3 direction{0.f, -1.f, 0.f};  // spot, directional, rect/disc facing
-  float coneDegrees = 45.f;        // spot: full cone angle
-  float penumbraDegrees = 0.f;     // spot: soft edge width inside the cone
-  Vec3 uAxis{1.f, 0.f, 0.f};       // rect: edge vectors (full lengths)
-  Vec3 vAxis{0.f, 0.f, 1.f};
-  float radius = 0.5f;                          // disc, sphere
-  int samples = 1;                              // area lights
-  std::string falloff = "none";                 // none, inverse_square, linear
-  float falloffStart = 0.f, falloffStop = 0.f;  // linear
-  bool shadows = true;
-  std::string group;   // light group name, "" = none
-  std::string shader;  // user lights: a shader node (mib_amb_occlusion)
+  std::string type;                            // point, spot, directional, rect, disc, sphere, user
+  std::map<std::string, ParamBinding> params;  // only those given
   SourceLocation where;
-};
 
-// A shader parameter as written: a literal, or a connection to another node.
-struct ParamBinding {
-  ParamValue value;        // literal (type checked against the table)
-  std::string connection;  // node name for connected / shader-typed params
-  SourceLocation where;
+  // For lights built in code (tests, benches): the value of `key`, as the
+  // parser would store it; the table checks it when the light is built.
+  LightDesc& set(const std::string& key, ParamValue value) {
+    params[key].value = std::move(value);
+    return *this;
+  }
+  // The light-group name ("" = none), the `group` key.
+  std::string group() const {
+    auto it = params.find("group");
+    return it == params.end() ? std::string() : it->second.value.string;
+  }
 };
 
 struct ShaderDesc {

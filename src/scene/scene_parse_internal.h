@@ -34,11 +34,20 @@ std::string readReference(const JsonNode& node, const NameList& list);
 // no such file exists.
 std::string readExistingFile(const JsonNode& node, const std::string& directory);
 
+// One value written for the parameter `decl`: a literal of its type (within
+// its choices and range), or a connection to a shader node.
+ParamBinding readParamBinding(const JsonNode& node, const ParamDecl& decl, const SceneRefs& refs);
+
 // The "params" object of a shader node of `type`, checked against its table.
 std::map<std::string, ParamBinding> readShaderParams(const JsonNode& params, const ShaderType& type,
                                                      const SceneRefs& refs);
 
 // Throws InputError at the closing connection of the first cycle: "a -> b -> a".
 void checkConnectionCycles(const std::vector<ShaderDesc>& shaders);
+
+// A light's shader (a user light's) is evaluated while lights are sampled, so
+// nothing it reaches may evaluate lights itself (a shader type with a light
+// list): that would recurse without end. Throws InputError at the light's value.
+void checkLightShaders(const SceneDesc& scene, const ShaderRegistry& registry);
 
 }  // namespace pf

@@ -55,28 +55,10 @@ constexpr int kMaxSamples = 65536;
 constexpr int kMaxTileSize = 4096;
 constexpr int kMaxTraceDepth = 64;
 constexpr int kMaxGatherRays = 65536;
-constexpr int kMaxLightSamples = 4096;
 
 const std::vector<std::string> kSections = {"options", "camera",    "environment",
                                             "lights",  "shaders",   "materials",
                                             "objects", "instances", "outputs"};
-
-// Light keys by type; kLightCommonKeys apply to every type, falloff to lights at a position.
-const std::vector<std::string> kLightCommonKeys = {"name",      "type",    "color",
-                                                   "intensity", "shadows", "group"};
-const std::vector<std::pair<std::string, std::vector<std::string>>> kLightTypeKeys = {
-    {"point", {"position", "falloff", "falloff_start", "falloff_stop"}},
-    {"spot",
-     {"position", "direction", "cone", "penumbra", "falloff", "falloff_start", "falloff_stop"}},
-    {"directional", {"direction"}},
-    {"rect",
-     {"position", "direction", "u_axis", "v_axis", "samples", "falloff", "falloff_start",
-      "falloff_stop"}},
-    {"disc",
-     {"position", "direction", "radius", "samples", "falloff", "falloff_start", "falloff_stop"}},
-    {"sphere", {"position", "radius", "samples", "falloff", "falloff_start", "falloff_stop"}},
-    {"user", {"shader"}},
-};
 
 const std::vector<std::pair<std::string, std::vector<std::string>>> kObjectTypeKeys = {
     {"mesh", {"file"}}, {"sphere", {"radius"}}, {"quad", {"size"}}, {"box", {"box_size"}}};
@@ -160,15 +142,11 @@ float radians(float degrees) {
   return degrees * kPi / 180.f;
 }
 
-bool isPassNameSafe(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(),
-                                   [](unsigned char c) { return std::isalnum(c) || c == '_'; });
-}
-
 class SceneParser {
  public:
-  SceneParser(const JsonSource& source, std::string directory, const ShaderRegistry& registry)
-      : source_(source), registry_(registry) {
+  SceneParser(const JsonSource& source, std::string directory, const ShaderRegistry& registry,
+              const LightRegistry& lights)
+      : source_(source), registry_(registry), lights_(lights) {
     refs_.directory = std::move(directory);
   }
 
@@ -187,6 +165,7 @@ class SceneParser {
     for (const JsonNode& n : items(root, "instances")) scene.instances.push_back(instance(n));
     scene.outputs = outputs(section(root, "outputs"), scene.lights);
     checkConnectionCycles(scene.shaders);
+    checkLightShaders(scene, registry_);
     return scene;
   }
 
@@ -309,54 +288,28 @@ class SceneParser {
     return e;
   }
 
+  // A light: its keys are the rows of its type's table (shading/light_type.h).
   LightDesc light(const JsonNode& n) const {
     LightDesc l;
     l.where = n.where();
-    l.type = readTypedItem(n, "light", kLightCommonKeys, kLightTypeKeys);
+    std::vector<std::pair<std::string, std::vector<std::string>>> keysByType;
+    for (const LightType* t : lights_.types()) {
+      std::vector<std::string> keys;
+      for (const ParamDecl& d : t->params) keys.push_back(d.name);
+      keysByType.emplace_back(t->name, std::move(keys));
+    }
+    std::vector<std::string> commonKeys{"name", "type"};
+    for (const ParamDecl& d : lightCommonParams()) commonKeys.push_back(d.name);
+    l.type = readTypedItem(n, "light", commonKeys, keysByType);
     l.name = n["name"].name();
-    n.read("color", l.color);
-    n.read("intensity", l.intensity);
-    n.read("shadows", l.shadows);
-    n.read("position", l.position);
-    readDirection(n, "direction", l.direction);
-    if (n.has("cone")) {
-      l.coneDegrees = n["cone"].number();
-      if (!(l.coneDegrees > 0.f && l.coneDegrees <= 180.f))
-        n["cone"].fail(fmt::format("cone must be in (0, 180] degrees, got {}", l.coneDegrees));
+    const LightType& type = *lights_.find(l.type);
+    for (const auto& member : n.json().items()) {
+      if (member.key() == "name" || member.key() == "type") continue;
+      l.params[member.key()] =
+          readParamBinding(n[member.key()], *type.findParam(member.key()), refs_);
     }
-    if (n.has("penumbra")) {
-      l.penumbraDegrees = n["penumbra"].number();
-      // The soft edge lies inside the cone, measured from its edge inward.
-      if (l.penumbraDegrees < 0.f || l.penumbraDegrees > l.coneDegrees / 2.f)
-        n["penumbra"].fail(fmt::format("penumbra must be between 0 and half the cone ({}), got {}",
-                                       l.coneDegrees / 2.f, l.penumbraDegrees));
-    }
-    readDirection(n, "u_axis", l.uAxis);
-    readDirection(n, "v_axis", l.vAxis);
-    if (l.type == "rect" && cross(l.uAxis, l.vAxis).length() == 0.f)
-      n.fail("u_axis and v_axis are parallel: the rectangle has no area");
-    readPositive(n, "radius", l.radius);
-    readInt(n, "samples", 1, kMaxLightSamples, l.samples);
-    if (n.has("falloff")) l.falloff = n["falloff"].choice({"none", "inverse_square", "linear"});
-    readNonNegative(n, "falloff_start", l.falloffStart);
-    readNonNegative(n, "falloff_stop", l.falloffStop);
-    if (l.falloff == "linear" && !(l.falloffStop > l.falloffStart))
-      (n.has("falloff_stop") ? n["falloff_stop"] : n)
-          .fail("linear falloff needs falloff_stop greater than falloff_start");
-    if (n.has("group")) {
-      l.group = n["group"].string();
-      if (!l.group.empty() && !isPassNameSafe(l.group))
-        n["group"].fail(
-            "a light group name may use only letters, digits and _ (it names "
-            "passes such as diffuse_<group>)");
-    }
-    if (l.type == "user") {
-      if (!n.has("shader"))
-        n.fail(
-            "a user light needs \"shader\": the shader node that computes its light "
-            "(e.g. a mib_amb_occlusion)");
-      l.shader = readReference(n["shader"], refs_.shaders);
-    }
+    // The rules between values (penumbra within the cone, linear falloff, ...).
+    LightInputs checked(l.name, l.where, type, l.params);
     return l;
   }
 
@@ -369,8 +322,7 @@ class SceneParser {
     s.type = type.name();
     const ShaderType* t = registry_.find(s.type);
     if (!t) {
-      std::vector<std::string> known;
-      for (const ShaderType* k : registry_.types()) known.push_back(k->name);
+      const std::vector<std::string> known = registry_.names();
       type.fail(fmt::format(
           "unknown shader type \"{}\"{}", s.type,
           known.empty() ? " (no shader types are registered)" : didYouMean(s.type, known)));
@@ -504,7 +456,7 @@ class SceneParser {
       // Lights without a group form the group "default" (docs/passes.md).
       std::vector<std::string> used;
       for (const LightDesc& l : lights) {
-        const std::string group = l.group.empty() ? "default" : l.group;
+        const std::string group = l.group().empty() ? "default" : l.group();
         if (std::find(used.begin(), used.end(), group) == used.end()) used.push_back(group);
       }
       o.lightGroups = n["light_groups"].names();
@@ -519,6 +471,7 @@ class SceneParser {
 
   const JsonSource& source_;
   const ShaderRegistry& registry_;
+  const LightRegistry& lights_;
   SceneRefs refs_;
   const json empty_ = json::object();
 };
@@ -533,18 +486,18 @@ std::string absoluteDirectory(const std::string& directory) {
 
 SceneDesc parseSceneText(const std::string& text, const std::string& fileName,
                          const std::string& directory, const std::vector<std::string>& overrides,
-                         const ShaderRegistry& shaders) {
+                         const ShaderRegistry& shaders, const LightRegistry& lights) {
   JsonSource source(text, fileName);
   for (const std::string& o : overrides) source.applyOverride(o);
   std::string dir = absoluteDirectory(directory);
-  SceneDesc scene = SceneParser(source, dir, shaders).parse();
+  SceneDesc scene = SceneParser(source, dir, shaders, lights).parse();
   scene.file = fileName;
   scene.directory = dir;
   return scene;
 }
 
 SceneDesc loadSceneFile(const std::string& path, const std::vector<std::string>& overrides,
-                        const ShaderRegistry& shaders) {
+                        const ShaderRegistry& shaders, const LightRegistry& lights) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     throw InputError(SourceLocation{path, "", 0, 0}, "no such scene file");
@@ -552,8 +505,8 @@ SceneDesc loadSceneFile(const std::string& path, const std::vector<std::string>&
   if (!in.is_open()) throw InputError(SourceLocation{path, "", 0, 0}, "cannot read the scene file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseSceneText(text.str(), path, fs::path(path).parent_path().string(), overrides,
-                        shaders);
+  return parseSceneText(text.str(), path, fs::path(path).parent_path().string(), overrides, shaders,
+                        lights);
 }
 
 }  // namespace pf

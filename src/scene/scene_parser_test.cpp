@@ -91,7 +91,8 @@ class SceneParserTest : public ::testing::Test {
     std::ofstream(dir_ / name, std::ios::binary) << text;
   }
   SceneDesc parse(const std::string& text, const std::vector<std::string>& overrides = {}) {
-    return parseSceneText(text, "test.json", dir_.string(), overrides, testShaders());
+    return parseSceneText(text, "test.json", dir_.string(), overrides, testShaders(),
+                          builtinLights());
   }
   // The InputError `text` raises (fails the test when it parses).
   InputError parseError(const std::string& text, const std::vector<std::string>& overrides = {}) {
@@ -214,22 +215,23 @@ TEST_F(SceneParserTest, FullSceneParsesEverySection) {
   const LightDesc& key = s.lights[0];
   EXPECT_EQ(key.name, "key");
   EXPECT_EQ(key.type, "spot");
-  expectColor(key.color, 1.f, 0.5f, 0.25f, 1.f);
-  EXPECT_FLOAT_EQ(key.intensity, 10.f);
-  expectNear(key.position, Vec3(0, 5, 0));
-  EXPECT_FLOAT_EQ(key.coneDegrees, 60.f);
-  EXPECT_FLOAT_EQ(key.penumbraDegrees, 10.f);
-  EXPECT_EQ(key.falloff, "linear");
-  EXPECT_FLOAT_EQ(key.falloffStart, 1.f);
-  EXPECT_FLOAT_EQ(key.falloffStop, 8.f);
-  EXPECT_FALSE(key.shadows);
-  EXPECT_EQ(key.group, "rim");
+  expectColor(key.params.at("color").value.color, 1.f, 0.5f, 0.25f, 1.f);
+  EXPECT_FLOAT_EQ(key.params.at("intensity").value.scalar, 10.f);
+  expectNear(key.params.at("position").value.vector, Vec3(0, 5, 0));
+  EXPECT_FLOAT_EQ(key.params.at("cone").value.scalar, 60.f);
+  EXPECT_FLOAT_EQ(key.params.at("penumbra").value.scalar, 10.f);
+  EXPECT_EQ(key.params.at("falloff").value.string, "linear");
+  EXPECT_FLOAT_EQ(key.params.at("falloff_start").value.scalar, 1.f);
+  EXPECT_FLOAT_EQ(key.params.at("falloff_stop").value.scalar, 8.f);
+  EXPECT_FALSE(key.params.at("shadows").value.boolean);
+  EXPECT_EQ(key.group(), "rim");
+  EXPECT_EQ(key.params.at("cone").where.jsonPath, "/lights/0/cone");
   EXPECT_EQ(key.where.jsonPath, "/lights/0");
   EXPECT_EQ(key.where.line, 15);
   EXPECT_EQ(key.where.column, 5);
-  expectNear(s.lights[1].uAxis, Vec3(2, 0, 0));
-  EXPECT_EQ(s.lights[1].samples, 16);
-  EXPECT_EQ(s.lights[2].shader, "occ");
+  expectNear(s.lights[1].params.at("u_axis").value.vector, Vec3(2, 0, 0));
+  EXPECT_EQ(s.lights[1].params.at("samples").value.integer, 16);
+  EXPECT_EQ(s.lights[2].params.at("shader").value.shader, "occ");
 
   ASSERT_EQ(s.shaders.size(), 2u);
   const ShaderDesc& phong = s.shaders[0];
@@ -295,9 +297,9 @@ TEST_F(SceneParserTest, OmittedKeysTakeTheDefaults) {
   EXPECT_FLOAT_EQ(s.camera.fovDegrees, 40.f);
   EXPECT_EQ(s.environment.type, "none");
   ASSERT_EQ(s.lights.size(), 1u);
-  expectColor(s.lights[0].color, 1, 1, 1, 1);
-  EXPECT_EQ(s.lights[0].falloff, "none");
-  EXPECT_EQ(s.lights[0].samples, 1);
+  // Only what was written; the defaults stay in the light type's table.
+  EXPECT_EQ(s.lights[0].params.count("color"), 0u);
+  EXPECT_EQ(s.lights[0].group(), "");
   EXPECT_FLOAT_EQ(s.objects[0].radius, 1.f);
   EXPECT_EQ(s.instances[0].transform, Mat4());
   EXPECT_EQ(s.instances[0].label, 0);
@@ -440,8 +442,8 @@ TEST_F(SceneParserTest, OverridesApplyBeforeParsing) {
   EXPECT_FLOAT_EQ(s.camera.fovDegrees, 30.f);
   EXPECT_EQ(s.outputs.compression, "dwaa");  // not JSON: taken as a string
   EXPECT_FLOAT_EQ(s.shaders[0].params.at("exponent").value.scalar, 50.f);
-  EXPECT_FLOAT_EQ(s.lights[1].intensity, 2.5f);
-  expectColor(s.lights[0].color, 1, 0, 0, 1);
+  EXPECT_FLOAT_EQ(s.lights[1].params.at("intensity").value.scalar, 2.5f);
+  expectColor(s.lights[0].params.at("color").value.color, 1, 0, 0, 1);
   EXPECT_TRUE(s.options.finalGather.enabled);
   EXPECT_EQ(s.shaders[0].params.at("exponent").where.file,
             "--set shaders.phong1.params.exponent=50");
@@ -521,13 +523,13 @@ TEST_F(SceneParserTest, ConnectionCycleNamesThePath) {
 
 TEST_F(SceneParserTest, LoadSceneFileResolvesAgainstItsDirectory) {
   write("assets/scene.json", R"({"objects": [{"name": "t", "type": "mesh", "file": "tri.obj"}]})");
-  SceneDesc s = loadSceneFile(path("assets/scene.json"), {}, testShaders());
+  SceneDesc s = loadSceneFile(path("assets/scene.json"), {}, testShaders(), builtinLights());
   EXPECT_EQ(s.file, path("assets/scene.json"));
   EXPECT_EQ(s.directory, path("assets"));
   EXPECT_EQ(s.objects[0].file, path("assets/tri.obj"));
 
   try {
-    loadSceneFile(path("nope.json"), {}, testShaders());
+    loadSceneFile(path("nope.json"), {}, testShaders(), builtinLights());
     FAIL() << "a missing scene file must throw";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().file, path("nope.json"));
@@ -545,7 +547,8 @@ TEST(SceneFormatDoc, FullExampleParses) {
   ASSERT_NE(begin, std::string::npos);
   begin += 7;
   const std::string example = text.substr(begin, text.find("```", begin) - begin);
-  SceneDesc s = parseSceneText(example, "scene-format.md", root.string(), {}, testShaders());
+  SceneDesc s =
+      parseSceneText(example, "scene-format.md", root.string(), {}, testShaders(), builtinLights());
   EXPECT_EQ(s.options.width, 960);
   EXPECT_EQ(s.lights.size(), 2u);
   EXPECT_EQ(s.shaders.size(), 3u);
@@ -600,7 +603,7 @@ TEST_P(BadScene, FailsWithTheExpectedMessage) {
   const CorpusCase& c = GetParam();
   ASSERT_FALSE(c.expect.empty()) << c.file << " must start with \"// expect: <fragment>\"";
   try {
-    loadSceneFile(c.file, {}, corpusShaders());
+    loadSceneFile(c.file, {}, corpusShaders(), builtinLights());
     FAIL() << c.file << " parsed without error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos)

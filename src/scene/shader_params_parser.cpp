@@ -8,9 +8,7 @@
 #include "scene/scene_parse_internal.h"
 
 namespace pf {
-namespace {
-
-ParamBinding readBinding(const JsonNode& node, const ParamDecl& decl, const SceneRefs& refs) {
+ParamBinding readParamBinding(const JsonNode& node, const ParamDecl& decl, const SceneRefs& refs) {
   ParamBinding b;
   b.value = decl.defaultValue;
   b.value.type = decl.type;
@@ -71,6 +69,8 @@ ParamBinding readBinding(const JsonNode& node, const ParamDecl& decl, const Scen
   return b;
 }
 
+namespace {
+
 // Depth-first search over connections; a node met again while active closes a cycle.
 class CycleFinder {
  public:
@@ -123,9 +123,42 @@ std::map<std::string, ParamBinding> readShaderParams(const JsonNode& params, con
     if (!decl)
       node.fail(fmt::format("unknown parameter \"{}\" for {}{}; its parameters are: {}", item.key(),
                             type.name, didYouMean(item.key(), valid), fmt::join(valid, ", ")));
-    out[item.key()] = readBinding(node, *decl, refs);
+    out[item.key()] = readParamBinding(node, *decl, refs);
   }
   return out;
+}
+
+void checkLightShaders(const SceneDesc& scene, const ShaderRegistry& registry) {
+  std::map<std::string, const ShaderDesc*> byName;
+  for (const ShaderDesc& s : scene.shaders) byName[s.name] = &s;
+  auto evaluatesLights = [&](const ShaderDesc& s) {
+    const ShaderType* type = registry.find(s.type);
+    return type && std::any_of(type->params.begin(), type->params.end(),
+                               [](const ParamDecl& d) { return d.type == ParamType::LightArray; });
+  };
+  for (const LightDesc& light : scene.lights)
+    for (const auto& [key, binding] : light.params) {
+      // The nodes the light's shader reaches, through connections and shader parameters.
+      std::vector<std::string> pending{binding.connection}, seen;
+      while (!pending.empty()) {
+        const std::string name = pending.back();
+        pending.pop_back();
+        auto node = byName.find(name);
+        if (name.empty() || node == byName.end() ||
+            std::find(seen.begin(), seen.end(), name) != seen.end())
+          continue;
+        seen.push_back(name);
+        if (evaluatesLights(*node->second))
+          throw InputError(
+              binding.where,
+              fmt::format("light '{}': its shader {} \"{}\" ({}), which evaluates lights: the "
+                          "light would light itself without end; give a user light a shader "
+                          "that does not sample lights, such as a mib_amb_occlusion",
+                          light.name, name == binding.connection ? "is" : "reaches", name,
+                          node->second->type));
+        for (const auto& [param, b] : node->second->params) pending.push_back(b.connection);
+      }
+    }
 }
 
 void checkConnectionCycles(const std::vector<ShaderDesc>& shaders) {

@@ -1,7 +1,9 @@
 # shading: the shader seam (parameter tables, inputs, the shading context, terms).
 pf_add_room(shading ROOMS io core SOURCES
+  light.cpp
+  light_type.cpp
   param.cpp
   shader.cpp
-  shader_docs.cpp
+  reference_docs.cpp
   shading_context.cpp
 )

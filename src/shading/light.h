@@ -1,6 +1,8 @@
-// Light seam: what an illumination shader needs from a light.
+// Light seam: what an illumination shader needs from a light, and what every
+// light type shares (color, falloff, the shadow test, the id of its patterns).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "core/color.h"
@@ -38,5 +40,35 @@ class Light {
   std::string name_;
   int group_ = -1;
 };
+
+class LightInputs;
+
+// Intensity over distance: none (mental ray's default), inverse square, or a
+// linear ramp from 1 at `start` to 0 at `stop`.
+class Falloff {
+ public:
+  enum class Mode { None, InverseSquare, Linear };
+  // From the `falloff` rows (falloffParams()); None for a type without them.
+  static Falloff fromInputs(const LightInputs& inputs);
+  float at(float distance) const;
+  Mode mode() const { return mode_; }
+
+ private:
+  Mode mode_ = Mode::None;
+  float start_ = 0.f, stop_ = 0.f;
+};
+
+struct LightCommon {
+  Color color;  // color * intensity in the working space, alpha 1
+  Falloff falloff;
+  bool castsShadows = true;
+  uint64_t sampleId = 0;  // stable per light (a fixed hash of its name)
+};
+
+// Completes a sample toward `dir` (unit) at `distance` carrying `color`:
+// fills `out` and returns true unless the light is below the surface, black,
+// or blocked (when the light and the options allow shadows).
+bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, const Vec3& dir,
+                       float distance, const Color& color, LightSample& out);
 
 }  // namespace pf

@@ -1,5 +1,6 @@
 // Parameter values and the row helpers that declare a shader parameter.
 #include "shading/param.h"
+#include "core/enum_names.h"
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -9,31 +10,18 @@
 namespace pf {
 
 const char* toString(ParamType t) {
-  switch (t) {
-    case ParamType::Color:
-      return "color";
-    case ParamType::Scalar:
-      return "scalar";
-    case ParamType::Integer:
-      return "integer";
-    case ParamType::Boolean:
-      return "boolean";
-    case ParamType::Vector:
-      return "vector";
-    case ParamType::Transform:
-      return "transform";
-    case ParamType::Shader:
-      return "shader";
-    case ParamType::LightArray:
-      return "array light";
-    case ParamType::ColorArray:
-      return "array color";
-    case ParamType::String:
-      return "string";
-    case ParamType::File:
-      return "file";
-  }
-  return "?";
+  static constexpr EnumName<ParamType> kNames[] = {{ParamType::Color, "color"},
+                                                   {ParamType::Scalar, "scalar"},
+                                                   {ParamType::Integer, "integer"},
+                                                   {ParamType::Boolean, "boolean"},
+                                                   {ParamType::Vector, "vector"},
+                                                   {ParamType::Transform, "transform"},
+                                                   {ParamType::Shader, "shader"},
+                                                   {ParamType::LightArray, "array light"},
+                                                   {ParamType::ColorArray, "array color"},
+                                                   {ParamType::String, "string"},
+                                                   {ParamType::File, "file"}};
+  return nameOf(kNames, t);
 }
 
 bool isConnectable(ParamType t) {
@@ -102,22 +90,46 @@ std::string ParamValue::describe() const {
   return "";
 }
 
+namespace {
+
+std::string rangeText(const ParamRange& r) {
+  if (r.max >= kUnbounded) return fmt::format("{} {}", r.minOpen ? ">" : ">=", r.min);
+  return fmt::format("in {}{}, {}]", r.minOpen ? "(" : "[", r.min, r.max);
+}
+
+bool inRange(const ParamRange& r, double x) {
+  return (r.minOpen ? x > r.min : x >= r.min) && x <= r.max;
+}
+
+}  // namespace
+
 std::string paramValueError(const ParamDecl& d, const ParamValue& v) {
   if (d.type == ParamType::String && !d.choices.empty() &&
       std::find(d.choices.begin(), d.choices.end(), v.string) == d.choices.end())
     return fmt::format("{} \"{}\" is not one of {}", d.name, v.string, fmt::join(d.choices, ", "));
-  if (d.range && (d.type == ParamType::Integer || d.type == ParamType::Scalar)) {
+  if (!d.range) return "";
+  if (d.type == ParamType::Vector) {
+    const double length = v.vector.length();
+    if (inRange(*d.range, length)) return "";
+    if (length == 0.) return fmt::format("{} is a zero-length vector", d.name);
+    return fmt::format("{} has length {}, not {}", d.name, length, rangeText(*d.range));
+  }
+  if (d.type == ParamType::Integer || d.type == ParamType::Scalar) {
     const double x = d.type == ParamType::Integer ? v.integer : v.scalar;
-    if (!(x >= d.range->min && x <= d.range->max))
-      return fmt::format("{} {} is not in [{}, {}]", d.name, x, d.range->min, d.range->max);
+    if (!inRange(*d.range, x))
+      return fmt::format("{} {} is not {}", d.name, x, rangeText(*d.range));
   }
   return "";
 }
 
 std::string constraintText(const ParamDecl& d) {
   if (!d.choices.empty()) return fmt::format("one of {}", fmt::join(d.choices, ", "));
-  if (d.range) return fmt::format("in [{}, {}]", d.range->min, d.range->max);
-  return "";
+  if (!d.range) return "";
+  if (d.type == ParamType::Vector)
+    return d.range->min == 0. && d.range->minOpen && d.range->max >= kUnbounded
+               ? "not zero"
+               : "length " + rangeText(*d.range);
+  return rangeText(*d.range);
 }
 
 ParamDecl colorParam(std::string name, Color def, std::string doc) {
@@ -195,10 +207,21 @@ ParamDecl fileParam(std::string name, std::string doc) {
           .defaultValue = ParamValue::ofType(ParamType::File),
           .doc = std::move(doc)};
 }
-ParamDecl integerParam(std::string name, int def, ParamRange range, std::string doc) {
-  ParamDecl d = integerParam(std::move(name), def, std::move(doc));
+namespace {
+ParamDecl ranged(ParamDecl d, ParamRange range) {
   d.range = range;
   return d;
+}
+}  // namespace
+
+ParamDecl integerParam(std::string name, int def, ParamRange range, std::string doc) {
+  return ranged(integerParam(std::move(name), def, std::move(doc)), range);
+}
+ParamDecl scalarParam(std::string name, float def, ParamRange range, std::string doc) {
+  return ranged(scalarParam(std::move(name), def, std::move(doc)), range);
+}
+ParamDecl vectorParam(std::string name, Vec3 def, ParamRange lengthRange, std::string doc) {
+  return ranged(vectorParam(std::move(name), def, std::move(doc)), lengthRange);
 }
 
 }  // namespace pf

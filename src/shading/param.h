@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/error.h"
 #include "core/math.h"
 
 namespace pf {
@@ -52,10 +53,19 @@ struct ParamValue {
   std::string describe() const;           // for docs and errors
 };
 
-// Inclusive bounds of an Integer or Scalar parameter.
+// A parameter as written in a scene: a literal, or a connection to another node.
+struct ParamBinding {
+  ParamValue value;        // literal (type checked against the table)
+  std::string connection;  // node name for connected / shader-typed params
+  SourceLocation where;
+};
+
+// Bounds of an Integer or Scalar parameter, or of a Vector's length; the
+// maximum is inclusive, the minimum unless `minOpen` (e.g. a radius > 0).
 struct ParamRange {
   double min;
-  double max;
+  double max;  // may be infinity
+  bool minOpen = false;
 };
 
 struct ParamDecl {
@@ -64,14 +74,15 @@ struct ParamDecl {
   ParamValue defaultValue;
   std::string doc;
   std::vector<std::string> choices = {};           // String: the values allowed (empty: any)
-  std::optional<ParamRange> range = std::nullopt;  // Integer, Scalar: the values allowed
+  std::optional<ParamRange> range = std::nullopt;  // Integer, Scalar, Vector length
 };
 
 // Why `v` is not a value `d` allows (its choices or range), e.g.
 // "samples 0 is not in [1, 65536]"; "" when it is. Scene parsing reports this
 // at the value's location; ShaderInputs throws it for any other source.
 std::string paramValueError(const ParamDecl& d, const ParamValue& v);
-// The constraint for docs: "one of a, b, c", "in [0, 4]", or "" when none.
+// The constraint for docs: "one of a, b, c", "in [0, 4]", "> 0", "length > 0",
+// or "" when none.
 std::string constraintText(const ParamDecl& d);
 
 // Helpers to write parameter tables compactly.
@@ -89,5 +100,15 @@ ParamDecl choiceParam(std::string name, std::string def, std::vector<std::string
                       std::string doc);
 ParamDecl fileParam(std::string name, std::string doc);
 ParamDecl integerParam(std::string name, int def, ParamRange range, std::string doc);
+ParamDecl scalarParam(std::string name, float def, ParamRange range, std::string doc);
+ParamDecl vectorParam(std::string name, Vec3 def, ParamRange lengthRange, std::string doc);
+// Ranges that read as what they mean.
+inline constexpr double kUnbounded = 1e300;  // no maximum (shown as such)
+inline ParamRange positive() {
+  return {0., kUnbounded, true};
+}
+inline ParamRange nonNegative() {
+  return {0., kUnbounded};
+}
 
 }  // namespace pf

@@ -56,15 +56,7 @@ std::vector<Input> literalInputs(const std::vector<ParamDecl>& decls,
 }
 
 const ParamDecl* ShaderType::findParam(std::string_view param) const {
-  for (const ParamDecl& d : params)
-    if (d.name == param) return &d;
-  return nullptr;
-}
-
-const ShaderType* ShaderRegistry::find(std::string_view name) const {
-  for (const ShaderType* t : types_)
-    if (t->name == name) return t;
-  return nullptr;
+  return findByName(params, param);
 }
 
 }  // namespace pf

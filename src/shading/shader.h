@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/registry.h"
 #include "shading/param.h"
 
 namespace pf {
@@ -101,15 +102,7 @@ struct ShaderType {
   const ParamDecl* findParam(std::string_view param) const;
 };
 
-class ShaderRegistry {
- public:
-  explicit ShaderRegistry(std::vector<const ShaderType*> types) : types_(std::move(types)) {}
-  const ShaderType* find(std::string_view name) const;
-  const std::vector<const ShaderType*>& types() const { return types_; }
-
- private:
-  std::vector<const ShaderType*> types_;
-};
+using ShaderRegistry = Registry<ShaderType>;
 
 // The explicit table of built-in shaders (passes/registry.cpp).
 const ShaderRegistry& builtinShaders();

@@ -1,30 +1,18 @@
 // The shading context: the hit, the sampler and the scene services a shader sees.
 #include "shading/shading_context.h"
+#include "core/enum_names.h"
 
 #include <algorithm>
 
 namespace pf {
 
 const char* toString(RayKind k) {
-  switch (k) {
-    case RayKind::Camera:
-      return "camera";
-    case RayKind::Data:
-      return "data";
-    case RayKind::Shadow:
-      return "shadow";
-    case RayKind::Occlusion:
-      return "occlusion";
-    case RayKind::Reflection:
-      return "reflection";
-    case RayKind::Refraction:
-      return "refraction";
-    case RayKind::FinalGather:
-      return "final_gather";
-    case RayKind::Count:
-      break;
-  }
-  return "?";
+  static constexpr EnumName<RayKind> kNames[] = {
+      {RayKind::Camera, "camera"},           {RayKind::Data, "data"},
+      {RayKind::Shadow, "shadow"},           {RayKind::Occlusion, "occlusion"},
+      {RayKind::Reflection, "reflection"},   {RayKind::Refraction, "refraction"},
+      {RayKind::FinalGather, "final_gather"}};
+  return nameOf(kNames, k);
 }
 
 Vec3 ShadingContext::spawnOrigin(const Vec3& dir) const {

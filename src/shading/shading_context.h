@@ -116,6 +116,9 @@ class ShadingContext {
   int refractionDepth = 0;
   bool insideGlossySamples = false;  // nested glossy shaders take one sample
   bool insideFinalGather = false;    // shading a gather ray's hit: no gathering again
+  // Evaluating a user light's shader: user lights add nothing there, so a
+  // shader that samples lights cannot recurse into its own light.
+  bool insideUserLight = false;
   const Shader* materialEnvironment = nullptr;
 
   const SceneServices& scene() const { return *scene_; }

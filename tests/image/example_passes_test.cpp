@@ -46,8 +46,9 @@ class ExamplePasses : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(ExamplePasses, BeautyIsTheSumOfTheLightingPassesAndGroupsSumToTheirTotals) {
-  SceneDesc desc = loadSceneFile(
-      GetParam(), {"options.width=64", "options.height=48", "options.samples=2"}, builtinShaders());
+  SceneDesc desc =
+      loadSceneFile(GetParam(), {"options.width=64", "options.height=48", "options.samples=2"},
+                    builtinShaders(), builtinLights());
   // Every lighting pass, and every light group the scene has.
   desc.outputs.passes = {"beauty", "lighting"};
   const std::vector<std::string> groups = lightGroupNames(desc);

@@ -27,7 +27,8 @@ SceneDesc cornell(const std::vector<std::string>& extra) {
   std::vector<std::string> overrides{"options.width=40", "options.height=30", "options.samples=1",
                                      "lights.ceiling.samples=1"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return loadSceneFile(PASSFORGE_SOURCE_DIR "/examples/cornell.json", overrides, builtinShaders());
+  return loadSceneFile(PASSFORGE_SOURCE_DIR "/examples/cornell.json", overrides, builtinShaders(),
+                       builtinLights());
 }
 
 TEST(RenderExr, SinglePartLayersTypesAndMetadata) {

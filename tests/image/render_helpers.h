@@ -59,7 +59,8 @@ inline std::unique_ptr<Rendered> render(SceneDesc desc) {
 
 // The same for a scene given as JSON; relative paths resolve against `dir`.
 inline std::unique_ptr<Rendered> render(const nlohmann::json& scene, const std::string& dir = ".") {
-  return render(parseSceneText(scene.dump(), "image-test.json", dir, {}, builtinShaders()));
+  return render(
+      parseSceneText(scene.dump(), "image-test.json", dir, {}, builtinShaders(), builtinLights()));
 }
 
 // |actual - expected| <= rel * |expected| + abs.

@@ -1,17 +1,16 @@
 // Directional light: parallel light travelling along `direction`, from infinitely far.
 #include <limits>
 
-#include "render/lights/light_types.h"
+#include "render/lights/light_bases.h"
 #include "shading/shading_context.h"
 
 namespace pf {
 namespace {
 
-class DirectionalLight final : public Light {
+class DirectionalLight final : public SingleSampleLight {
  public:
-  DirectionalLight(const LightDesc& desc, const LightCommon& common)
-      : common_(common), toLight_(-normalize(desc.direction)) {}
-  int sampleCount() const override { return 1; }
+  DirectionalLight(const LightInputs& in, const LightCommon& common)
+      : SingleSampleLight(common), toLight_(-normalize(in.vector("direction"))) {}
   // No falloff: there is no finite distance.
   bool sample(const ShadingContext& ctx, int, LightSample& out) const override {
     return finishLightSample(ctx, common_, toLight_, std::numeric_limits<float>::infinity(),
@@ -19,15 +18,20 @@ class DirectionalLight final : public Light {
   }
 
  private:
-  LightCommon common_;
   Vec3 toLight_;
 };
 
 }  // namespace
 
-std::unique_ptr<Light> makeDirectionalLight(const LightDesc& desc, const LightCommon& common) {
-  if (length(desc.direction) <= 0.f) throwLightError(desc, "direction must not be zero");
-  return std::make_unique<DirectionalLight>(desc, common);
+const LightType& directionalLightType() {
+  static const LightType type{
+      .name = "directional",
+      .summary = "Parallel light along `direction`, from infinitely far (no falloff).",
+      .params = {vectorParam("direction", Vec3(0.f, -1.f, 0.f), positive(),
+                             "the direction the light travels")},
+      .create = createLightOf<DirectionalLight>,
+  };
+  return type;
 }
 
 }  // namespace pf

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "scene/scene_desc.h"
-#include "shading/light.h"
+#include "shading/light_type.h"
 
 namespace pf {
 
@@ -19,11 +19,13 @@ struct LightBuildContext {
   const ColorManager* color = nullptr;
   // The built shader node of a name, or null when there is none (user lights).
   std::function<const Shader*(const std::string& name)> findShader;
-  int group = -1;  // light-group index of desc.group, -1 when none
+  int group = -1;                        // light-group index of desc.group(), -1 when none
+  const LightRegistry* types = nullptr;  // null: builtinLights()
 };
 
-// Throws InputError (at desc.where, naming the light) for an unknown type or
-// falloff, a user light without a known shader, or invalid shape values.
+// Throws InputError (naming the light, at the offending value or desc.where)
+// for an unknown type, a value its table refuses, or a user light without a
+// known shader.
 std::unique_ptr<Light> createLight(const LightDesc& desc, const LightBuildContext& ctx);
 
 }  // namespace pf

@@ -3,6 +3,7 @@
 // convergence, determinism, user lights and load errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -22,6 +23,36 @@ struct Fixture {
   ShadingContext ctx{scene, SampleKey::forPixel(11, 5), 0};
   Fixture() { ctx.hit = testing::facingHit(); }  // at the origin, N = +Z
 };
+
+// Values as the scene parser would write them (type-checked against the table).
+void setValue(LightDesc& d, const std::string& key, ParamValue v) {
+  d.params[key].value = std::move(v);
+}
+void setVector(LightDesc& d, const std::string& key, Vec3 v) {
+  setValue(d, key, ParamValue::ofVector(v.x, v.y, v.z));
+}
+void setScalar(LightDesc& d, const std::string& key, float v) {
+  setValue(d, key, ParamValue::ofScalar(v));
+}
+void setInteger(LightDesc& d, const std::string& key, int v) {
+  setValue(d, key, ParamValue::ofInteger(v));
+}
+void setBoolean(LightDesc& d, const std::string& key, bool v) {
+  setValue(d, key, ParamValue::ofBoolean(v));
+}
+void setColor(LightDesc& d, const std::string& key, Color c) {
+  setValue(d, key, ParamValue::ofColor(c.r, c.g, c.b, c.a));
+}
+void setString(LightDesc& d, const std::string& key, const std::string& v) {
+  ParamValue p = ParamValue::ofType(ParamType::String);
+  p.string = v;
+  setValue(d, key, p);
+}
+void setShader(LightDesc& d, const std::string& key, const std::string& node) {
+  ParamValue p = ParamValue::ofType(ParamType::Shader);
+  p.shader = node;
+  setValue(d, key, p);
+}
 
 LightDesc describe(const std::string& type) {
   LightDesc d;
@@ -50,9 +81,9 @@ void expectError(const LightDesc& d, const std::string& needle) {
 TEST(PointLight, ColorTimesIntensityWithoutFalloffByDefault) {
   Fixture f;
   LightDesc d = describe("point");
-  d.color = Color(1.f, 0.5f, 0.25f);
-  d.intensity = 4.f;
-  d.position = Vec3(3.f, 0.f, 4.f);
+  setColor(d, "color", Color(1.f, 0.5f, 0.25f));
+  setScalar(d, "intensity", 4.f);
+  setVector(d, "position", Vec3(3.f, 0.f, 4.f));
   auto light = make(d);
   LightSample s;
   ASSERT_TRUE(light->sample(f.ctx, 0, s));
@@ -71,10 +102,10 @@ TEST(PointLight, FalloffModes) {
   auto at = [](const std::string& falloff, float distance, float start = 0.f, float stop = 0.f) {
     Fixture f;
     LightDesc d = describe("point");
-    d.falloff = falloff;
-    d.falloffStart = start;
-    d.falloffStop = stop;
-    d.position = Vec3(0.f, 0.f, distance);
+    setString(d, "falloff", falloff);
+    setScalar(d, "falloff_start", start);
+    setScalar(d, "falloff_stop", stop);
+    setVector(d, "position", Vec3(0.f, 0.f, distance));
     LightSample s;
     return make(d)->sample(f.ctx, 0, s) ? s.color.r : 0.f;
   };
@@ -89,11 +120,11 @@ TEST(PointLight, FalloffModes) {
 
 TEST(PointLight, FalloffErrorsNameTheLight) {
   LightDesc d = describe("point");
-  d.falloff = "cubic";
+  setString(d, "falloff", "cubic");
   expectError(d, "cubic");
-  d.falloff = "linear";
-  d.falloffStart = 3.f;
-  d.falloffStop = 3.f;
+  setString(d, "falloff", "linear");
+  setScalar(d, "falloff_start", 3.f);
+  setScalar(d, "falloff_stop", 3.f);
   expectError(d, "falloff");
 }
 
@@ -103,7 +134,7 @@ TEST(Shadows, OccludedSamplesAreDroppedAndRaysStartOffTheSurface) {
   Fixture f;
   f.scene.occluder = [](const Vec3&, const Vec3&, float) { return true; };
   LightDesc d = describe("point");
-  d.position = Vec3(0.f, 0.f, 2.f);
+  setVector(d, "position", Vec3(0.f, 0.f, 2.f));
   LightSample s;
   EXPECT_FALSE(make(d)->sample(f.ctx, 0, s));
   EXPECT_EQ(f.scene.occlusionQueries, 1);
@@ -114,10 +145,10 @@ TEST(Shadows, OccludedSamplesAreDroppedAndRaysStartOffTheSurface) {
   EXPECT_LT(f.scene.lastShadowDistance, 2.f);
   EXPECT_GT(f.scene.lastShadowDistance, 1.999f);
 
-  d.shadows = false;  // per light
+  setBoolean(d, "shadows", false);  // per light
   EXPECT_TRUE(make(d)->sample(f.ctx, 0, s));
   EXPECT_EQ(f.scene.occlusionQueries, 1);
-  d.shadows = true;
+  setBoolean(d, "shadows", true);
   f.scene.shadows = false;  // globally (options.shadows)
   EXPECT_TRUE(make(d)->sample(f.ctx, 0, s));
   EXPECT_EQ(f.scene.occlusionQueries, 1);
@@ -126,7 +157,7 @@ TEST(Shadows, OccludedSamplesAreDroppedAndRaysStartOffTheSurface) {
 TEST(Shadows, NoShadowRayForLightsBelowTheSurface) {
   Fixture f;
   LightDesc d = describe("point");
-  d.position = Vec3(0.f, 0.f, -2.f);
+  setVector(d, "position", Vec3(0.f, 0.f, -2.f));
   LightSample s;
   EXPECT_FALSE(make(d)->sample(f.ctx, 0, s));
   EXPECT_EQ(f.scene.occlusionQueries, 0);
@@ -140,10 +171,10 @@ TEST(SpotLight, ConeEdgeAndPenumbra) {
     Fixture f;
     f.ctx.hit.P = Vec3(std::tan(angleDeg * kDeg), 0.f, 0.f);
     LightDesc d = describe("spot");
-    d.position = Vec3(0.f, 0.f, 1.f);
-    d.direction = Vec3(0.f, 0.f, -1.f);
-    d.coneDegrees = 60.f;  // half-angle 30
-    d.penumbraDegrees = penumbraDeg;
+    setVector(d, "position", Vec3(0.f, 0.f, 1.f));
+    setVector(d, "direction", Vec3(0.f, 0.f, -1.f));
+    setScalar(d, "cone", 60.f);  // half-angle 30
+    setScalar(d, "penumbra", penumbraDeg);
     LightSample s;
     return make(d)->sample(f.ctx, 0, s) ? s.color.r : 0.f;
   };
@@ -162,10 +193,10 @@ TEST(SpotLight, ConeEdgeAndPenumbra) {
 
 TEST(SpotLight, InvalidConesAreErrors) {
   LightDesc d = describe("spot");
-  d.coneDegrees = 0.f;
+  setScalar(d, "cone", 0.f);
   expectError(d, "cone");
-  d.coneDegrees = 40.f;
-  d.penumbraDegrees = 25.f;
+  setScalar(d, "cone", 40.f);
+  setScalar(d, "penumbra", 25.f);
   expectError(d, "penumbra");
 }
 
@@ -174,9 +205,8 @@ TEST(SpotLight, InvalidConesAreErrors) {
 TEST(DirectionalLight, ParallelLightFromInfinitelyFar) {
   Fixture f;
   LightDesc d = describe("directional");
-  d.direction = Vec3(0.f, -1.f, -1.f);  // travelling down and toward -Y
-  d.falloff = "inverse_square";         // no effect without a distance
-  d.intensity = 2.f;
+  setVector(d, "direction", Vec3(0.f, -1.f, -1.f));  // travelling down and toward -Y
+  setScalar(d, "intensity", 2.f);
   auto light = make(d);
   LightSample s;
   for (Vec3 p : {Vec3(0.f), Vec3(100.f, -50.f, 3.f)}) {
@@ -196,11 +226,11 @@ TEST(DirectionalLight, ParallelLightFromInfinitelyFar) {
 TEST(RectLight, SamplesCoverTheRectangleAndAreCosineWeighted) {
   Fixture f;
   LightDesc d = describe("rect");
-  d.position = Vec3(0.f, 0.f, 4.f);
-  d.uAxis = Vec3(2.f, 0.f, 0.f);
-  d.vAxis = Vec3(0.f, 1.f, 0.f);
-  d.direction = Vec3(0.f, 0.f, -1.f);  // facing the shaded point
-  d.samples = 64;
+  setVector(d, "position", Vec3(0.f, 0.f, 4.f));
+  setVector(d, "u_axis", Vec3(2.f, 0.f, 0.f));
+  setVector(d, "v_axis", Vec3(0.f, 1.f, 0.f));
+  setVector(d, "direction", Vec3(0.f, 0.f, -1.f));  // facing the shaded point
+  setInteger(d, "samples", 64);
   auto light = make(d);
   ASSERT_EQ(light->sampleCount(), 64);
   float minX = 9.f, maxX = -9.f, minY = 9.f, maxY = -9.f;
@@ -228,11 +258,11 @@ TEST(RectLight, SamplesCoverTheRectangleAndAreCosineWeighted) {
 TEST(RectLight, OneSided) {
   Fixture f;
   LightDesc d = describe("rect");
-  d.position = Vec3(0.f, 0.f, 4.f);
-  d.uAxis = Vec3(1.f, 0.f, 0.f);
-  d.vAxis = Vec3(0.f, 1.f, 0.f);
-  d.direction = Vec3(0.f, 0.f, 1.f);  // facing away
-  d.samples = 16;
+  setVector(d, "position", Vec3(0.f, 0.f, 4.f));
+  setVector(d, "u_axis", Vec3(1.f, 0.f, 0.f));
+  setVector(d, "v_axis", Vec3(0.f, 1.f, 0.f));
+  setVector(d, "direction", Vec3(0.f, 0.f, 1.f));  // facing away
+  setInteger(d, "samples", 16);
   auto light = make(d);
   for (int i = 0; i < 16; ++i) {
     LightSample s;
@@ -243,10 +273,10 @@ TEST(RectLight, OneSided) {
 TEST(DiscLight, SamplesLieOnTheDisc) {
   Fixture f;
   LightDesc d = describe("disc");
-  d.position = Vec3(1.f, 0.f, 3.f);
-  d.direction = Vec3(0.f, 0.f, -1.f);
-  d.radius = 0.5f;
-  d.samples = 32;
+  setVector(d, "position", Vec3(1.f, 0.f, 3.f));
+  setVector(d, "direction", Vec3(0.f, 0.f, -1.f));
+  setScalar(d, "radius", 0.5f);
+  setInteger(d, "samples", 32);
   auto light = make(d);
   float maxR = 0.f;
   for (int i = 0; i < 32; ++i) {
@@ -264,11 +294,11 @@ TEST(DiscLight, SamplesLieOnTheDisc) {
 TEST(SphereLight, SamplesLieOnTheVisibleCap) {
   Fixture f;
   LightDesc d = describe("sphere");
-  d.position = Vec3(0.f, 1.f, 3.f);
-  d.radius = 0.75f;
-  d.samples = 64;
+  setVector(d, "position", Vec3(0.f, 1.f, 3.f));
+  setScalar(d, "radius", 0.75f);
+  setInteger(d, "samples", 64);
   auto light = make(d);
-  const Vec3 c = d.position;
+  const Vec3 c = d.params.at("position").value.vector;
   for (int i = 0; i < 64; ++i) {
     LightSample s;
     ASSERT_TRUE(light->sample(f.ctx, i, s));
@@ -281,14 +311,14 @@ TEST(SphereLight, SamplesLieOnTheVisibleCap) {
 
 TEST(AreaLights, InvalidShapesAreErrors) {
   LightDesc rect = describe("rect");
-  rect.uAxis = Vec3(1.f, 0.f, 0.f);
-  rect.vAxis = Vec3(2.f, 0.f, 0.f);
+  setVector(rect, "u_axis", Vec3(1.f, 0.f, 0.f));
+  setVector(rect, "v_axis", Vec3(2.f, 0.f, 0.f));
   expectError(rect, "area");
   LightDesc disc = describe("disc");
-  disc.radius = 0.f;
+  setScalar(disc, "radius", 0.f);
   expectError(disc, "radius");
   LightDesc sphere = describe("sphere");
-  sphere.samples = 0;
+  setInteger(sphere, "samples", 0);
   expectError(sphere, "samples");
 }
 
@@ -305,11 +335,11 @@ float litFraction(int samples, float x, bool occluded) {
     };
   f.ctx.hit.P = Vec3(x, 0.f, 0.f);
   LightDesc d = describe("rect");
-  d.position = Vec3(0.f, 0.f, 2.f);
-  d.uAxis = Vec3(1.f, 0.f, 0.f);
-  d.vAxis = Vec3(0.f, 1.f, 0.f);
-  d.direction = Vec3(0.f, 0.f, -1.f);
-  d.samples = samples;
+  setVector(d, "position", Vec3(0.f, 0.f, 2.f));
+  setVector(d, "u_axis", Vec3(1.f, 0.f, 0.f));
+  setVector(d, "v_axis", Vec3(0.f, 1.f, 0.f));
+  setVector(d, "direction", Vec3(0.f, 0.f, -1.f));
+  setInteger(d, "samples", samples);
   auto light = make(d);
   float sum = 0.f;
   for (int i = 0; i < samples; ++i) {
@@ -372,9 +402,9 @@ TEST(AreaLights, SoftShadowConvergesWithSamples) {
 
 TEST(AreaLights, SamplesAreDeterministicPerLightName) {
   LightDesc d = describe("disc");
-  d.position = Vec3(0.f, 0.f, 3.f);
-  d.direction = Vec3(0.f, 0.f, -1.f);
-  d.samples = 8;
+  setVector(d, "position", Vec3(0.f, 0.f, 3.f));
+  setVector(d, "direction", Vec3(0.f, 0.f, -1.f));
+  setInteger(d, "samples", 8);
   auto a = make(d), b = make(d);
   d.name = "another";
   auto c = make(d);
@@ -400,8 +430,8 @@ TEST(UserLight, ShaderColorAlongTheNormalWithoutWritingTerms) {
   f.ctx.setTermSink(&sink);
   testing::ConstantShader occlusion(Color(0.25f, 0.5f, 0.75f, 1.f), /*writesOcclusion=*/true);
   LightDesc d = describe("user");
-  d.shader = "occ";
-  d.color = Color(2.f, 2.f, 2.f);
+  setShader(d, "shader", "occ");
+  setColor(d, "color", Color(2.f, 2.f, 2.f));
   LightBuildContext ctx;
   ctx.findShader = [&](const std::string& name) -> const Shader* {
     return name == "occ" ? &occlusion : nullptr;
@@ -421,13 +451,50 @@ TEST(UserLight, ShaderColorAlongTheNormalWithoutWritingTerms) {
   EXPECT_TRUE(sink.get(Term::Ambient).isBlack());
   EXPECT_EQ(f.scene.occlusionQueries, 0);
 
-  d.shader = "missing";
+  setShader(d, "shader", "missing");
   try {
     make(d, ctx);
     ADD_FAILURE() << "unknown shader accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos);
   }
+}
+
+TEST(UserLight, AddsNothingWhileAUserLightIsBeingEvaluated) {
+  // A user light's shader that samples lights would reach the user light again:
+  // there it adds nothing, so the recursion ends at one level.
+  Fixture f;
+  testing::ConstantShader white(Color(1.f, 1.f, 1.f, 1.f));
+  LightDesc d = describe("user");
+  setShader(d, "shader", "white");
+  LightBuildContext ctx;
+  ctx.findShader = [&](const std::string&) -> const Shader* { return &white; };
+  auto light = make(d, ctx);
+  LightSample s;
+  EXPECT_TRUE(light->sample(f.ctx, 0, s));
+  f.ctx.insideUserLight = true;
+  EXPECT_FALSE(light->sample(f.ctx, 0, s));
+}
+
+TEST(LightTables, EveryTypeBuildsFromItsDefaultsAndRefusesOtherTypesKeys) {
+  testing::ConstantShader white(Color(1.f, 1.f, 1.f, 1.f));
+  LightBuildContext ctx;
+  ctx.findShader = [&](const std::string&) -> const Shader* { return &white; };
+  for (const LightType* type : builtinLights().types()) {
+    LightDesc d = describe(type->name);
+    if (type->name == "user") setShader(d, "shader", "white");  // its one required key
+    EXPECT_NO_THROW(make(d, ctx)) << type->name;
+    for (const ParamDecl& row : type->params)
+      EXPECT_EQ(type->findParam(row.name), &row) << type->name << "." << row.name;
+    for (const ParamDecl& common : lightCommonParams())
+      EXPECT_EQ(std::count_if(type->params.begin(), type->params.end(),
+                              [&](const ParamDecl& p) { return p.name == common.name; }),
+                0)
+          << type->name << " redeclares the common key " << common.name;
+  }
+  LightDesc directional = describe("directional");
+  setString(directional, "falloff", "inverse_square");
+  expectError(directional, "\"falloff\" does not apply to a directional light");
 }
 
 TEST(LightFactory, UnknownTypeIsAnError) {
@@ -442,9 +509,9 @@ TEST(LightsWithShaders, LambertUnderAPointLightWithInverseSquareFalloff) {
   TermSink sink;
   f.ctx.setTermSink(&sink);
   LightDesc d = describe("point");
-  d.position = Vec3(0.f, 3.f, 4.f);
-  d.falloff = "inverse_square";
-  d.intensity = 50.f;
+  setVector(d, "position", Vec3(0.f, 3.f, 4.f));
+  setString(d, "falloff", "inverse_square");
+  setScalar(d, "intensity", 50.f);
   f.scene.addLight(make(d));
   const ShaderType& type = mibIllumLambertType();
   ShaderBuildContext build;

@@ -1,15 +1,14 @@
 // Point light: all directions from one position.
-#include "render/lights/light_types.h"
+#include "render/lights/light_bases.h"
 #include "shading/shading_context.h"
 
 namespace pf {
 namespace {
 
-class PointLight final : public Light {
+class PointLight final : public SingleSampleLight {
  public:
-  PointLight(const LightDesc& desc, const LightCommon& common)
-      : common_(common), position_(desc.position) {}
-  int sampleCount() const override { return 1; }
+  PointLight(const LightInputs& in, const LightCommon& common)
+      : SingleSampleLight(common), position_(in.vector("position")) {}
   bool sample(const ShadingContext& ctx, int, LightSample& out) const override {
     const Vec3 d = position_ - ctx.hit.P;
     const float distance = length(d);
@@ -19,14 +18,19 @@ class PointLight final : public Light {
   }
 
  private:
-  LightCommon common_;
   Vec3 position_;
 };
 
 }  // namespace
 
-std::unique_ptr<Light> makePointLight(const LightDesc& desc, const LightCommon& common) {
-  return std::make_unique<PointLight>(desc, common);
+const LightType& pointLightType() {
+  static const LightType type{
+      .name = "point",
+      .summary = "All directions from one position.",
+      .params = withFalloff({vectorParam("position", Vec3(0.f), "where the light is")}),
+      .create = createLightOf<PointLight>,
+  };
+  return type;
 }
 
 }  // namespace pf

@@ -1,39 +1,56 @@
 // Rectangle area light: centered at `position`, edges `u_axis` and `v_axis`
 // (full lengths), emitting on the side `direction` points to.
-#include "render/lights/area_light.h"
-#include "render/lights/light_types.h"
+#include "render/lights/light_bases.h"
 
 namespace pf {
 namespace {
 
 class RectLight final : public AreaLight {
  public:
-  RectLight(const LightDesc& desc, const LightCommon& common, const Vec3& normal)
-      : AreaLight(common, desc.samples),
-        center_(desc.position),
-        u_(desc.uAxis),
-        v_(desc.vAxis),
-        normal_(normal) {}
+  RectLight(const LightInputs& in, const LightCommon& common)
+      : AreaLight(in, common),
+        u_(in.vector("u_axis")),
+        v_(in.vector("v_axis")),
+        normal_(normalize(cross(u_, v_))) {
+    // The plane's normal, on the side `direction` names.
+    if (dot(normal_, in.vector("direction")) < 0.f) normal_ = -normal_;
+  }
 
  protected:
   Vec3 pointOnLight(const Vec3& P, Vec2 s, float& weight) const override {
-    const Vec3 point = center_ + (s.x - 0.5f) * u_ + (s.y - 0.5f) * v_;
+    const Vec3 point = center() + (s.x - 0.5f) * u_ + (s.y - 0.5f) * v_;
     weight = flatEmitterCosine(normal_, point, P);
     return point;
   }
 
  private:
-  Vec3 center_, u_, v_, normal_;
+  Vec3 u_, v_, normal_;
 };
+
+void checkArea(const LightInputs& in) {
+  if (cross(in.vector("u_axis"), in.vector("v_axis")).length() == 0.f)
+    in.fail("v_axis", "u_axis and v_axis are parallel: the rectangle has no area");
+}
 
 }  // namespace
 
-std::unique_ptr<Light> makeRectLight(const LightDesc& desc, const LightCommon& common) {
-  Vec3 normal = normalize(cross(desc.uAxis, desc.vAxis));
-  if (normal == Vec3(0.f)) throwLightError(desc, "u_axis and v_axis span no area");
-  // The plane's normal, on the side `direction` names.
-  if (dot(normal, desc.direction) < 0.f) normal = -normal;
-  return std::make_unique<RectLight>(desc, common, normal);
+const LightType& rectLightType() {
+  static const LightType type{
+      .name = "rect",
+      .summary = "A one-sided rectangle centered at `position`, emitting toward `direction`.",
+      .params = withFalloff({
+          vectorParam("position", Vec3(0.f), "the rectangle's center"),
+          vectorParam("direction", Vec3(0.f, -1.f, 0.f), positive(),
+                      "the side the rectangle emits to"),
+          vectorParam("u_axis", Vec3(1.f, 0.f, 0.f), positive(), "an edge vector, full length"),
+          vectorParam("v_axis", Vec3(0.f, 0.f, 1.f), positive(),
+                      "the other edge vector, full length; not parallel to `u_axis`"),
+          areaSamplesParam(),
+      }),
+      .check = checkArea,
+      .create = createLightOf<RectLight>,
+  };
+  return type;
 }
 
 }  // namespace pf

@@ -1,26 +1,23 @@
 // Sphere area light: centered at `position`, `radius`, emitting in all
 // directions. Samples are spread uniformly over the cone of directions the
 // sphere covers, so every sample lands on the visible side (no cosine weight).
-#include <fmt/core.h>
-
 #include "core/sampling.h"
-#include "render/lights/area_light.h"
-#include "render/lights/light_types.h"
+#include "render/lights/light_bases.h"
 
 namespace pf {
 namespace {
 
 class SphereLight final : public AreaLight {
  public:
-  SphereLight(const LightDesc& desc, const LightCommon& common)
-      : AreaLight(common, desc.samples), center_(desc.position), radius_(desc.radius) {}
+  SphereLight(const LightInputs& in, const LightCommon& common)
+      : AreaLight(in, common), radius_(in.scalar("radius")) {}
 
  protected:
   Vec3 pointOnLight(const Vec3& P, Vec2 s, float& weight) const override {
     weight = 1.f;
-    const Vec3 w = center_ - P;
+    const Vec3 w = center() - P;
     const float dc = length(w);
-    if (dc <= radius_) return center_ + radius_ * uniformSphere(s);  // inside: any point
+    if (dc <= radius_) return center() + radius_ * uniformSphere(s);  // inside: any point
     const float sin2Max = (radius_ * radius_) / (dc * dc);
     const float cosMax = std::sqrt(std::max(0.f, 1.f - sin2Max));
     const float cosTheta = 1.f - s.x * (1.f - cosMax);
@@ -39,16 +36,23 @@ class SphereLight final : public AreaLight {
   }
 
  private:
-  Vec3 center_;
   float radius_;
 };
 
 }  // namespace
 
-std::unique_ptr<Light> makeSphereLight(const LightDesc& desc, const LightCommon& common) {
-  if (!(desc.radius > 0.f))
-    throwLightError(desc, fmt::format("radius must be positive (got {})", desc.radius));
-  return std::make_unique<SphereLight>(desc, common);
+const LightType& sphereLightType() {
+  static const LightType type{
+      .name = "sphere",
+      .summary = "A sphere centered at `position`, emitting in all directions.",
+      .params = withFalloff({
+          vectorParam("position", Vec3(0.f), "the sphere's center"),
+          scalarParam("radius", 0.5f, positive(), "the sphere's radius"),
+          areaSamplesParam(),
+      }),
+      .create = createLightOf<SphereLight>,
+  };
+  return type;
 }
 
 }  // namespace pf

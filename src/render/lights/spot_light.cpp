@@ -2,7 +2,7 @@
 // edge (`penumbra` degrees wide, inside the cone).
 #include <fmt/core.h>
 
-#include "render/lights/light_types.h"
+#include "render/lights/light_bases.h"
 #include "shading/shading_context.h"
 
 namespace pf {
@@ -10,17 +10,16 @@ namespace {
 
 constexpr float kDegrees = kPi / 180.f;
 
-class SpotLight final : public Light {
+class SpotLight final : public SingleSampleLight {
  public:
-  SpotLight(const LightDesc& desc, const LightCommon& common)
-      : common_(common),
-        position_(desc.position),
-        axis_(normalize(desc.direction)),
-        halfCone_(0.5f * desc.coneDegrees * kDegrees),
-        innerCone_(halfCone_ - desc.penumbraDegrees * kDegrees),
+  SpotLight(const LightInputs& in, const LightCommon& common)
+      : SingleSampleLight(common),
+        position_(in.vector("position")),
+        axis_(normalize(in.vector("direction"))),
+        halfCone_(0.5f * in.scalar("cone") * kDegrees),
+        innerCone_(halfCone_ - in.scalar("penumbra") * kDegrees),
         cosHalfCone_(std::cos(halfCone_)) {}
 
-  int sampleCount() const override { return 1; }
   bool sample(const ShadingContext& ctx, int, LightSample& out) const override {
     const Vec3 d = position_ - ctx.hit.P;
     const float distance = length(d);
@@ -39,23 +38,36 @@ class SpotLight final : public Light {
   }
 
  private:
-  LightCommon common_;
   Vec3 position_, axis_;
   float halfCone_, innerCone_, cosHalfCone_;
 };
 
+// The soft edge lies inside the cone, measured from its edge inward.
+void checkPenumbra(const LightInputs& in) {
+  const float cone = in.scalar("cone"), penumbra = in.scalar("penumbra");
+  if (penumbra > 0.5f * cone)
+    in.fail("penumbra", fmt::format("penumbra must be between 0 and half the cone ({}), got {}",
+                                    0.5f * cone, penumbra));
+}
+
 }  // namespace
 
-std::unique_ptr<Light> makeSpotLight(const LightDesc& desc, const LightCommon& common) {
-  if (!(desc.coneDegrees > 0.f && desc.coneDegrees <= 180.f))
-    throwLightError(desc,
-                    fmt::format("cone must be in (0, 180] degrees (got {})", desc.coneDegrees));
-  if (!(desc.penumbraDegrees >= 0.f && desc.penumbraDegrees <= 0.5f * desc.coneDegrees))
-    throwLightError(desc, fmt::format("penumbra must be in [0, cone / 2] = [0, {}] degrees "
-                                      "(got {})",
-                                      0.5f * desc.coneDegrees, desc.penumbraDegrees));
-  if (length(desc.direction) <= 0.f) throwLightError(desc, "direction must not be zero");
-  return std::make_unique<SpotLight>(desc, common);
+const LightType& spotLightType() {
+  static const LightType type{
+      .name = "spot",
+      .summary = "A point light limited to a cone around `direction`, with a soft edge.",
+      .params = withFalloff({
+          vectorParam("position", Vec3(0.f), "where the light is"),
+          vectorParam("direction", Vec3(0.f, -1.f, 0.f), positive(), "where the cone points"),
+          scalarParam("cone", 45.f, {0., 180., true}, "full cone angle in degrees"),
+          scalarParam("penumbra", 0.f, nonNegative(),
+                      "width of the soft edge inside the cone (from its edge inward), in "
+                      "degrees; at most half the cone"),
+      }),
+      .check = checkPenumbra,
+      .create = createLightOf<SpotLight>,
+  };
+  return type;
 }
 
 }  // namespace pf

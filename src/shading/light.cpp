@@ -1,30 +1,23 @@
-// What every light shares: color, falloff, the shadow test and its id.
-#include "render/lights/light_common.h"
+// What every light shares: falloff over distance and the shadow test.
+#include "shading/light.h"
 
-#include <fmt/core.h>
+#include <algorithm>
 
-#include "core/error.h"
+#include "shading/light_type.h"
 #include "shading/shading_context.h"
 
 namespace pf {
 
-Falloff Falloff::fromDesc(const LightDesc& desc) {
+Falloff Falloff::fromInputs(const LightInputs& inputs) {
   Falloff f;
-  if (desc.falloff == "none" || desc.falloff.empty()) {
-    f.mode_ = Mode::None;
-  } else if (desc.falloff == "inverse_square") {
+  if (!inputs.declares("falloff")) return f;
+  const std::string& mode = inputs.string("falloff");
+  if (mode == "inverse_square") {
     f.mode_ = Mode::InverseSquare;
-  } else if (desc.falloff == "linear") {
+  } else if (mode == "linear") {
     f.mode_ = Mode::Linear;
-    f.start_ = desc.falloffStart;
-    f.stop_ = desc.falloffStop;
-    if (!(f.stop_ > f.start_) || f.start_ < 0.f)
-      throwLightError(desc, fmt::format("linear falloff needs 0 <= falloff_start < falloff_stop "
-                                        "(got {} and {})",
-                                        f.start_, f.stop_));
-  } else {
-    throwLightError(
-        desc, fmt::format("unknown falloff '{}' (none, inverse_square, linear)", desc.falloff));
+    f.start_ = inputs.scalar("falloff_start");
+    f.stop_ = inputs.scalar("falloff_stop");
   }
   return f;
 }
@@ -58,10 +51,6 @@ bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, cons
   out.color = color;
   out.color.a = 1.f;
   return true;
-}
-
-void throwLightError(const LightDesc& desc, const std::string& what) {
-  throw InputError(desc.where, fmt::format("light '{}': {}", desc.name, what));
 }
 
 }  // namespace pf

@@ -1,5 +1,5 @@
 // Area-light sampling shared by rect, disc and sphere lights.
-#include "render/lights/area_light.h"
+#include "render/lights/light_bases.h"
 
 #include "shading/shading_context.h"
 

@@ -1,0 +1,12 @@
+// Helpers the subcommands share.
+#include "cmd/command.h"
+
+#include <fmt/core.h>
+
+namespace pf {
+
+void printFastPathNotes(const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) fmt::print(stderr, "note: {}\n", note);
+}
+
+}  // namespace pf
