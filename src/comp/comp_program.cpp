@@ -84,7 +84,8 @@ class Compiler {
 
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw InputError(SourceLocation{recipe_.origin, path, 0, 0}, what);
+    throw InputError(
+        recipe_.locate ? recipe_.locate(path) : SourceLocation{recipe_.origin, path, 0, 0}, what);
   }
 
   int fileIndex(const std::string& file) {

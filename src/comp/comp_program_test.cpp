@@ -247,6 +247,24 @@ TEST(CompErrors, ChannelCountMismatch) {
   EXPECT_NE(e.find("layer \"beauty\" (4 channels: R,G,B,A)"), std::string::npos) << e;
 }
 
+TEST(CompErrors, CompileErrorsNameTheLineAndColumn) {
+  // The recipe text: the operation on line 2, its first input at column 29.
+  MemCatalog catalog = sampleCatalog();
+  Recipe recipe = parseRecipe(
+      "{\"operations\": [\n"
+      "  {\"op\": \"plus\", \"inputs\": [\"diffuse\", \"beauty\"], \"out\": \"x\"}]}",
+      "r.json");
+  try {
+    compileRecipe(recipe, catalog);
+    ADD_FAILURE() << "a channel-count mismatch compiled";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "r.json");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 29);
+    EXPECT_EQ(e.where().jsonPath, "/operations/0/inputs/0");
+  }
+}
+
 TEST(CompErrors, UnknownChannelAndOutput) {
   EXPECT_NE(
       compError(R"({"op": "plus", "inputs": [{"name": "depth", "channels": ["X"]}], "out": "x"})")

@@ -2,9 +2,12 @@
 // The JSON format is documented in docs/compositing.md; recipe_parse.h reads it.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "core/error.h"
 
 namespace pf {
 
@@ -67,6 +70,10 @@ struct Recipe {
   std::map<std::string, std::string> layerNames;  // recipe name -> layer name in the file
   std::vector<Operation> operations;
   std::string output;  // the result written out
+  // Where a JSON pointer of the recipe text is (file:line:column), for the
+  // errors found when the recipe is compiled against a file; null for
+  // recipes that were not parsed from text.
+  std::function<SourceLocation(const std::string& jsonPath)> locate;
 };
 
 }  // namespace pf

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -331,8 +332,14 @@ class Parser {
 
 Recipe parseRecipe(const std::string& jsonText, const std::string& origin,
                    const std::string& baseDir) {
-  const JsonSource source(jsonText, origin, "invalid JSON: ");
-  return Parser(source, baseDir).parse(JsonNode(source, source.root(), ""));
+  auto source = std::make_shared<const JsonSource>(jsonText, origin, "invalid JSON: ");
+  Recipe recipe = Parser(*source, baseDir).parse(JsonNode(*source, source->root(), ""));
+  recipe.locate = [source](const std::string& path) {
+    SourceLocation where = source->locate(path);
+    if (where.jsonPath.empty()) where.jsonPath = "/";
+    return where;
+  };
+  return recipe;
 }
 
 Recipe loadRecipeFile(const std::string& path, std::string* text) {
