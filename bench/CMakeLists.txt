@@ -1,5 +1,11 @@
 # Benchmarks: each prints its figures beside a baseline measured in the same
 # run (bare Embree, oiiotool, idiff). Results go to bench/RESULTS.md.
+
+# JsonSource on a one-line and a pretty-printed scene of 200 000 instances: parse, index and
+# locate every value, against the old per-lookup column count (docs/reliability.md).
+add_executable(json_locate_bench json_locate_bench.cpp)
+target_link_libraries(json_locate_bench PRIVATE pf_core)
+
 add_library(passforge_bench_scenes STATIC bench_scenes.cpp)
 target_link_libraries(passforge_bench_scenes PUBLIC pf_passes)
 

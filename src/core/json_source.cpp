@@ -33,6 +33,61 @@ size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// Bytes between two code-point checkpoints: lineColumn counts at most this many bytes.
+constexpr size_t kCheckpointBytes = 64;
+
+bool isUtf8Lead(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+}
+
+// An override as errors name it: long values (a pasted array) are cut.
+std::string shownAssignment(const std::string& assignment) {
+  constexpr size_t kMax = 60;
+  if (assignment.size() <= kMax) return assignment;
+  size_t cut = kMax - 3;
+  while (cut > 0 && !isUtf8Lead(assignment[cut])) --cut;  // whole code points only
+  return assignment.substr(0, cut) + "...";
+}
+
+// jsonExcerpt's writer: stops as soon as `out` holds more than `limit` characters, so
+// it descends at most `limit` levels and visits at most `limit` values.
+void appendExcerpt(const json& value, std::string& out, size_t limit) {
+  auto scalar = [&](const json& v) {
+    if (v.is_string()) {
+      const std::string& s = v.get_ref<const std::string&>();
+      const json cut = s.size() > limit ? json(s.substr(0, limit)) : json();
+      out += (cut.is_null() ? v : cut).dump(-1, ' ', false, json::error_handler_t::replace);
+    } else {
+      out += v.dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+  };
+  if (value.is_array()) {
+    out += '[';
+    bool first = true;
+    for (const json& item : value) {
+      if (out.size() > limit) return;
+      if (!first) out += ',';
+      first = false;
+      appendExcerpt(item, out, limit);
+    }
+    out += ']';
+  } else if (value.is_object()) {
+    out += '{';
+    bool first = true;
+    for (const auto& item : value.items()) {
+      if (out.size() > limit) return;
+      if (!first) out += ',';
+      first = false;
+      scalar(json(item.key()));
+      out += ':';
+      appendExcerpt(item.value(), out, limit);
+    }
+    out += '}';
+  } else {
+    scalar(value);
+  }
+}
+
 bool isUnder(const std::string& pointer, const std::string& prefix) {
   return pointer.compare(0, prefix.size(), prefix) == 0 &&
          (pointer.size() == prefix.size() || pointer[prefix.size()] == '/');
@@ -88,15 +143,51 @@ std::string escapeJsonPointer(const std::string& segment) {
   return out;
 }
 
+size_t findTooDeepNesting(std::string_view t, int maxDepth) {
+  const size_t n = t.size();
+  int depth = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const char c = t[i];
+    if (c == '"') {
+      for (++i; i < n && t[i] != '"'; ++i)
+        if (t[i] == '\\') ++i;
+    } else if (c == '/' && i + 1 < n && t[i + 1] == '/') {
+      i = std::min(t.find('\n', i), n);
+    } else if (c == '/' && i + 1 < n && t[i + 1] == '*') {
+      size_t end = t.find("*/", i + 2);
+      i = end == std::string_view::npos ? n : end + 1;
+    } else if (c == '[' || c == '{') {
+      if (++depth > maxDepth) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return SIZE_MAX;
+}
+
+std::string jsonExcerpt(const json& value, size_t maxChars) {
+  const size_t limit = std::max<size_t>(maxChars, 4);
+  std::string out;
+  appendExcerpt(value, out, limit);
+  if (out.size() <= limit) return out;
+  size_t cut = limit - 3;
+  while (cut > 0 && !isUtf8Lead(out[cut])) --cut;
+  return out.substr(0, cut) + "...";
+}
+
 // ---------------------------------------------------------------------------------------------
 
 JsonSource::JsonSource(std::string text, std::string fileName, std::string syntaxPrefix)
     : text_(std::move(text)),
       fileName_(std::move(fileName)),
       syntaxPrefix_(std::move(syntaxPrefix)) {
-  lineStarts_.push_back(0);
-  for (size_t i = 0; i < text_.size(); ++i)
-    if (text_[i] == '\n') lineStarts_.push_back(i + 1);
+  indexLines();
+  if (size_t deep = findTooDeepNesting(text_); deep != SIZE_MAX) {
+    SourceLocation where{fileName_, "", 0, 0};
+    lineColumn(deep, where.line, where.column);
+    throw InputError(where, fmt::format("{}nesting deeper than {} levels of arrays and objects",
+                                        syntaxPrefix_, kMaxJsonDepth));
+  }
   try {
     root_ = json::parse(text_, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
   } catch (const json::exception& e) {
@@ -206,13 +297,32 @@ std::optional<std::string> JsonSource::indexPositions() {
   return duplicate;
 }
 
+void JsonSource::indexLines() {
+  lineStarts_.assign(1, 0);
+  codePointCheckpoints_.assign(1, 0);
+  size_t codePoints = 0;
+  for (size_t i = 0; i < text_.size(); ++i) {
+    if (text_[i] == '\n') lineStarts_.push_back(i + 1);
+    if (isUtf8Lead(text_[i])) ++codePoints;
+    if ((i + 1) % kCheckpointBytes == 0) codePointCheckpoints_.push_back(codePoints);
+  }
+}
+
+size_t JsonSource::codePointsBefore(size_t offset) const {
+  offset = std::min(offset, text_.size());
+  const size_t checkpoint = offset / kCheckpointBytes;
+  size_t count = codePointCheckpoints_[checkpoint];
+  for (size_t i = checkpoint * kCheckpointBytes; i < offset; ++i)
+    if (isUtf8Lead(text_[i])) ++count;
+  return count;
+}
+
 void JsonSource::lineColumn(size_t offset, int& line, int& column) const {
   auto next = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
   size_t index = static_cast<size_t>(next - lineStarts_.begin()) - 1;
   line = static_cast<int>(index) + 1;
-  column = 1;
-  for (size_t i = lineStarts_[index]; i < offset && i < text_.size(); ++i)
-    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // count code points
+  const size_t start = lineStarts_[index];
+  column = static_cast<int>(codePointsBefore(offset) - codePointsBefore(start)) + 1;
 }
 
 SourceLocation JsonSource::locate(const std::string& pointer) const {
@@ -241,18 +351,33 @@ void JsonSource::fail(const std::string& pointer, const std::string& what) const
   throw InputError(locate(pointer), what);
 }
 
-void JsonSource::applyOverride(const std::string& assignment) {
+void JsonSource::applyOverride(const std::string& fullAssignment) {
+  const std::string assignment = shownAssignment(fullAssignment);
   SourceLocation where{"--set " + assignment, "", 0, 0};
   auto bad = [&](const std::string& pointer, const std::string& what) {
     where.jsonPath = pointer;
     throw InputError(where, what);
   };
-  size_t eq = assignment.find('=');
+  size_t eq = fullAssignment.find('=');
   if (eq == std::string::npos || eq == 0) bad("", "expected KEY=VALUE, e.g. options.samples=16");
-  const std::string key = assignment.substr(0, eq);
-  const std::string valueText = assignment.substr(eq + 1);
+  const std::string key = fullAssignment.substr(0, eq);
+  const std::string valueText = fullAssignment.substr(eq + 1);
+  // The key's levels count too: the value sits that deep in the document.
+  const int keyDepth = static_cast<int>(std::count(key.begin(), key.end(), '.')) + 1;
+  if (keyDepth >= kMaxJsonDepth ||
+      findTooDeepNesting(valueText, kMaxJsonDepth - keyDepth) != SIZE_MAX)
+    bad("", fmt::format("nesting deeper than {} levels of arrays and objects (the key's "
+                        "levels included)",
+                        kMaxJsonDepth));
   json value = json::parse(valueText, nullptr, false, true);
-  if (value.is_discarded()) value = valueText;
+  if (value.is_discarded()) {
+    value = valueText;
+    try {  // JSON files are UTF-8 (nlohmann checks); a string from the command line may not be
+      (void)value.dump();
+    } catch (const json::type_error&) {
+      bad("", "the value is not valid UTF-8 text");
+    }
+  }
 
   json* node = &root_;
   std::string pointer, dotted;
@@ -304,8 +429,7 @@ void JsonSource::applyOverride(const std::string& assignment) {
 // ---------------------------------------------------------------------------------------------
 
 std::string JsonNode::shown() const {
-  std::string s = value_->dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  return jsonExcerpt(*value_, 40);
 }
 
 void JsonNode::expectObject(const std::string& what,

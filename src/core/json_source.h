@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -24,15 +25,32 @@ std::string didYouMean(const std::string& word, const std::vector<std::string>& 
 // One segment of a JSON pointer, escaped (RFC 6901).
 std::string escapeJsonPointer(const std::string& segment);
 
+// The deepest nesting of arrays and objects a JSON text may have (scenes, `--set` values,
+// recipes, thresholds). Checked on the text before nlohmann parses it: its serializer
+// recurses once per level, and the position index keeps a pointer per level.
+inline constexpr int kMaxJsonDepth = 256;
+
+// The byte offset of the `[` or `{` that opens level `maxDepth + 1` of `text` (strings and
+// comments skipped), or SIZE_MAX when the text nests no deeper than `maxDepth`. The text
+// need not be valid JSON.
+size_t findTooDeepNesting(std::string_view text, int maxDepth = kMaxJsonDepth);
+
+// `value` in compact JSON, cut to at most `maxChars` characters ("..." at the end when
+// cut). Bounded in time, stack and memory whatever the value's size or depth, and never
+// throws on invalid UTF-8: for error messages.
+std::string jsonExcerpt(const nlohmann::json& value, size_t maxChars = 40);
+
 class JsonSource {
  public:
-  // Parses `text` (comments allowed). Syntax errors and duplicate keys throw
-  // InputError with line:column in `fileName`; `syntaxPrefix` starts the message of a
-  // syntax error (recipes and thresholds say "invalid JSON: ").
+  // Parses `text` (comments allowed). Syntax errors, nesting deeper than kMaxJsonDepth,
+  // numbers out of range and duplicate keys throw InputError with line:column in
+  // `fileName`; `syntaxPrefix` starts the message of a syntax error (recipes and
+  // thresholds say "invalid JSON: ").
   JsonSource(std::string text, std::string fileName, std::string syntaxPrefix = "");
 
   // Applies `KEY=VALUE`: KEY a dot path (array items by index or by "name"),
-  // VALUE JSON or else a string. Throws InputError naming the override.
+  // VALUE JSON or else a string. Throws InputError naming the override (cut to 60
+  // characters), also when KEY and VALUE together nest deeper than kMaxJsonDepth.
   void applyOverride(const std::string& assignment);
 
   const nlohmann::json& root() const { return root_; }
@@ -55,7 +73,12 @@ class JsonSource {
   };
 
   std::optional<std::string> indexPositions();  // returns the first duplicate key's pointer
+  void indexLines();
+  // 1-based line and column (in code points) of a byte offset: a binary search over the
+  // line starts, and code points counted from the nearest checkpoint, so one-line texts
+  // (as exporters write them) locate as fast as pretty-printed ones.
   void lineColumn(size_t offset, int& line, int& column) const;
+  size_t codePointsBefore(size_t offset) const;
   [[noreturn]] void failParse(const nlohmann::json::exception& e);
 
   std::string text_;
@@ -64,6 +87,7 @@ class JsonSource {
   nlohmann::json root_;
   std::map<std::string, Position> positions_;
   std::vector<size_t> lineStarts_;
+  std::vector<size_t> codePointCheckpoints_;  // code points before byte k * kCheckpointBytes
   std::vector<Override> overrides_;
 };
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
@@ -123,6 +124,93 @@ TEST(JsonSource, OverridesAreNamedAsTheLocation) {
   source.applyOverride("options.samples=9");
   EXPECT_EQ(source.root()["options"]["samples"], 9);
   EXPECT_EQ(source.locate("/options/samples").file, "--set options.samples=9");
+}
+
+TEST(JsonSource, NestingDeeperThanTheLimitFailsAtTheBracketBeforeParsing) {
+  // 256 levels parse; the 257th `[` is named with its line and column.
+  const std::string ok =
+      "{\"a\":\n" + std::string(kMaxJsonDepth - 1, '[') + std::string(kMaxJsonDepth - 1, ']') + "}";
+  EXPECT_NO_THROW(JsonSource(ok, "ok.json"));
+  const std::string deep =
+      "{\"a\":\n" + std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']') + "}";
+  InputError e = errorOf([&] { JsonSource(deep, "deep.json", "invalid JSON: "); });
+  EXPECT_STREQ(e.what(),
+               "deep.json:2:256: invalid JSON: nesting deeper than 256 levels of arrays and "
+               "objects");
+  // 100 000 levels (the scene that took 35 s and then ran out of memory) fail the same way.
+  InputError huge =
+      errorOf([] { JsonSource(std::string(100000, '[') + std::string(100000, ']'), "huge.json"); });
+  EXPECT_STREQ(huge.what(),
+               "huge.json:1:257: nesting deeper than 256 levels of arrays and objects");
+}
+
+TEST(JsonSource, BracketsInStringsAndCommentsDoNotNest) {
+  const std::string brackets(1000, '[');
+  const std::string text = "// " + brackets + "\n{\"s\": \"" + brackets + "\\\"" + brackets +
+                           "\", /* " + brackets + " */ \"n\": [[1]]}";
+  const JsonSource source(text, "s.json");
+  EXPECT_EQ(source.root()["s"].get<std::string>().size(), 2001u);
+  EXPECT_EQ(findTooDeepNesting(text, 3), SIZE_MAX);
+  EXPECT_EQ(findTooDeepNesting(text, 2), text.rfind("[1]"));
+}
+
+TEST(JsonSource, DeepOverrideValueFailsNamingTheOverrideShortened) {
+  JsonSource source(R"({"options": {"width": 4}})", "o.json");
+  const std::string assignment = "options.width=" + std::string(60000, '[');
+  InputError e = errorOf([&] { source.applyOverride(assignment); });
+  EXPECT_STREQ(e.what(),
+               "--set options.width=[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[...: nesting "
+               "deeper than 256 levels of arrays and objects (the key's levels included)");
+  // The key's two levels count: 254 more fit, 255 do not.
+  EXPECT_NO_THROW(
+      source.applyOverride("options.width=" + std::string(254, '[') + std::string(254, ']')));
+  EXPECT_THROW(
+      source.applyOverride("options.width=" + std::string(255, '[') + std::string(255, ']')),
+      InputError);
+}
+
+TEST(JsonSource, OverrideStringsMustBeUtf8) {
+  JsonSource source(R"({"lights": [{"name": "key"}]})", "o.json");
+  InputError e = errorOf([&] { source.applyOverride("lights.0=caf\xE9"); });
+  EXPECT_STREQ(e.what(), "--set lights.0=caf\xE9: the value is not valid UTF-8 text");
+  source.applyOverride("lights.0=caf\xC3\xA9");
+  EXPECT_EQ(source.root()["lights"][0], "caf\xC3\xA9");
+}
+
+TEST(JsonExcerpt, IsShortForDeepLargeAndInvalidUtf8Values) {
+  nlohmann::json deep = nlohmann::json::array();
+  for (int i = 0; i < 100000; ++i) deep = nlohmann::json::array({std::move(deep)});
+  EXPECT_EQ(jsonExcerpt(deep, 10), "[[[[[[[...");
+  nlohmann::json wide = nlohmann::json::array();
+  for (int i = 0; i < 1000000; ++i) wide.push_back(i);
+  EXPECT_EQ(jsonExcerpt(wide, 12), "[0,1,2,3,...");
+  EXPECT_EQ(jsonExcerpt(nlohmann::json{{"a", 1}, {"b", "x"}}), R"({"a":1,"b":"x"})");
+  EXPECT_EQ(jsonExcerpt(nlohmann::json("caf\xE9")), "\"caf\xEF\xBF\xBD\"");  // U+FFFD
+  EXPECT_EQ(jsonExcerpt(nlohmann::json(std::string(100, 'x')), 8), "\"xxxx...");
+}
+
+TEST(JsonSource, LocatesEveryItemOfALongOneLineText) {
+  // 200 000 items on one line, with two-byte characters so columns count code points.
+  std::string text = "\n[";
+  std::vector<size_t> starts;
+  for (int i = 0; i < 200000; ++i) {
+    if (i) text += ", ";
+    starts.push_back(text.size());
+    text += i % 3 ? "\"\xC3\xA9\"" : std::to_string(i);  // "é"
+  }
+  text += "]";
+  const JsonSource source(text, "long.json");
+  for (int i : {0, 1, 2, 4097, 123456, 199999}) {
+    const SourceLocation where = source.locate("/" + std::to_string(i));
+    size_t column = 1;  // counted the slow way: code points since the line start
+    for (size_t b = 1; b < starts[size_t(i)]; ++b)
+      if ((static_cast<unsigned char>(text[b]) & 0xC0) != 0x80) ++column;
+    EXPECT_EQ(where.line, 2) << i;
+    EXPECT_EQ(size_t(where.column), column) << i;
+  }
+  // The last item, worked out by hand: column 1, "[", the digits of the 66 667 numbers
+  // (362 962), 133 332 "é" items of 3 code points and 199 999 ", ".
+  EXPECT_EQ(source.locate("/199999").column, 1 + 1 + 362962 + 3 * 133332 + 2 * 199999);
 }
 
 }  // namespace

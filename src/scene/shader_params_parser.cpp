@@ -113,7 +113,7 @@ std::map<std::string, ParamBinding> readShaderParams(const JsonNode& params, con
                                                      const SceneRefs& refs) {
   if (!params.json().is_object())
     params.fail("expected the parameters (a JSON object of name: value), got " +
-                params.json().dump());
+                jsonExcerpt(params.json()));
   std::vector<std::string> valid;
   for (const ParamDecl& d : type.params) valid.push_back(d.name);
   std::map<std::string, ParamBinding> out;
