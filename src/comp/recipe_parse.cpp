@@ -6,14 +6,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_source.h"
 
 namespace pf {
@@ -83,7 +82,7 @@ class Parser {
     if (root.has("passforge_recipe")) {
       const json& v = root["passforge_recipe"].json();
       if (!v.is_number_integer() || v.get<int>() != 1)
-        fail("/passforge_recipe", "unsupported recipe version " + v.dump() + " (expected 1)");
+        fail("/passforge_recipe", "unsupported recipe version " + jsonExcerpt(v) + " (expected 1)");
     }
     if (root.has("description")) recipe.description = string(root["description"]);
     if (root.has("layers")) {
@@ -110,15 +109,15 @@ class Parser {
   }
 
   std::string string(const JsonNode& v) const {
-    if (!v.json().is_string()) fail(v, "expected a string, got " + v.json().dump());
+    if (!v.json().is_string()) fail(v, "expected a string, got " + jsonExcerpt(v.json()));
     return v.json().get<std::string>();
   }
 
   float number(const JsonNode& v) const {
-    if (!v.json().is_number()) fail(v, "expected a number, got " + v.json().dump());
+    if (!v.json().is_number()) fail(v, "expected a number, got " + jsonExcerpt(v.json()));
     double d = v.json().get<double>();
     if (!std::isfinite(d) || std::fabs(d) > 3.0e38)
-      fail(v, "number out of range: " + v.json().dump());
+      fail(v, "number out of range: " + jsonExcerpt(v.json()));
     return static_cast<float>(d);
   }
 
@@ -168,7 +167,7 @@ class Parser {
       }
     } else {
       fail(v, "expected a layer name, a number, an array of numbers or {\"name\": ...}, got " +
-                  j.dump());
+                  jsonExcerpt(j));
     }
     return op;
   }
@@ -343,14 +342,10 @@ Recipe parseRecipe(const std::string& jsonText, const std::string& origin,
 }
 
 Recipe loadRecipeFile(const std::string& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream contents;
-  if (in) contents << in.rdbuf();
-  if (!in || in.bad())
-    throw InputError(SourceLocation{path, "", 0, 0}, "cannot read the recipe file");
+  const std::string contents = readInputFile(path, "recipe file", kMaxSmallJsonFileBytes);
   std::string dir = std::filesystem::path(path).parent_path().string();
-  if (text) *text = contents.str();
-  return parseRecipe(contents.str(), path, dir);
+  if (text) *text = contents;
+  return parseRecipe(contents, path, dir);
 }
 
 }  // namespace pf

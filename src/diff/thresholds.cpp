@@ -7,11 +7,10 @@
 #include <fnmatch.h>
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_source.h"
 
 namespace pf {
@@ -298,11 +297,8 @@ DiffThresholds applyDiffConfig(const std::string& jsonText, const std::string& f
 DiffThresholds loadDiffThresholds(const std::string& path) {
   DiffThresholds t = defaultDiffThresholds();
   if (path.empty()) return t;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot open thresholds config '{}'", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return applyDiffConfig(ss.str(), path, std::move(t));
+  return applyDiffConfig(readInputFile(path, "thresholds file", kMaxSmallJsonFileBytes), path,
+                         std::move(t));
 }
 
 }  // namespace pf

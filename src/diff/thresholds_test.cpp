@@ -145,7 +145,8 @@ TEST(DiffThresholds, CommentsAndDollarKeysAreAllowed) {
 
 TEST(DiffThresholds, MissingConfigFileIsAnInputError) {
   EXPECT_EQ(errorOf([] { loadDiffThresholds("/nonexistent/thresholds.json"); }),
-            "cannot open thresholds config '/nonexistent/thresholds.json'");
+            "/nonexistent/thresholds.json: cannot read the thresholds file: No such file or "
+            "directory");
 }
 
 }  // namespace
