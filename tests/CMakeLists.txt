@@ -56,6 +56,32 @@ pf_add_test(image_test LINKS pf_passes SOURCES
   image/texture_color_image_test.cpp
 )
 
+# Hostile input on the command line (docs/reliability.md): each case checks the exit code,
+# the message, and that no file was written or the old one is byte-identical.
+foreach(case
+    scene_nested_100000_deep set_value_nested_60000_deep recipe_nested_100000_deep
+    thresholds_nested_100000_deep recipe_number_overflow thresholds_number_overflow
+    recipe_dev_zero recipe_fifo recipe_too_large thresholds_dev_zero scene_dev_zero scene_fifo
+    scene_too_large render_out_of_memory_exits_1
+    render_preview_bmp_keeps_the_old_exr render_preview_without_beauty_keeps_the_old_files
+    render_exr_named_png render_output_fifo render_output_directory
+    render_writes_through_a_symlink comp_output_is_the_input comp_output_is_the_input_with_force
+    comp_output_fifo diff_outputs_checked_before_comparing bake_output_not_exr)
+  add_test(NAME hostile_${case}
+    COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
+            -DWORK=${CMAKE_BINARY_DIR}/test-out/hostile/${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_cli.cmake
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
+# SIGTERM and SIGINT sent to a running passforge (render, comp, diff, bake): exit 143/130,
+# no temporary file left, the old destination byte-identical.
+pf_add_test(cli_test LINKS pf_core SOURCES cli/interrupt_cli_test.cpp)
+if(TARGET cli_test)
+  target_compile_definitions(cli_test PRIVATE PASSFORGE_EXE="$<TARGET_FILE:passforge>")
+  add_dependencies(cli_test passforge)
+endif()
+
 # The regression suite: example renders against committed references (docs/diff.md).
 add_subdirectory(regression)
 

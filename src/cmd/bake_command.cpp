@@ -5,6 +5,7 @@
 
 #include "cmd/command.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "io/exr_writer.h"
 #include "render/scene_builder.h"
 #include "render/uv_baker.h"
@@ -37,6 +38,8 @@ int instanceIndex(const SceneDesc& desc, const std::string& name) {
 }
 
 int runBake(const BakeArgs& args) {
+  checkInputFile(args.scene, "scene file", kMaxSceneFileBytes);
+  checkExrOutputPath(args.output, "the bake output (-o)");  // before any baking
   const auto start = std::chrono::steady_clock::now();
   SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders(), builtinLights());
   const int instance = instanceIndex(desc, args.instance);
@@ -113,7 +116,8 @@ CommandAction setupBakeCommand(CLI::App& sub) {
       "(\"data\": true) feeding mib_bent_normal_env (docs/baking.md).\n\n"
       "Example:\n"
       "  passforge bake examples/bake-bent-normals.json --instance floor -o floor-bent.exr\n"
-      "Exit codes: 0 success, 1 runtime failure, 2 bad scene or arguments.");
+      "Exit codes: 0 success, 1 runtime failure, 2 bad scene or arguments (also an -o not\n"
+      "ending in .exr, checked before baking); 130/143 interrupted by SIGINT/SIGTERM.");
   return [args] { return runBake(*args); };
 }
 

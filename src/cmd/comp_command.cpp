@@ -38,15 +38,20 @@ CommandAction setupCompCommand(CLI::App& sub) {
   sub.add_option("--strip-rows", options->stripRows,
                  "Scanlines processed at once (default: chosen from the file)")
       ->check(CLI::NonNegativeNumber);
+  sub.add_flag("--force", options->force,
+               "Allow -o to replace one of the files read (the input, a recipe's plate); "
+               "without it that is refused");
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
   sub.add_flag("-v,--verbose", *verbose,
                "Also say where EXR reads or the write left the OpenEXRCore fast path for "
                "OpenImageIO, and why");
   sub.footer(
       "Reads only the channels the recipe uses, a strip of scanlines at a time, and writes the\n"
-      "result atomically (nothing is left behind on failure).\n"
+      "result atomically (nothing is left behind on failure). An output that is one of the\n"
+      "inputs is refused unless --force.\n"
       "Exit codes: 0 success, 1 runtime failure (e.g. cannot write the output), 2 bad input\n"
-      "(unreadable or non-EXR input, bad recipe, unknown layer, channel-count mismatch).");
+      "(unreadable or non-EXR input, bad recipe, unknown layer, channel-count mismatch, an\n"
+      "output that is an input); 130/143 interrupted by SIGINT/SIGTERM.");
 
   return [options, quiet, verbose] {
     CompReport report = runComp(*options);

@@ -3,10 +3,13 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <string>
 #include <vector>
 
 #include "cmd/command.h"
 #include "core/error.h"
+#include "core/interrupt_cleanup.h"
 
 namespace {
 
@@ -38,9 +41,19 @@ const CommandEntry kCommands[] = {
      pf::setupPassesCommand},
 };
 
+// Exit codes of failures that are not bad input: 1, but 4 for diff, whose 1 means "warnings"
+// and whose 4 means it could not read or write (docs/diff.md).
+int runtimeFailureCode(const std::string& command) {
+  return command == "diff" ? 4 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First: a Ctrl-C or SIGTERM from here on removes the temporary files of outputs being
+  // written and exits 130 or 143.
+  pf::installInterruptCleanup();
+
   CLI::App app{"passforge " PASSFORGE_VERSION
                " - multi-pass renderer (mental ray base shaders on Embree), compositor and "
                "pass-wise diff for multilayer OpenEXR"};
@@ -53,8 +66,9 @@ int main(int argc, char** argv) {
   });
   app.footer(
       "Run 'passforge <command> --help' for a command's options.\n"
-      "Exit codes: 0 success, 1 runtime failure, 2 bad input (usage, scene, recipe);\n"
-      "'diff' documents its own codes.");
+      "Exit codes: 0 success, 1 runtime failure (also out of memory), 2 bad input (usage,\n"
+      "scene, recipe, output path); 130 interrupted (SIGINT), 143 terminated (SIGTERM), with\n"
+      "temporary files removed and the destination untouched. 'diff' documents its own codes.");
 
   std::vector<std::pair<CLI::App*, pf::CommandAction>> commands;
   for (const CommandEntry& entry : kCommands) {
@@ -69,15 +83,30 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  std::string command;
   try {
     for (auto& [sub, action] : commands)
-      if (sub->parsed()) return action();
+      if (sub->parsed()) {
+        command = sub->get_name();
+        return action();
+      }
   } catch (const pf::InputError& e) {
     fmt::print(stderr, "passforge: error: {}\n", e.what());
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr,
+               "passforge: error: out of memory while running '{}': an allocation failed "
+               "(std::bad_alloc), the input needs more memory than this process may use; no "
+               "output was left half-written (limits: docs/reliability.md)\n",
+               command);
+    return runtimeFailureCode(command);
+  } catch (const pf::RuntimeError& e) {
     fmt::print(stderr, "passforge: error: {}\n", e.what());
-    return 1;
+    return runtimeFailureCode(command);
+  } catch (const std::exception& e) {
+    // A library's exception that no room translated: say so rather than show it bare.
+    fmt::print(stderr, "passforge: error: while running '{}': {}\n", command, e.what());
+    return runtimeFailureCode(command);
   }
   return 2;
 }

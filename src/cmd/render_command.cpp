@@ -9,9 +9,11 @@
 
 #include "cmd/command.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "io/exr_writer.h"
 #include "io/preview_writer.h"
 #include "render/render_job.h"
+#include "render/render_outputs.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"
 
@@ -70,8 +72,8 @@ void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
   if (!args.preview.empty()) desc.outputs.preview = args.preview;
 }
 
-// Output folders are created like a render farm's would be; a path that cannot
-// be a folder (e.g. under a file) is a runtime failure naming it.
+// Output folders are created like a render farm's would be, before rendering; a path
+// that cannot be a folder (e.g. under a file) is a runtime failure naming it.
 void createParentDirectory(const std::string& file) {
   fs::path parent = fs::path(file).parent_path();
   if (parent.empty()) return;
@@ -82,13 +84,8 @@ void createParentDirectory(const std::string& file) {
                        "': " + ec.message());
 }
 
-std::string previewPath(const OutputDesc& out) {
-  if (out.preview == "none") return "";
-  if (!out.preview.empty()) return out.preview;
-  return fs::path(out.exr).replace_extension(".png").string();
-}
-
 int runRender(const RenderArgs& args) {
+  checkInputFile(args.scene, "scene file", kMaxSceneFileBytes);  // not /dev/zero, not 40 GB
   auto t0 = Clock::now();
   auto seconds = [](Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
@@ -99,6 +96,10 @@ int runRender(const RenderArgs& args) {
   applyCommandLine(args, desc);
   ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
   validateExrWriteOptions(exrOptions);
+  // Before building and rendering: a bad output name must cost neither, nor touch old files.
+  const RenderOutputs outputs = checkRenderOutputs(desc.outputs, lightGroupNames(desc));
+  createParentDirectory(outputs.exr);
+  if (!outputs.preview.empty()) createParentDirectory(outputs.preview);
   double parseSeconds = seconds(t0);
 
   auto t1 = Clock::now();
@@ -114,21 +115,18 @@ int runRender(const RenderArgs& args) {
   for (const std::string& w : result.warnings) fmt::print(stderr, "passforge: warning: {}\n", w);
 
   auto t2 = Clock::now();
-  createParentDirectory(desc.outputs.exr);
-  writeExr(desc.outputs.exr, result.image, exrOptions);
-  std::string preview = previewPath(desc.outputs);
-  if (!preview.empty()) {
-    createParentDirectory(preview);
+  writeExr(outputs.exr, result.image, exrOptions);
+  const std::string& preview = outputs.preview;
+  if (!preview.empty())
     writePreview(preview, result.image, *built.color, desc.options.color.display,
                  desc.options.color.view);
-  }
 
   RenderStats& stats = result.stats;
   stats.phases.insert(stats.phases.begin(), {{"parse", parseSeconds}, {"build", buildSeconds}});
   stats.phases.push_back({"write", seconds(t2)});
   if (!args.quiet) {
     fmt::print("{}", stats.format());
-    fmt::print("wrote {}{}\n", desc.outputs.exr, preview.empty() ? "" : " and " + preview);
+    fmt::print("wrote {}{}\n", outputs.exr, preview.empty() ? "" : " and " + preview);
   }
   return 0;
 }
@@ -166,7 +164,8 @@ CommandAction setupRenderCommand(CLI::App& sub) {
       "  passforge render examples/cornell.json -o cornell.exr\n"
       "  passforge render scene.json --resolution 1920x1080 --samples 16 --threads 8\n"
       "  passforge render scene.json --region 0 0 64 64 -o corner.exr\n"
-      "Exit codes: 0 success, 1 runtime failure, 2 bad scene or arguments.");
+      "Exit codes: 0 success, 1 runtime failure, 2 bad scene or arguments (outputs are checked\n"
+      "before rendering); 130/143 interrupted by SIGINT/SIGTERM (docs/reliability.md).");
   return [args] { return runRender(*args); };
 }
 

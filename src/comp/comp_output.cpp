@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/display_image.h"
 
@@ -80,6 +81,7 @@ bool isExrPath(const std::string& path) {
 }
 
 int checkCompOutputPath(const std::string& path, int bits) {
+  checkOutputPath(path);  // not an existing FIFO, device or directory
   if (isExrPath(path)) {
     if (bits != 0)
       throw InputError(

@@ -25,7 +25,8 @@ class CompOutput {
 
 bool isExrPath(const std::string& path);
 
-// Checks the extension (.exr, .png, .jpg/.jpeg, .tif/.tiff) and bit depth before any work.
+// Checks the extension (.exr, .png, .jpg/.jpeg, .tif/.tiff), the bit depth and that the
+// destination is not an existing FIFO, device or directory, before any work.
 // bits: 0 = the format's default (8; 16 for TIFF). Returns the bits to use.
 int checkCompOutputPath(const std::string& path, int bits);
 

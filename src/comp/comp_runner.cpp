@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -245,6 +246,24 @@ std::unique_ptr<CompOutput> openOutput(const CompOptions& options, int bits,
   return openDisplayOutput(options.output, display);
 }
 
+// comp reads its inputs while it writes, and renames the result over the output at the end:
+// an output that is an input would replace it (a 39-channel render with a 4-channel comp).
+// With --force that is what the user asked for, and safe: the inputs stay open until then.
+void checkOutputIsNoInput(const CompOptions& options, const CompProgram& program,
+                          const ExrCatalog& catalog) {
+  if (options.force) return;
+  std::error_code ec;
+  if (!std::filesystem::exists(options.output, ec)) return;
+  for (const std::string& name : program.files) {
+    const std::string& input = catalog.file(name).path();
+    if (std::filesystem::equivalent(options.output, input, ec))
+      throw InputError(fmt::format(
+          "the output '{}' is the {} '{}': comp would replace a file it reads (choose another "
+          "-o, or give --force to replace it)",
+          options.output, name.empty() ? "input" : "plate", input));
+  }
+}
+
 int stripRowsFor(const CompOptions& options, const CompProgram& program,
                  const std::vector<FileReader>& readers, const CompOutput& output) {
   size_t channelsPerPixel = program.outputChannels().size();
@@ -320,6 +339,7 @@ CompReport runComp(const CompOptions& options) {
   const ChosenRecipe recipe = chooseRecipe(catalog.file(""), options.recipeFile);
   const CompProgram program = compileRecipe(recipe.recipe, catalog, gains);
   const std::vector<FileReader> readers = makeReaders(program, catalog);
+  checkOutputIsNoInput(options, program, catalog);
 
   std::unique_ptr<CompOutput> output = openOutput(options, bits, recipe, program, readers[0]);
   const int rows = stripRowsFor(options, program, readers, *output);

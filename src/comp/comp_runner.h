@@ -17,6 +17,7 @@ struct CompOptions {
   int bits = 0;                    // display outputs: 8 or 16; 0 = 8 (16 for TIFF)
   int threads = 0;                 // 0 = every core
   int stripRows = 0;               // 0 = chosen from the width, channel count and compression
+  bool force = false;              // allow the output to replace one of the inputs
 };
 
 struct CompReport {
@@ -28,8 +29,9 @@ struct CompReport {
   std::vector<std::string> fastPathNotes;  // reads and writes that left the EXR fast path
 };
 
-// InputError (exit 2) for a bad input file, recipe, gain or output name; RuntimeError (exit 1)
-// when writing fails. Either way no output file is left behind.
+// InputError (exit 2) for a bad input file, recipe, gain or output name, and for an output
+// that is one of the files read (the input or a recipe's plate) unless options.force;
+// RuntimeError (exit 1) when writing fails. Either way no output file is left behind.
 CompReport runComp(const CompOptions& options);
 
 }  // namespace pf

@@ -1,12 +1,14 @@
 # core: math, the deterministic sampler, errors with locations, the located JSON reader,
-# checked input files.
+# checked input files, atomic outputs and their cleanup on SIGINT/SIGTERM.
 # Links no other room.
 pf_add_room(core SOURCES
+  atomic_output.cpp
   error.cpp
   input_file.cpp
+  interrupt_cleanup.cpp
   json_source.cpp
   sampler.cpp
   sampling.cpp
 )
 pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp json_source_test.cpp box2i_test.cpp
-  input_file_test.cpp)
+  atomic_output_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp)

@@ -2,15 +2,13 @@
 #include "diff/atomic_text.h"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <thread>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 
 namespace pf {
@@ -21,24 +19,18 @@ void writeTextAtomically(const std::string& path, const std::string& text) {
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const fs::path temp = target.parent_path() /
-                        fmt::format(".{}.tmp-{}-{}", target.filename().string(), long(getpid()),
-                                    std::hash<std::thread::id>()(std::this_thread::get_id()));
+  AtomicOutput output(path);
   {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    std::ofstream out(output.tempPath(), std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
     if (!out) {
-      fs::remove(temp, ec);
-      throw RuntimeError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+      const int error = errno;
+      output.discard();
+      throw RuntimeError(fmt::format("cannot write '{}': {}", path, std::strerror(error)));
     }
   }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw RuntimeError(fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
+  output.commit();
 }
 
 }  // namespace pf

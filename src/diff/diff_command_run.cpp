@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "diff/diff_engine.h"
 #include "diff/html_report.h"
@@ -41,10 +42,24 @@ void writeOutputs(const DiffCommandOptions& o, const DiffOutputs& d) {
   }
 }
 
+// Before comparing: outputs that cannot be written as asked are usage errors (exit 2).
+void checkOutputPaths(const DiffCommandOptions& o) {
+  if (!o.jsonPath.empty()) checkOutputPath(o.jsonPath);
+  if (!o.diffExrPath.empty()) checkExrOutputPath(o.diffExrPath, "--diff-exr");
+  if (!o.htmlDir.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(o.htmlDir, ec) && !std::filesystem::is_directory(o.htmlDir, ec))
+      throw InputError(fmt::format("--html '{}' is not a directory", o.htmlDir));
+    checkOutputPath((std::filesystem::path(o.htmlDir) / "index.html").string());
+  }
+  if (o.update) checkOutputPath(o.reference);
+}
+
 }  // namespace
 
 int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream& err) {
   const DiffThresholds thresholds = loadDiffThresholds(o.configPath);
+  checkOutputPaths(o);
 
   std::error_code ec;
   const bool referenceExists = std::filesystem::exists(o.reference, ec);

@@ -2,13 +2,13 @@
 #include "diff/reference_update.h"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <vector>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/exr_reader.h"
 
@@ -44,16 +44,14 @@ void copyOverReference(const std::string& newPath, const std::string& referenceP
   const fs::path target(referencePath);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const fs::path temp =
-      target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), long(getpid()));
-  fs::copy_file(newPath, temp, fs::copy_options::overwrite_existing, ec);
-  if (!ec) fs::rename(temp, target, ec);
+  AtomicOutput output(referencePath, ".exr");
+  fs::copy_file(newPath, output.tempPath(), fs::copy_options::overwrite_existing, ec);
   if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
+    output.discard();
     throw RuntimeError(fmt::format("cannot copy '{}' over the reference '{}': {}", newPath,
                                    referencePath, ec.message()));
   }
+  output.commit();
 }
 
 }  // namespace pf

@@ -2,16 +2,14 @@
 #include "io/display_image.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <functional>
-#include <thread>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 
 namespace fs = std::filesystem;
@@ -99,11 +97,7 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   // The writer is chosen from the real name; the data goes to a hidden temp name beside it.
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw RuntimeError(fmt::format("'{}': {}", path, OIIO::geterror()));
-  const fs::path target(path);
-  const fs::path temp =
-      target.parent_path() / fmt::format(".{}.tmp-{}-{}", target.filename().string(),
-                                         static_cast<long>(getpid()),
-                                         std::hash<std::thread::id>()(std::this_thread::get_id()));
+  AtomicOutput output(path);  // checks the destination before anything is written
 
   const OIIO::TypeDesc format = image.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   OIIO::ImageSpec spec(image.width, image.height, channels, format);
@@ -122,20 +116,15 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   const OIIO::stride_t xstride = static_cast<OIIO::stride_t>(image.channels) * format.size();
 
   const bool ok =
-      out->open(temp.string(), spec) && out->write_image(format, data, xstride) && out->close();
-  std::error_code ec;
+      out->open(output.tempPath(), spec) && out->write_image(format, data, xstride) && out->close();
   if (!ok) {
     const std::string error = out->geterror();
     out.reset();
-    fs::remove(temp, ec);
+    output.discard();
     throw RuntimeError(fmt::format("cannot write '{}': {}", path, error));
   }
   out.reset();
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw RuntimeError(fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
+  output.commit();
 }
 
 }  // namespace pf

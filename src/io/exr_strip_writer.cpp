@@ -3,11 +3,10 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <random>
+#include <memory>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/attribute_value.h"
 #include "io/exr_core/exr_core_strip_sink.h"
@@ -16,10 +15,9 @@
 
 namespace pf {
 
-namespace fs = std::filesystem;
-
 struct ExrStripWriter::Impl {
   std::string path;
+  std::unique_ptr<AtomicOutput> output;  // the temporary file and its rename
   std::string tempPath;
   // One of the two: OpenEXRCore + libdeflate for none/zip/zips, OIIO for the rest.
   std::unique_ptr<ExrCoreStripSink> core;
@@ -42,8 +40,7 @@ struct ExrStripWriter::Impl {
       out->close();
       out.reset();
     }
-    std::error_code ignored;
-    fs::remove(tempPath, ignored);
+    if (output) output->discard();
   }
 
   void openOiio(const ExrStripSpec& s);
@@ -94,12 +91,8 @@ ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
   impl.path = path;
   impl.dataY = s.dataWindow.minY;
   impl.height = s.dataWindow.height();
-  const fs::path target(path);
-  std::random_device random;
-  impl.tempPath =
-      (target.parent_path() /
-       fmt::format(".{}.tmp-{}-{:08x}.exr", target.filename().string(), ::getpid(), random()))
-          .string();
+  impl.output = std::make_unique<AtomicOutput>(path, ".exr");  // checks the destination
+  impl.tempPath = impl.output->tempPath();
   std::string unsupported;  // why Core cannot write it: then OIIO does
   if (!kExrCoreFastPath || !ExrCoreStripSink::supports(s, unsupported)) {
     if (!kExrCoreFastPath)
@@ -149,13 +142,7 @@ void ExrStripWriter::commit() {
     if (!impl.out->close() || impl.out->has_error()) impl.fail("closing");
     impl.out.reset();
   }
-  std::error_code ec;
-  fs::rename(impl.tempPath, impl.path, ec);
-  if (ec) {
-    impl.discard();
-    throw RuntimeError(fmt::format("cannot write EXR '{}': renaming '{}' failed: {}", impl.path,
-                                   impl.tempPath, ec.message()));
-  }
+  impl.output->commit();  // on failure it removes the temporary file
   impl.committed = true;
 }
 

@@ -5,25 +5,22 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/ranges.h>
-#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <set>
 #include <vector>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/exr_writer_internal.h"
 #include "io/oiio_windows.h"
 
 namespace pf {
 namespace {
-
-namespace fs = std::filesystem;
 
 // Every compression OpenEXR 3.1 offers, by the names OIIO uses.
 const std::vector<std::string> kCompressions = {"none",  "rle", "zip",  "zips", "piz",
@@ -220,13 +217,6 @@ void fillStrip(const RenderImage& image, const PartPlan& part, int nchannels, in
   }
 }
 
-std::string tempPathFor(const fs::path& destination) {
-  std::random_device random;
-  std::string name =
-      fmt::format(".{}.tmp-{}-{:08x}.exr", destination.filename().string(), ::getpid(), random());
-  return (destination.parent_path() / name).string();
-}
-
 // Writes every part to `tempPath`; returns "" or the OIIO error.
 std::string writeParts(const std::string& tempPath, const RenderImage& image,
                        const std::vector<PartPlan>& plans,
@@ -265,6 +255,21 @@ bool isLossyCompression(const std::string& compression) {
   return kLossy.count(baseCompression(compression)) > 0;
 }
 
+void checkExrOutputPath(const std::string& path, const std::string& what, const std::string& hint) {
+  const size_t dot = path.rfind('.');
+  const size_t slash = path.rfind('/');
+  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash)
+                        ? ""
+                        : path.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".exr")
+    throw InputError(
+        fmt::format("{} '{}' must end in .exr: it is written as OpenEXR whatever "
+                    "its name{}",
+                    what, path, hint.empty() ? "" : " (" + hint + ")"));
+  checkOutputPath(path);
+}
+
 void validateExrWriteOptions(const ExrWriteOptions& options) {
   validateCompression(options.compression);
 }
@@ -277,31 +282,13 @@ void writeExrAtomically(const std::string& path, const RenderImage& image,
   validateImage(image);
   std::vector<PartPlan> plans = planParts(image, options);
 
-  const std::string tempPath = tempPathFor(fs::path(path));
-  auto discardTemp = [&] {
-    std::error_code ignored;
-    fs::remove(tempPath, ignored);
-  };
-  std::string error;
-  try {
-    error = writeParts(tempPath, image, plans, afterPart);
-  } catch (...) {
-    discardTemp();
-    throw;
-  }
+  AtomicOutput output(path, ".exr");  // checks the destination before anything is written
+  const std::string error = writeParts(output.tempPath(), image, plans, afterPart);
   if (!error.empty()) {
-    discardTemp();
+    output.discard();
     throw RuntimeError(fmt::format("cannot write EXR '{}': {}", path, error));
   }
-  std::error_code ec;
-  fs::rename(tempPath, path, ec);
-  if (ec) {
-    discardTemp();
-    throw RuntimeError(
-        fmt::format("cannot write EXR '{}': renaming the temporary file '{}' "
-                    "failed: {}",
-                    path, tempPath, ec.message()));
-  }
+  output.commit();
 }
 
 }  // namespace detail

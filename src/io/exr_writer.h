@@ -19,6 +19,14 @@ struct ExrWriteOptions {
 // Throws InputError for bad options, RuntimeError for I/O failures.
 void writeExr(const std::string& path, const RenderImage& image, const ExrWriteOptions& options);
 
+// Checks an EXR destination before the work that fills it: the name ends in .exr (any
+// case; another extension would put EXR data under a name readers take for something
+// else), and it is not an existing FIFO, device or directory (checkOutputPath).
+// `what` names it in the message ("the EXR output", "--diff-exr"), `hint` follows in
+// parentheses. Throws InputError.
+void checkExrOutputPath(const std::string& path, const std::string& what,
+                        const std::string& hint = "");
+
 // dwaa, dwab, pxr24, b44, b44a (with or without a level).
 bool isLossyCompression(const std::string& compression);
 

@@ -292,18 +292,48 @@ TEST(ExrWriter, OiioFailureNamesTheDestination) {
 
 TEST(ExrWriter, FailedRenameLeavesTheDestinationAndNoTemporary) {
   TempDir dir;
-  // A non-empty directory where the file should go: the final rename fails.
+  // A non-empty directory appears where the file should go while it is written (after the
+  // destination was checked): the final rename fails.
   const std::string dest = dir.file("out.exr");
-  fs::create_directory(dest);
-  std::ofstream(dir.file("out.exr/keep.txt")) << "keep";
+  auto makeDirectory = [&](const std::string&, int) {
+    fs::create_directory(dest);
+    std::ofstream(dir.file("out.exr/keep.txt")) << "keep";
+  };
   try {
-    writeExr(dest, makeTestImage(), {});
+    detail::writeExrAtomically(dest, makeTestImage(), {}, makeDirectory);
     FAIL() << "expected RuntimeError";
   } catch (const RuntimeError& e) {
     EXPECT_THAT(e.what(), HasSubstr(dest));
   }
   EXPECT_EQ(fileText(dir.file("out.exr/keep.txt")), "keep");
   EXPECT_THAT(directoryEntries(dir.path()), ::testing::ElementsAre("out.exr"));
+}
+
+TEST(ExrWriter, ANonRegularDestinationIsRefusedBeforeWriting) {
+  TempDir dir;
+  const std::string dest = dir.file("out.exr");
+  fs::create_directory(dest);
+  bool wrote = false;
+  try {
+    detail::writeExrAtomically(dest, makeTestImage(), {},
+                               [&](const std::string&, int) { wrote = true; });
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'" + dest + "' is a directory, not a regular file"));
+  }
+  EXPECT_FALSE(wrote);
+  EXPECT_THAT(directoryEntries(dir.path()), ::testing::ElementsAre("out.exr"));
+}
+
+TEST(ExrWriter, WritesThroughASymbolicLink) {
+  TempDir dir;
+  std::ofstream(dir.file("v1.exr")) << "previous render";
+  fs::create_symlink("v1.exr", dir.file("latest.exr"));
+  writeExr(dir.file("latest.exr"), makeTestImage(), {});
+  EXPECT_TRUE(fs::is_symlink(dir.file("latest.exr")));
+  EXPECT_EQ(readWithOiio(dir.file("v1.exr")).size(), 1u);
+  EXPECT_THAT(directoryEntries(dir.path()),
+              ::testing::UnorderedElementsAre("latest.exr", "v1.exr"));
 }
 
 TEST(ExrWriter, ReplacesAnExistingFile) {

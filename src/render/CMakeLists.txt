@@ -12,6 +12,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   pixel_renderer.cpp
   progress.cpp
   render_job.cpp
+  render_outputs.cpp
   render_stats.cpp
   render_scene.cpp
   scene_builder.cpp

@@ -1,0 +1,106 @@
+// AtomicOutput: destination checks, link resolution, temporary name, rename on commit.
+#include "core/atomic_output.h"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+#include <system_error>
+
+#include "core/error.h"
+#include "core/interrupt_cleanup.h"
+
+namespace pf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kindOf(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory:
+      return "a directory";
+    case fs::file_type::fifo:
+      return "a FIFO (named pipe)";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
+  }
+}
+
+}  // namespace
+
+std::string resolveOutputPath(const std::string& path) {
+  constexpr int kMaxLinks = 40;  // as the kernel's ELOOP limit
+  fs::path p(path);
+  for (int links = 0;; ++links) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) return p.string();
+    if (links == kMaxLinks)
+      throw InputError(fmt::format("output '{}': more than {} symbolic links to follow (a loop?)",
+                                   path, kMaxLinks));
+    fs::path next = fs::read_symlink(p, ec);
+    if (ec)
+      throw RuntimeError(fmt::format("output '{}': cannot read the link: {}", path, ec.message()));
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+}
+
+void checkOutputPath(const std::string& path) {
+  const std::string target = resolveOutputPath(path);
+  std::error_code ec;
+  const fs::file_status status = fs::status(target, ec);
+  if (!fs::exists(status) || fs::is_regular_file(status)) return;
+  const std::string through =
+      target == path ? "" : fmt::format(" (through the link to '{}')", target);
+  throw InputError(fmt::format(
+      "output '{}'{} is {}, not a regular file: an output is written to a temporary file "
+      "renamed over the destination, so only a regular file can be replaced (remove it or "
+      "choose another name)",
+      path, through, kindOf(status.type())));
+}
+
+AtomicOutput::AtomicOutput(const std::string& destination, const std::string& suffix)
+    : destination_(destination) {
+  checkOutputPath(destination);
+  target_ = resolveOutputPath(destination);
+  const fs::path target(target_);
+  std::random_device random;
+  temp_ = (target.parent_path() / fmt::format(".{}.tmp-{}-{:08x}{}", target.filename().string(),
+                                              long(::getpid()), random(), suffix))
+              .string();
+  slot_ = registerTempFile(temp_);
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!done_) discard();
+}
+
+void AtomicOutput::discard() {
+  std::error_code ignored;
+  fs::remove(temp_, ignored);
+  unregisterTempFile(slot_);
+  slot_ = -1;
+  done_ = true;
+}
+
+void AtomicOutput::commit() {
+  std::error_code ec;
+  fs::rename(temp_, target_, ec);
+  if (ec) {
+    discard();
+    throw RuntimeError(fmt::format("cannot write '{}': renaming the temporary file '{}' failed: {}",
+                                   destination_, temp_, ec.message()));
+  }
+  unregisterTempFile(slot_);  // a signal from here on finds the file in place, complete
+  slot_ = -1;
+  done_ = true;
+}
+
+}  // namespace pf

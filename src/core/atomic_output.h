@@ -1,0 +1,49 @@
+// Output files written atomically: data goes to a hidden temporary file beside the
+// destination (registered for removal on SIGINT/SIGTERM), renamed over it only when
+// complete. Destinations are checked before any work: a symbolic link is written through
+// (its target is replaced, the link stays), and an existing destination that is not a
+// regular file (a FIFO, a device, a directory) is refused.
+#pragma once
+
+#include <string>
+
+namespace pf {
+
+// The file a write to `path` replaces: `path` itself, or the final target of the symbolic
+// links it names (relative targets resolved against the link's folder). InputError for a
+// loop of links.
+std::string resolveOutputPath(const std::string& path);
+
+// InputError (exit 2) when `path`, through its links, names an existing file that is not a
+// regular file: the rename would replace a FIFO, device or socket with a plain file, and
+// cannot replace a directory. Call it before the work whose result goes there.
+void checkOutputPath(const std::string& path);
+
+class AtomicOutput {
+ public:
+  // Resolves and checks `destination` (checkOutputPath), then chooses the temporary name
+  // `.NAME.tmp-PID-RANDOM` + `suffix` beside the resolved file and registers it for
+  // removal on SIGINT/SIGTERM. Nothing is created yet: the writer creates tempPath().
+  explicit AtomicOutput(const std::string& destination, const std::string& suffix = "");
+  ~AtomicOutput();  // removes the temporary file unless committed
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  const std::string& tempPath() const { return temp_; }
+  const std::string& target() const { return target_; }  // the resolved destination
+
+  // Renames the temporary file over the target. On failure the temporary file is removed
+  // and RuntimeError names the destination as given.
+  void commit();
+  // Removes the temporary file (also done by the destructor).
+  void discard();
+
+ private:
+  std::string destination_;
+  std::string target_;
+  std::string temp_;
+  int slot_ = -1;
+  bool done_ = false;
+};
+
+}  // namespace pf

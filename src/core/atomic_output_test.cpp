@@ -1,0 +1,128 @@
+// AtomicOutput: links written through, non-regular destinations refused, temporary files
+// gone after commit and discard.
+#include "core/atomic_output.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.h"
+
+namespace pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(PASSFORGE_BINARY_DIR) / "test-out" / "atomic-output" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int entries(const fs::path& dir) {
+  return static_cast<int>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+template <typename F>
+std::string inputErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+TEST(AtomicOutput, CommitRenamesTheHiddenTemporaryOverTheDestination) {
+  const fs::path dir = freshDir("commit");
+  write(dir / "out.txt", "old");
+  AtomicOutput output((dir / "out.txt").string(), ".exr");
+  EXPECT_EQ(fs::path(output.tempPath()).parent_path(), dir);
+  EXPECT_EQ(fs::path(output.tempPath()).filename().string().rfind(".out.txt.tmp-", 0), 0u);
+  EXPECT_EQ(fs::path(output.tempPath()).extension(), ".exr");
+  write(output.tempPath(), "new");
+  EXPECT_EQ(read(dir / "out.txt"), "old");
+  output.commit();
+  EXPECT_EQ(read(dir / "out.txt"), "new");
+  EXPECT_EQ(entries(dir), 1);
+}
+
+TEST(AtomicOutput, AnUncommittedOutputLeavesNothingAndTheOldFileAsItWas) {
+  const fs::path dir = freshDir("discard");
+  write(dir / "out.txt", "old");
+  {
+    AtomicOutput output((dir / "out.txt").string());
+    write(output.tempPath(), "half");
+  }
+  EXPECT_EQ(read(dir / "out.txt"), "old");
+  EXPECT_EQ(entries(dir), 1);
+}
+
+TEST(AtomicOutput, WritesThroughSymbolicLinksToTheirTarget) {
+  const fs::path dir = freshDir("links");
+  fs::create_directories(dir / "v");
+  write(dir / "v" / "003.exr", "v3");
+  fs::create_symlink("v/003.exr", dir / "latest.exr");          // relative to the link's folder
+  fs::create_symlink(dir / "latest.exr", dir / "current.exr");  // a chain, absolute
+  EXPECT_EQ(resolveOutputPath((dir / "current.exr").string()), (dir / "v/003.exr").string());
+  AtomicOutput output((dir / "current.exr").string());
+  EXPECT_EQ(fs::path(output.tempPath()).parent_path(), dir / "v");
+  write(output.tempPath(), "v4");
+  output.commit();
+  EXPECT_TRUE(fs::is_symlink(dir / "latest.exr"));
+  EXPECT_TRUE(fs::is_symlink(dir / "current.exr"));
+  EXPECT_EQ(read(dir / "v" / "003.exr"), "v4");
+  // A dangling link names the file to create.
+  fs::create_symlink("v/004.exr", dir / "next.exr");
+  EXPECT_EQ(resolveOutputPath((dir / "next.exr").string()), (dir / "v/004.exr").string());
+  // A loop is an input error, not a hang.
+  fs::create_symlink("b", dir / "a");
+  fs::create_symlink("a", dir / "b");
+  EXPECT_NE(inputErrorOf([&] {
+              checkOutputPath((dir / "a").string());
+            }).find("more than 40 symbolic links"),
+            std::string::npos);
+}
+
+TEST(AtomicOutput, RefusesFifosDevicesAndDirectoriesBeforeAnythingIsWritten) {
+  const fs::path dir = freshDir("refuse");
+  ASSERT_EQ(mkfifo((dir / "pipe.exr").c_str(), 0600), 0);
+  fs::create_directories(dir / "folder.exr");
+  fs::create_symlink(dir / "pipe.exr", dir / "link.exr");
+  EXPECT_EQ(inputErrorOf([&] { AtomicOutput((dir / "pipe.exr").string()); }),
+            "output '" + (dir / "pipe.exr").string() +
+                "' is a FIFO (named pipe), not a regular file: an output is written to a "
+                "temporary file renamed over the destination, so only a regular file can be "
+                "replaced (remove it or choose another name)");
+  EXPECT_NE(
+      inputErrorOf([&] { checkOutputPath((dir / "folder.exr").string()); }).find("is a directory"),
+      std::string::npos);
+  EXPECT_NE(inputErrorOf([&] {
+              checkOutputPath((dir / "link.exr").string());
+            }).find("(through the link to '" + (dir / "pipe.exr").string() + "') is a FIFO"),
+            std::string::npos);
+  EXPECT_NE(inputErrorOf([] { checkOutputPath("/dev/null"); }).find("a character device"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(dir / "pipe.exr"));
+  EXPECT_EQ(entries(dir), 3);
+  EXPECT_NO_THROW(checkOutputPath((dir / "new.exr").string()));
+}
+
+}  // namespace
+}  // namespace pf

@@ -1,0 +1,238 @@
+# CTest driver for the hostile-input cases of the command line (docs/reliability.md): each
+# CASE runs passforge once on a bad input or output and checks the exit code, the message,
+# and that no file was written or the old one is byte-identical.
+# cmake -DPASSFORGE=<bin> -DSOURCE=<repo> -DWORK=<dir> -DCASE=<name> -P hostile_cli.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(CORNELL "${SOURCE}/examples/cornell.json")
+set(SMALL --resolution 16x12 --samples 1 --quiet)
+
+# run(CODE REGEX args...): passforge exits CODE and its stderr matches REGEX.
+function(run code regex)
+  execute_process(COMMAND "${PASSFORGE}" ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
+                  OUTPUT_VARIABLE out TIMEOUT 60)
+  if(NOT rc STREQUAL "${code}")
+    message(FATAL_ERROR "expected exit ${code}, got ${rc}: passforge ${ARGN}\n${out}${err}")
+  endif()
+  if(NOT err MATCHES "${regex}")
+    message(FATAL_ERROR "stderr does not match '${regex}':\n${err}")
+  endif()
+endfunction()
+
+function(expect_absent path)
+  if(EXISTS "${path}" OR IS_SYMLINK "${path}")
+    message(FATAL_ERROR "'${path}' was written")
+  endif()
+endfunction()
+
+function(expect_content path text)
+  file(READ "${path}" content)
+  if(NOT content STREQUAL "${text}")
+    message(FATAL_ERROR "'${path}' changed: now '${content}'")
+  endif()
+endfunction()
+
+function(expect_exr path)
+  file(READ "${path}" magic LIMIT 4 HEX)
+  if(NOT magic STREQUAL "762f3101")
+    message(FATAL_ERROR "'${path}' is not an OpenEXR file (starts ${magic})")
+  endif()
+endfunction()
+
+function(expect_no_temp_files)
+  file(GLOB leftovers LIST_DIRECTORIES true "${WORK}/.*tmp-*")
+  if(leftovers)
+    message(FATAL_ERROR "temporary files left behind: ${leftovers}")
+  endif()
+endfunction()
+
+function(write_nested path depth)  # `depth` [ then as many ]
+  string(REPEAT "[" ${depth} open)
+  string(REPEAT "]" ${depth} close)
+  file(WRITE "${path}" "${open}${close}")
+endfunction()
+
+function(make_good_exr)
+  execute_process(COMMAND "${PASSFORGE}" render "${CORNELL}" ${SMALL} --preview none
+                  -o "${WORK}/good.exr" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the input render failed (${rc})")
+  endif()
+endfunction()
+
+function(sh command)
+  execute_process(COMMAND sh -c "${command}" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "setup failed: ${command}")
+  endif()
+endfunction()
+
+set(W "${WORK}")
+set(NEST "nesting deeper than 256 levels of arrays and objects")
+set(OUT "${W}/out.exr")
+
+# --- JSON readers ----------------------------------------------------------------------
+if(CASE STREQUAL "scene_nested_100000_deep")
+  write_nested("${W}/deep.json" 100000)
+  run(2 "deep.json:1:257: ${NEST}" render "${W}/deep.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "set_value_nested_60000_deep")
+  string(REPEAT "[" 60000 open)
+  run(2 "--set options.width=\\[+\\.\\.\\.: ${NEST} \\(the key's levels included\\)"
+      render "${CORNELL}" ${SMALL} -o "${OUT}" --set "options.width=${open}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "recipe_nested_100000_deep")
+  make_good_exr()
+  write_nested("${W}/deep.json" 100000)
+  run(2 "deep.json:1:257: invalid JSON: ${NEST}" comp "${W}/good.exr" --recipe "${W}/deep.json"
+      -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "thresholds_nested_100000_deep")
+  make_good_exr()
+  write_nested("${W}/deep.json" 100000)
+  run(2 "deep.json:1:257: invalid JSON: ${NEST}" diff "${W}/good.exr" "${W}/good.exr"
+      --config "${W}/deep.json" --json "${W}/report.json")
+  expect_absent("${W}/report.json")
+elseif(CASE STREQUAL "recipe_number_overflow")
+  make_good_exr()
+  file(WRITE "${W}/r.json" "{\"operations\": [\n  {\"op\": \"gain\", \"in\": \"diffuse\", \"gain\": 1e999}]}")
+  run(2 "r.json:2:43: at /operations/0/gain: invalid JSON: number 1e999 is out of range"
+      comp "${W}/good.exr" --recipe "${W}/r.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "thresholds_number_overflow")
+  make_good_exr()
+  file(WRITE "${W}/t.json" "{\"classes\": {\"lighting\": {\"fail\": {\"maxAbs\": -1e999}}}}")
+  run(2 "t.json:1:46: at /classes/lighting/fail/maxAbs: invalid JSON: number -1e999 is out of range"
+      diff "${W}/good.exr" "${W}/good.exr" --config "${W}/t.json" --json "${W}/report.json")
+  expect_absent("${W}/report.json")
+elseif(CASE STREQUAL "recipe_dev_zero")
+  make_good_exr()
+  run(2 "/dev/zero: cannot read the recipe file: it is a character device, not a regular file"
+      comp "${W}/good.exr" --recipe /dev/zero -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "recipe_fifo")
+  make_good_exr()
+  sh("mkfifo '${W}/fifo.json'")
+  run(2 "fifo.json: cannot read the recipe file: it is a FIFO \\(named pipe\\)"
+      comp "${W}/good.exr" --recipe "${W}/fifo.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "recipe_too_large")
+  make_good_exr()
+  sh("truncate -s 17M '${W}/big.json'")  # sparse: no disk used
+  run(2 "big.json: cannot read the recipe file: it is 17825792 bytes, more than the 16 MiB limit"
+      comp "${W}/good.exr" --recipe "${W}/big.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "thresholds_dev_zero")
+  make_good_exr()
+  run(2 "/dev/zero: cannot read the thresholds file: it is a character device"
+      diff "${W}/good.exr" "${W}/good.exr" --config /dev/zero --json "${W}/report.json")
+  expect_absent("${W}/report.json")
+elseif(CASE STREQUAL "scene_dev_zero")
+  run(2 "/dev/zero: cannot read the scene file: it is a character device" render /dev/zero
+      -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "scene_fifo")
+  sh("mkfifo '${W}/fifo.json'")
+  run(2 "fifo.json: cannot read the scene file: it is a FIFO" render "${W}/fifo.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "scene_too_large")
+  sh("truncate -s 257M '${W}/big.json'")
+  run(2 "big.json: cannot read the scene file: it is 269484032 bytes, more than the 256 MiB limit"
+      bake "${W}/big.json" --instance x -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "render_out_of_memory_exits_1")
+  # 16384x16384 needs gigabytes of film; under a 1 GB address-space limit it cannot have them.
+  execute_process(COMMAND sh -c "ulimit -v 1000000 && exec \"$0\" render \"$1\" --quiet --resolution 16384x16384 --samples 1 --preview none -o \"$2\""
+                          "${PASSFORGE}" "${CORNELL}" "${OUT}"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 120)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "passforge: error: out of memory while running 'render': an allocation failed")
+    message(FATAL_ERROR "expected exit 1 and the out-of-memory message, got ${rc}:\n${err}")
+  endif()
+  expect_absent("${OUT}")
+
+# --- outputs checked before rendering ----------------------------------------------------
+elseif(CASE STREQUAL "render_preview_bmp_keeps_the_old_exr")
+  file(WRITE "${OUT}" "old render")
+  run(2 "x.bmp': unsupported display image extension '.bmp'" render "${CORNELL}" ${SMALL}
+      -o "${OUT}" --preview "${W}/x.bmp")
+  expect_content("${OUT}" "old render")
+  expect_absent("${W}/x.bmp")
+elseif(CASE STREQUAL "render_preview_without_beauty_keeps_the_old_files")
+  file(WRITE "${OUT}" "old render")
+  file(WRITE "${W}/out.png" "old preview")
+  run(2 "the preview '[^']*out.png' shows the beauty pass, which outputs.passes does not write"
+      render "${CORNELL}" ${SMALL} -o "${OUT}" --set "outputs.passes=[\"diffuse\",\"depth\"]")
+  expect_content("${OUT}" "old render")
+  expect_content("${W}/out.png" "old preview")
+elseif(CASE STREQUAL "render_exr_named_png")
+  run(2 "the EXR output \\(-o or outputs.exr\\) '[^']*beauty.png' must end in .exr"
+      render "${CORNELL}" ${SMALL} -o "${W}/beauty.png")
+  expect_absent("${W}/beauty.png")
+elseif(CASE STREQUAL "render_output_fifo")
+  sh("mkfifo '${OUT}'")
+  run(2 "output '[^']*out.exr' is a FIFO \\(named pipe\\), not a regular file" render "${CORNELL}"
+      ${SMALL} --preview none -o "${OUT}")
+  if(IS_DIRECTORY "${OUT}" OR NOT EXISTS "${OUT}")
+    message(FATAL_ERROR "the FIFO was replaced")
+  endif()
+  sh("test -p '${OUT}'")
+elseif(CASE STREQUAL "render_output_directory")
+  file(MAKE_DIRECTORY "${OUT}")
+  run(2 "output '[^']*out.exr' is a directory" render "${CORNELL}" ${SMALL} --preview none
+      -o "${OUT}")
+  if(NOT IS_DIRECTORY "${OUT}")
+    message(FATAL_ERROR "the directory was replaced")
+  endif()
+elseif(CASE STREQUAL "render_writes_through_a_symlink")
+  file(MAKE_DIRECTORY "${W}/v")
+  file(WRITE "${W}/v/001.exr" "old render")
+  file(CREATE_LINK "v/001.exr" "${W}/latest.exr" SYMBOLIC)
+  run(0 ".*" render "${CORNELL}" ${SMALL} --preview none -o "${W}/latest.exr")
+  if(NOT IS_SYMLINK "${W}/latest.exr")
+    message(FATAL_ERROR "the link was replaced by a file")
+  endif()
+  expect_exr("${W}/v/001.exr")
+elseif(CASE STREQUAL "comp_output_is_the_input")
+  make_good_exr()
+  file(SHA256 "${W}/good.exr" before)
+  run(2 "the output '[^']*good.exr' is the input '[^']*good.exr': comp would replace a file it reads \\(choose another -o, or give --force"
+      comp "${W}/good.exr" -o "${W}/good.exr")
+  file(SHA256 "${W}/good.exr" after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "the input was replaced")
+  endif()
+  # Also through a link to it.
+  file(CREATE_LINK "good.exr" "${W}/alias.exr" SYMBOLIC)
+  run(2 "the output '[^']*alias.exr' is the input" comp "${W}/good.exr" -o "${W}/alias.exr")
+elseif(CASE STREQUAL "comp_output_is_the_input_with_force")
+  make_good_exr()
+  file(SHA256 "${W}/good.exr" before)
+  run(0 ".*" comp "${W}/good.exr" -o "${W}/good.exr" --force -q)
+  file(SHA256 "${W}/good.exr" after)
+  if(before STREQUAL after)
+    message(FATAL_ERROR "--force did not replace the input")
+  endif()
+  expect_exr("${W}/good.exr")
+elseif(CASE STREQUAL "comp_output_fifo")
+  make_good_exr()
+  sh("mkfifo '${W}/fifo.png'")
+  run(2 "output '[^']*fifo.png' is a FIFO" comp "${W}/good.exr" -o "${W}/fifo.png")
+  sh("test -p '${W}/fifo.png'")
+elseif(CASE STREQUAL "diff_outputs_checked_before_comparing")
+  make_good_exr()
+  sh("mkfifo '${W}/report.json'")
+  run(2 "output '[^']*report.json' is a FIFO" diff "${W}/good.exr" "${W}/good.exr"
+      --json "${W}/report.json")
+  run(2 "--diff-exr '[^']*difference.png' must end in .exr" diff "${W}/good.exr" "${W}/good.exr"
+      --diff-exr "${W}/difference.png")
+  expect_absent("${W}/difference.png")
+elseif(CASE STREQUAL "bake_output_not_exr")
+  run(2 "the bake output \\(-o\\) '[^']*floor.png' must end in .exr"
+      bake "${SOURCE}/examples/bake-bent-normals.json" --instance floor --resolution 8
+      -o "${W}/floor.png")
+  expect_absent("${W}/floor.png")
+else()
+  message(FATAL_ERROR "unknown CASE '${CASE}'")
+endif()
+expect_no_temp_files()
+file(REMOVE_RECURSE "${WORK}")
