@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/json_source.h"
@@ -13,17 +14,26 @@ namespace pf {
 
 // The names one section declares, for reference checks ("unknown light ...").
 struct NameList {
-  std::string what;  // "light", "shader node", ...
-  std::vector<std::string> names;
-  bool contains(const std::string& name) const;
+  explicit NameList(std::string kind) : what(std::move(kind)) {}
+  std::string what;                // "light", "shader node", ...
+  std::vector<std::string> names;  // in scene order, for "did you mean"
+  bool contains(const std::string& name) const { return index.count(name) != 0; }
+  void add(const std::string& name) {
+    names.push_back(name);
+    index.insert(name);
+  }
+
+ private:
+  // Exporters write scenes of 10^5 instances: a lookup must not scan the list.
+  std::unordered_set<std::string> index;
 };
 
 // What a part of the scene may refer to, and how to resolve its files.
 struct SceneRefs {
-  NameList lights{"light", {}};
-  NameList shaders{"shader node", {}};
-  NameList materials{"material", {}};
-  NameList objects{"object", {}};
+  NameList lights{"light"};
+  NameList shaders{"shader node"};
+  NameList materials{"material"};
+  NameList objects{"object"};
   std::string directory;  // absolute; relative file names resolve against it
 };
 

@@ -19,10 +19,6 @@ namespace pf {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool NameList::contains(const std::string& name) const {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 std::string readReference(const JsonNode& node, const NameList& list) {
   std::string name = node.name();
   if (!list.contains(name))
@@ -186,7 +182,7 @@ class SceneParser {
 
   // Names first, so references may point forward (a light's shader, a shader's lights).
   void collectNames(const JsonNode& root) {
-    NameList instances{"instance", {}};
+    NameList instances{"instance"};
     const std::pair<const char*, NameList*> lists[] = {{"lights", &refs_.lights},
                                                        {"shaders", &refs_.shaders},
                                                        {"materials", &refs_.materials},
@@ -199,12 +195,12 @@ class SceneParser {
       for (size_t i = 0; i < items.size(); ++i) {
         JsonNode item = items[i];
         if (!item.json().is_object())
-          item.fail(
-              fmt::format("expected a {} (a JSON object), got {}", list->what, item.json().dump()));
+          item.fail(fmt::format("expected a {} (a JSON object), got {}", list->what,
+                                jsonExcerpt(item.json())));
         JsonNode name = item.require("name");
         if (list->contains(name.name()))
           name.fail(fmt::format("duplicate {} name \"{}\"", list->what, name.name()));
-        list->names.push_back(name.name());
+        list->add(name.name());
       }
     }
   }
@@ -398,7 +394,7 @@ class SceneParser {
     if (n.has("scale")) {
       JsonNode s = n["scale"];
       if (!s.json().is_number() && !(s.json().is_array() && s.size() == 3))
-        s.fail("expected a scale: a number or 3 numbers [x, y, z], got " + s.json().dump());
+        s.fail("expected a scale: a number or 3 numbers [x, y, z], got " + jsonExcerpt(s.json()));
       Vec3 v = s.json().is_number() ? Vec3(s.number()) : s.vec3();
       if (v.x == 0.f || v.y == 0.f || v.z == 0.f)
         s.fail("a zero scale makes the transform singular");
@@ -417,7 +413,7 @@ class SceneParser {
           r.fail(
               "expected a rotation: [x, y, z] degrees or {\"axis\": [x, y, z], \"angle\": "
               "degrees}, got " +
-              r.json().dump());
+              jsonExcerpt(r.json()));
         Vec3 degrees = r.vec3();
         rotate.setEulerAngles(Vec3(radians(degrees.x), radians(degrees.y), radians(degrees.z)));
       }
@@ -444,7 +440,8 @@ class SceneParser {
     if (n.has("pixel_types")) {
       JsonNode types = n["pixel_types"];
       if (!types.json().is_object())
-        types.fail("expected an object of pass: \"half\" | \"float\", got " + types.json().dump());
+        types.fail("expected an object of pass: \"half\" | \"float\", got " +
+                   jsonExcerpt(types.json()));
       for (const auto& item : types.json().items())
         o.pixelTypes[item.key()] = types[item.key()].choice({"half", "float"}) == "half"
                                        ? PixelType::Half
