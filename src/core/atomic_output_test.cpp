@@ -11,18 +11,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(PASSFORGE_BINARY_DIR) / "test-out" / "atomic-output" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
@@ -50,7 +44,8 @@ std::string inputErrorOf(F f) {
 }
 
 TEST(AtomicOutput, CommitRenamesTheHiddenTemporaryOverTheDestination) {
-  const fs::path dir = freshDir("commit");
+  const test::TempDir tmp("pf-atomic-output-commit-");
+  const fs::path& dir = tmp.path();
   write(dir / "out.txt", "old");
   AtomicOutput output((dir / "out.txt").string(), ".exr");
   EXPECT_EQ(fs::path(output.tempPath()).parent_path(), dir);
@@ -64,7 +59,8 @@ TEST(AtomicOutput, CommitRenamesTheHiddenTemporaryOverTheDestination) {
 }
 
 TEST(AtomicOutput, AnUncommittedOutputLeavesNothingAndTheOldFileAsItWas) {
-  const fs::path dir = freshDir("discard");
+  const test::TempDir tmp("pf-atomic-output-discard-");
+  const fs::path& dir = tmp.path();
   write(dir / "out.txt", "old");
   {
     AtomicOutput output((dir / "out.txt").string());
@@ -75,7 +71,8 @@ TEST(AtomicOutput, AnUncommittedOutputLeavesNothingAndTheOldFileAsItWas) {
 }
 
 TEST(AtomicOutput, WritesThroughSymbolicLinksToTheirTarget) {
-  const fs::path dir = freshDir("links");
+  const test::TempDir tmp("pf-atomic-output-links-");
+  const fs::path& dir = tmp.path();
   fs::create_directories(dir / "v");
   write(dir / "v" / "003.exr", "v3");
   fs::create_symlink("v/003.exr", dir / "latest.exr");          // relative to the link's folder
@@ -101,7 +98,8 @@ TEST(AtomicOutput, WritesThroughSymbolicLinksToTheirTarget) {
 }
 
 TEST(AtomicOutput, RefusesFifosDevicesAndDirectoriesBeforeAnythingIsWritten) {
-  const fs::path dir = freshDir("refuse");
+  const test::TempDir tmp("pf-atomic-output-refuse-");
+  const fs::path& dir = tmp.path();
   ASSERT_EQ(mkfifo((dir / "pipe.exr").c_str(), 0600), 0);
   fs::create_directories(dir / "folder.exr");
   fs::create_symlink(dir / "pipe.exr", dir / "link.exr");

@@ -9,18 +9,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(PASSFORGE_BINARY_DIR) / "test-out" / "input-file" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
@@ -37,7 +31,8 @@ std::string inputErrorOf(F f) {
 }
 
 TEST(InputFile, ReadsRegularFilesAndRefusesDevicesFifosAndLargeFiles) {
-  const fs::path dir = freshDir("inputs");
+  const test::TempDir tmp("pf-input-file-inputs-");
+  const fs::path& dir = tmp.path();
   write(dir / "r.json", "{\"a\": 1}");
   EXPECT_EQ(readInputFile((dir / "r.json").string(), "recipe file", 100), "{\"a\": 1}");
   EXPECT_EQ(inputErrorOf([] { readInputFile("/dev/zero", "recipe file", 100); }),
