@@ -21,6 +21,9 @@ pf_add_render_bench(primary_rays_bench)
 pf_add_render_bench(shading_bench)
 pf_add_render_bench(glossy_bench)
 pf_add_render_bench(occlusion_bench)
+# A 48-frame turntable as a sequence against 48 single-frame renders (docs/cli.md, Sequences).
+pf_add_render_bench(sequence_bench)
+target_compile_definitions(sequence_bench PRIVATE PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # A bench against a reference tool: INPUT writes the input files, SCRIPT times passforge and
 # the tool on them (`cmake --build . --target NAME`).

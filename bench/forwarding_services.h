@@ -14,12 +14,12 @@ class ForwardingServices : public SceneServices {
                     uint64_t sampleId) const override {
     return scene_.trace(from, dir, kind, maxDistance, sampleId);
   }
-  bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
+  bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time, RayKind kind,
              ProbeHit& out) const override {
-    return scene_.probe(origin, dir, tnear, tfar, kind, out);
+    return scene_.probe(origin, dir, tnear, tfar, time, kind, out);
   }
-  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const override {
-    return scene_.occluded(origin, dir, maxDistance);
+  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance, float time) const override {
+    return scene_.occluded(origin, dir, maxDistance, time);
   }
   Color environment(const ShadingContext& ctx, const Vec3& dir,
                     const Shader* shader) const override {

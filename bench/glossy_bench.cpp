@@ -48,14 +48,15 @@ class RecordingServices final : public pf::bench::ForwardingServices {
       rays_.local().push_back({from.spawnOrigin(dir), dir, maxDistance});
     return scene_.trace(from, dir, kind, maxDistance, sampleId);
   }
-  bool probe(const pf::Vec3& origin, const pf::Vec3& dir, float tnear, float tfar, pf::RayKind kind,
-             pf::ProbeHit& out) const override {
+  bool probe(const pf::Vec3& origin, const pf::Vec3& dir, float tnear, float tfar, float time,
+             pf::RayKind kind, pf::ProbeHit& out) const override {
     rays_.local().push_back({origin, dir, tfar});
-    return scene_.probe(origin, dir, tnear, tfar, kind, out);
+    return scene_.probe(origin, dir, tnear, tfar, time, kind, out);
   }
-  bool occluded(const pf::Vec3& origin, const pf::Vec3& dir, float maxDistance) const override {
+  bool occluded(const pf::Vec3& origin, const pf::Vec3& dir, float maxDistance,
+                float time) const override {
     ++shadowRays_.local();  // none in this scene (no lights); counted to be sure
-    return scene_.occluded(origin, dir, maxDistance);
+    return scene_.occluded(origin, dir, maxDistance, time);
   }
 
   std::vector<RecordedRay> takeRays() {
@@ -90,7 +91,8 @@ std::vector<RecordedRay> recordSecondaryRays(const pf::RenderScene& scene, int w
         pf::ShadingContext ctx(recorder, pixelKey, static_cast<uint32_t>(s));
         sink.clear();
         ctx.setTermSink(&sink);
-        if (scene.intersect(ray.origin, ray.direction, 0.f, 0.f, pf::RayKind::Camera, ctx.hit))
+        if (scene.intersect(ray.origin, ray.direction, 0.f, 0.f, 0.5f, pf::RayKind::Camera,
+                            ctx.hit))
           scene.shadeSurface(ctx);
       }
   });
@@ -112,7 +114,7 @@ double bareEmbreeSeconds(const pf::RenderScene& scene, int width, int height, in
         for (int s = 0; s < samples; ++s) {
           pf::Vec2 j = pf::sample2D(key, static_cast<uint32_t>(s));
           pf::CameraRay r = cam.generate(static_cast<float>(x) + j.x, static_cast<float>(y) + j.y);
-          embree.intersect(r.origin, r.direction, 0.f, 0.f, rec);
+          embree.intersect(r.origin, r.direction, 0.f, 0.f, 0.5f, rec);
         }
       }
     });
@@ -121,7 +123,7 @@ double bareEmbreeSeconds(const pf::RenderScene& scene, int width, int height, in
                         pf::RayHitRecord rec;
                         for (size_t i = range.begin(); i != range.end(); ++i) {
                           const RecordedRay& r = secondary[i];
-                          embree.intersect(r.origin, r.direction, 0.f, r.tfar, rec);
+                          embree.intersect(r.origin, r.direction, 0.f, r.tfar, 0.5f, rec);
                         }
                       });
   });

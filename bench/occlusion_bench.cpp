@@ -107,7 +107,7 @@ BareResult bareEmbree(const pf::RenderScene& scene, const pf::Shader& ao, int sa
         const pf::CameraRay r =
             cam.generate(static_cast<float>(x) + j.x, static_cast<float>(y) + j.y);
         pf::ShadingContext ctx(scene, pixel, 0);
-        if (!scene.intersect(r.origin, r.direction, 0.f, 0.f, pf::RayKind::Camera, ctx.hit))
+        if (!scene.intersect(r.origin, r.direction, 0.f, 0.f, 0.5f, pf::RayKind::Camera, ctx.hit))
           continue;
         const pf::SurfacePoint& hit = ctx.hit;
         pf::Vec3 t, b;
@@ -119,9 +119,9 @@ BareResult bareEmbree(const pf::RenderScene& scene, const pf::Shader& ao, int sa
           if (pf::dot(d, hit.Ng) < 0.f) continue;
           const pf::Vec3 o = ctx.spawnOrigin(d);
           if (maxDistance > 0.f)
-            embree.intersect(o, d, 0.f, maxDistance, rec);
+            embree.intersect(o, d, 0.f, maxDistance, 0.5f, rec);
           else
-            embree.occluded(o, d, 0.f, 0.f);
+            embree.occluded(o, d, 0.f, 0.f, 0.5f);
           ++rowProbes;
         }
       }

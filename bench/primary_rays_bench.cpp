@@ -33,10 +33,10 @@ double bareEmbreeSeconds(const pf::RenderScene& scene, int width, int height, in
         for (int s = 0; s < samples; ++s) {
           pf::Vec2 j = pf::sample2D(key, static_cast<uint32_t>(s));
           pf::CameraRay r = cam.generate(static_cast<float>(x) + j.x, static_cast<float>(y) + j.y);
-          embree.intersect(r.origin, r.direction, 0.f, 0.f, rec);
+          embree.intersect(r.origin, r.direction, 0.f, 0.f, 0.5f, rec);
         }
         pf::CameraRay c = cam.generate(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-        embree.intersect(c.origin, c.direction, 0.f, 0.f, rec);
+        embree.intersect(c.origin, c.direction, 0.f, 0.f, 0.5f, rec);
       }
     });
   });

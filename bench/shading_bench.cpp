@@ -34,9 +34,10 @@ class RecordingServices final : public pf::bench::ForwardingServices {
  public:
   RecordingServices(const pf::RenderScene& scene, std::vector<ShadowRay>& log)
       : ForwardingServices(scene), log_(log) {}
-  bool occluded(const pf::Vec3& o, const pf::Vec3& d, float maxDistance) const override {
+  bool occluded(const pf::Vec3& o, const pf::Vec3& d, float maxDistance,
+                float time) const override {
     log_.push_back({o, d, maxDistance});
-    return scene_.occluded(o, d, maxDistance);
+    return scene_.occluded(o, d, maxDistance, time);
   }
 
  private:
@@ -64,7 +65,7 @@ void recordRow(const pf::RenderScene& scene, int y, int width, int samples,
       pf::ShadingContext ctx(recorder, pf::SampleKey::forPixel(x, y), static_cast<uint32_t>(s));
       sink.clear();
       ctx.setTermSink(&sink);
-      if (scene.intersect(r.origin, r.direction, 0.f, 0.f, pf::RayKind::Camera, ctx.hit))
+      if (scene.intersect(r.origin, r.direction, 0.f, 0.f, 0.5f, pf::RayKind::Camera, ctx.hit))
         scene.shadeSurface(ctx);
     }
 }
@@ -100,14 +101,14 @@ BareResult bareEmbree(const pf::RenderScene& scene, int width, int height, int s
             const pf::Vec2 j = jitter(x, y, s);
             const pf::CameraRay r =
                 cam.generate(static_cast<float>(x) + j.x, static_cast<float>(y) + j.y);
-            embree.intersect(r.origin, r.direction, 0.f, 0.f, rec);
+            embree.intersect(r.origin, r.direction, 0.f, 0.f, 0.5f, rec);
           }
           const pf::CameraRay c =
               cam.generate(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-          embree.intersect(c.origin, c.direction, 0.f, 0.f, rec);
+          embree.intersect(c.origin, c.direction, 0.f, 0.f, 0.5f, rec);
         }
         for (const ShadowRay& s : rows[static_cast<size_t>(y - y0)])
-          embree.occluded(s.origin, s.dir, 0.f, s.tfar);
+          embree.occluded(s.origin, s.dir, 0.f, s.tfar, 0.5f);
       });
     });
     result.seconds += std::chrono::duration<double>(Clock::now() - start).count();

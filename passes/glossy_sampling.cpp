@@ -55,10 +55,10 @@ TangentFrame glossyFrame(const SurfacePoint& hit, bool anisotropic, const Vec3& 
   }
   f.u = tangentPart(N, uAxis);
   if (f.u == Vec3(0.f)) f.u = tangentPart(N, hit.dPdu);
-  if (f.u == Vec3(0.f) && hit.objectToWorld) {
-    f.u = tangentPart(N, transformDir(*hit.objectToWorld, Vec3(0.f, 0.f, 1.f)));
+  if (f.u == Vec3(0.f) && hit.instance >= 0) {
+    f.u = tangentPart(N, transformDir(hit.objectToWorld, Vec3(0.f, 0.f, 1.f)));
     if (f.u == Vec3(0.f))
-      f.u = tangentPart(N, transformDir(*hit.objectToWorld, Vec3(0.f, 1.f, 0.f)));
+      f.u = tangentPart(N, transformDir(hit.objectToWorld, Vec3(0.f, 1.f, 0.f)));
   }
   if (f.u == Vec3(0.f)) {
     orthonormalBasis(N, f.u, f.v);

@@ -21,7 +21,8 @@ TEST(GlossyFrame, AnisotropicAxesAndTheirFallbacks) {
   SurfacePoint hit = testing::facingHit();  // N = +Z
   Mat4 objectToWorld;
   objectToWorld.setAxisAngle(Vec3(0, 0, 1), kPi / 2);  // object X -> world Y, object Y -> -X
-  hit.objectToWorld = &objectToWorld;
+  hit.objectToWorld = objectToWorld;
+  hit.instance = 0;  // on an instance: its axes are the last fallback
   hit.dPdu = Vec3(0, 2, 0.5f);
 
   // u_axis given (made tangent), v = cross(N, u).

@@ -154,11 +154,12 @@ class MibAmbOcclusion final : public Shader {
     const SceneServices& scene = ctx.scene();
     const Vec3 origin = ctx.spawnOrigin(d);
     if (!labels_.any() && maxDistance <= 0.f)
-      return scene.anyHit(origin, d, 0.f, 0.f, RayKind::Occlusion);
+      return scene.anyHit(origin, d, 0.f, 0.f, ctx.hit.time, RayKind::Occlusion);
     float tnear = 0.f;
     for (int k = 0; k < kMaxRejectedHits; ++k) {
       ProbeHit h;
-      if (!scene.probe(origin, d, tnear, maxDistance, RayKind::Occlusion, h)) return false;
+      if (!scene.probe(origin, d, tnear, maxDistance, ctx.hit.time, RayKind::Occlusion, h))
+        return false;
       if (labels_.occludes(h.label, ctx.hit.label)) {
         distance = h.distance;
         return true;
@@ -173,8 +174,8 @@ class MibAmbOcclusion final : public Shader {
     if (mode_ == OutputMode::BentCamera)
       return normalize(transformDir(ctx.scene().worldToCamera(), world));
     // Normals go to object space by the inverse transpose of worldToObject.
-    if (mode_ == OutputMode::BentObject && ctx.hit.objectToWorld)
-      return normalize(transformNormal(*ctx.hit.objectToWorld, world));
+    if (mode_ == OutputMode::BentObject)
+      return normalize(transformNormal(ctx.hit.objectToWorld, world));
     return world;
   }
 

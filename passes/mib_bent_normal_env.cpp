@@ -72,7 +72,7 @@ class MibBentNormalEnv final : public Shader {
         // cameraToWorld for a normal is the inverse transpose, i.e. worldToCamera's transpose.
         return normalize(transformNormal(ctx.scene().worldToCamera(), n));
       case Space::Object:
-        return ctx.hit.worldToObject ? normalize(transformNormal(*ctx.hit.worldToObject, n)) : n;
+        return normalize(transformNormal(ctx.hit.worldToObject, n));
     }
     return n;
   }

@@ -36,7 +36,7 @@ class ScriptedScene : public testing::MockScene {
   mutable std::vector<const Shader*> envShaders;
   mutable std::vector<Vec3> envDirs;
 
-  bool probe(const Vec3& o, const Vec3& d, float tnear, float tfar, RayKind kind,
+  bool probe(const Vec3& o, const Vec3& d, float tnear, float tfar, float /*time*/, RayKind kind,
              ProbeHit& out) const override {
     calls.push_back({o, d, tnear, tfar, kind});
     for (const auto& [t, label] : hits)
@@ -48,9 +48,10 @@ class ScriptedScene : public testing::MockScene {
       }
     return false;
   }
-  bool anyHit(const Vec3& o, const Vec3& d, float tnear, float tfar, RayKind kind) const override {
+  bool anyHit(const Vec3& o, const Vec3& d, float tnear, float tfar, float time,
+              RayKind kind) const override {
     ProbeHit h;
-    return probe(o, d, tnear, tfar, kind, h);
+    return probe(o, d, tnear, tfar, time, kind, h);
   }
   Color environment(const ShadingContext&, const Vec3& dir, const Shader* shader) const override {
     envShaders.push_back(shader);
@@ -340,8 +341,8 @@ TEST(MibAmbOcclusion, BentNormalModesEncodeInWorldCameraAndObjectSpace) {
   Mat4 objectToWorld, worldToObject;
   objectToWorld.setAxisAngle(Vec3(0.f, 1.f, 0.f), 0.7f);
   worldToObject = objectToWorld.inverse();
-  f.ctx.hit.objectToWorld = &objectToWorld;
-  f.ctx.hit.worldToObject = &worldToObject;
+  f.ctx.hit.objectToWorld = objectToWorld;
+  f.ctx.hit.worldToObject = worldToObject;
   f.build(mibAmbOcclusionType(), {{"output_mode", testing::integer(4)},
                                   {"spread", testing::scalar(1.f)},
                                   {"samples", testing::integer(16)}});
@@ -478,8 +479,8 @@ TEST(MibBentNormalEnv, CoordinateSpacesTransformTheDirectionToWorld) {
   objectToWorld.setAxisAngle(Vec3(0.f, 0.f, 1.f), 0.4f);
   objectToWorld.setTranslation(Vec3(3.f, 2.f, 1.f));
   worldToObject = objectToWorld.inverse();
-  f.ctx.hit.objectToWorld = &objectToWorld;
-  f.ctx.hit.worldToObject = &worldToObject;
+  f.ctx.hit.objectToWorld = objectToWorld;
+  f.ctx.hit.worldToObject = worldToObject;
   EXPECT_NEAR(angleBetween(lookupDir(4), transformDir(objectToWorld, Vec3(0.f, 0.f, 1.f))), 0.f,
               1e-5f);
 }

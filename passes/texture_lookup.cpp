@@ -63,7 +63,7 @@ class TextureLookup final : public Shader {
     const SurfacePoint& hit = ctx.hit;
     Vec2 coord = hit.uv;
     if (projection_ != Projection::Uv) {
-      const Vec3 p = hit.worldToObject ? transformPoint(*hit.worldToObject, hit.P) : hit.P;
+      const Vec3 p = transformPoint(hit.worldToObject, hit.P);
       coord = projection_ == Projection::PlanarXY   ? Vec2(p.x, p.y)
               : projection_ == Projection::PlanarXZ ? Vec2(p.x, p.z)
                                                     : Vec2(p.y, p.z);

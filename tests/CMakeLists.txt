@@ -74,6 +74,16 @@ foreach(case
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# Sequences from the command line (docs/cli.md "Sequences").
+foreach(case frames_and_patterns several_frames_need_a_placeholder skip_existing
+    scene_per_frame frame_error_names_the_frame blender_vector_recipe)
+  add_test(NAME sequence_${case}
+    COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
+            -DWORK=${CMAKE_BINARY_DIR}/test-out/sequence/${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/sequence_cli.cmake
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
 # SIGTERM and SIGINT sent to a running passforge (render, comp, diff, bake): exit 143/130,
 # no temporary file left, the old destination byte-identical.
 pf_add_test(cli_test LINKS pf_core SOURCES cli/interrupt_cli_test.cpp)

@@ -14,8 +14,14 @@ function(run)
   endif()
 endfunction()
 
+# A shot (options.frames with an end) renders its first frame here.
+file(READ "${SCENE}" scene_text)
+set(one_frame)
+if(scene_text MATCHES "\"frames\": *{\"start\": *([0-9]+)")
+  set(one_frame --frame ${CMAKE_MATCH_1})
+endif()
 run("${PASSFORGE}" render "${SCENE}" -o "${WORK}/render.exr" --preview none
-    --resolution 96x72 --samples 2 --quiet)
+    --resolution 96x72 --samples 2 --quiet ${one_frame})
 run("${PASSFORGE}" comp "${WORK}/render.exr" -o "${WORK}/comp.exr" --quiet)
 run("${OIIOTOOL}" "${WORK}/render.exr" --ch R,G,B,A -o "${WORK}/beauty.exr")
 # Float passes: the recipe sums in the renderer's order, so the result is exact.

@@ -33,10 +33,11 @@ class MockScene : public SceneServices {
   TraceResult trace(const ShadingContext&, const Vec3&, RayKind, float, uint64_t) const override {
     return {};
   }
-  bool probe(const Vec3&, const Vec3&, float, float, RayKind, ProbeHit&) const override {
+  bool probe(const Vec3&, const Vec3&, float, float, float, RayKind, ProbeHit&) const override {
     return false;
   }
-  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const override {
+  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance,
+                float /*time*/) const override {
     ++occlusionQueries;
     lastShadowOrigin = origin;
     lastShadowDir = dir;

@@ -9,13 +9,17 @@
 
 #include "cmd/command.h"
 #include "core/error.h"
+#include "core/frame_pattern.h"
 #include "core/input_file.h"
+#include "io/exr_complete.h"
 #include "io/exr_writer.h"
 #include "io/preview_writer.h"
+#include "render/pass_layout.h"
 #include "render/render_job.h"
 #include "render/render_outputs.h"
 #include "render/scene_builder.h"
-#include "scene/scene_parser.h"
+#include "scene/frame_motion.h"
+#include "scene/scene_file.h"
 
 namespace pf {
 namespace {
@@ -32,6 +36,9 @@ struct RenderArgs {
   std::string resolution;
   int samples = 0;
   std::vector<std::string> overrides;
+  std::string frames;        // --frames A-B[xS]
+  std::optional<int> frame;  // --frame N
+  bool skipExisting = false;
   bool quiet = false;
 };
 
@@ -84,49 +91,153 @@ void createParentDirectory(const std::string& file) {
                        "': " + ec.message());
 }
 
-int runRender(const RenderArgs& args) {
-  checkInputFile(args.scene, "scene file", kMaxSceneFileBytes);  // not /dev/zero, not 40 GB
-  auto t0 = Clock::now();
-  auto seconds = [](Clock::time_point since) {
+// The frames to render: --frame, --frames, else options.frames of the scene.
+std::vector<int> framesToRender(const RenderArgs& args, const OptionsDesc& options) {
+  if (args.frame && !args.frames.empty()) throw InputError("give --frame or --frames, not both");
+  if (args.frame) return {*args.frame};
+  if (!args.frames.empty()) return parseFrameRange(args.frames, "--frames");
+  const FrameRangeDesc& f = options.frames;
+  if (!f.endGiven) return {f.start};
+  return parseFrameRange(fmt::format("{}-{}x{}", f.start, f.end, f.step), "options.frames");
+}
+
+// One frame's files: the names with the frame put in. Several frames need a placeholder
+// in each name, or each would overwrite the last.
+RenderOutputs frameOutputs(const OutputDesc& outputs, const std::vector<std::string>& lightGroups,
+                           int frame, bool sequence) {
+  OutputDesc named = outputs;
+  if (sequence && !hasFramePattern(outputs.exr))
+    throw InputError("rendering several frames to one file '" + outputs.exr +
+                     "': put the frame in the name, e.g. -o shot.####.exr (also %04d or $F4)");
+  named.exr = expandFramePattern(outputs.exr, frame);
+  if (!outputs.preview.empty() && outputs.preview != "none") {
+    if (sequence && !hasFramePattern(outputs.preview))
+      throw InputError("rendering several frames to one preview '" + outputs.preview +
+                       "': put the frame in the name, e.g. --preview shot.####.png");
+    named.preview = expandFramePattern(outputs.preview, frame);
+  }
+  return checkRenderOutputs(named, lightGroups);
+}
+
+// Whether a pass of the scene's outputs needs the scene a frame away (motion vectors).
+bool writesMotion(const SceneDesc& desc) {
+  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, lightGroupNames(desc)};
+  return PassLayout::resolve(request).needsMotion();
+}
+
+// The render of a sequence: one scene file, built once; each frame changes what moves.
+class ShotRender {
+ public:
+  explicit ShotRender(const RenderArgs& args) : args_(args), builder_(builtinShaders()) {}
+
+  // Renders `frame` of `file` (the same file for every frame, unless `fresh`: a scene file
+  // per frame, built from scratch).
+  void frame(const SceneFile& file, int frame, bool sequence, bool fresh) {
+    auto t0 = Clock::now();
+    SceneDesc desc = file.at(frame);
+    applyCommandLine(args_, desc);
+    ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
+    validateExrWriteOptions(exrOptions);
+    // Before building and rendering: a bad output name must cost neither, nor touch old files.
+    const RenderOutputs outputs =
+        frameOutputs(desc.outputs, lightGroupNames(desc), frame, sequence);
+    if (args_.skipExisting && exrReadsBackComplete(outputs.exr)) {
+      if (!args_.quiet) fmt::print("frame {}: {} is complete, skipped\n", frame, outputs.exr);
+      return;
+    }
+    createParentDirectory(outputs.exr);
+    if (!outputs.preview.empty()) createParentDirectory(outputs.preview);
+    const FrameMotion motion = frameMotion(file, desc, writesMotion(desc));
+    double parseSeconds = seconds(t0);
+
+    auto t1 = Clock::now();
+    if (!built_ || fresh) {
+      built_ = builder_.build(desc, motion);
+    } else {
+      const SceneAnimation& a = file.animation();
+      builder_.update(*built_, desc, motion,
+                      a.animatesUnder("/shaders") || a.animatesUnder("/lights") ||
+                          a.animatesUnder("/environment"));
+    }
+    double buildSeconds = seconds(t1);
+
+    RenderJobOptions options;
+    options.threads = args_.threads;
+    options.progress = !args_.quiet;
+    if (!args_.region.empty())
+      options.region = Region{args_.region[0], args_.region[1], args_.region[2], args_.region[3]};
+    RenderJobResult result = renderBuiltScene(desc, *built_, options);
+    for (const std::string& w : result.warnings)
+      fmt::print(stderr, "passforge: warning: {}{}\n",
+                 sequence ? fmt::format("frame {}: ", frame) : "", w);
+
+    auto t2 = Clock::now();
+    writeExr(outputs.exr, result.image, exrOptions);
+    if (!outputs.preview.empty())
+      writePreview(outputs.preview, result.image, *built_->color, desc.options.color.display,
+                   desc.options.color.view);
+
+    RenderStats& stats = result.stats;
+    stats.phases.insert(stats.phases.begin(), {{"parse", parseSeconds}, {"build", buildSeconds}});
+    stats.phases.push_back({"write", seconds(t2)});
+    if (!args_.quiet) {
+      if (sequence) fmt::print("frame {}\n", frame);
+      fmt::print("{}", stats.format());
+      fmt::print("wrote {}{}\n", outputs.exr,
+                 outputs.preview.empty() ? "" : " and " + outputs.preview);
+    }
+  }
+
+ private:
+  static double seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
-  };
+  }
 
-  SceneDesc desc =
-      loadSceneFile(args.scene, overridesWithResolution(args), builtinShaders(), builtinLights());
-  applyCommandLine(args, desc);
-  ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
-  validateExrWriteOptions(exrOptions);
-  // Before building and rendering: a bad output name must cost neither, nor touch old files.
-  const RenderOutputs outputs = checkRenderOutputs(desc.outputs, lightGroupNames(desc));
-  createParentDirectory(outputs.exr);
-  if (!outputs.preview.empty()) createParentDirectory(outputs.preview);
-  double parseSeconds = seconds(t0);
+  const RenderArgs& args_;
+  ShotBuilder builder_;
+  std::optional<BuiltScene> built_;
+};
 
-  auto t1 = Clock::now();
-  BuiltScene built = buildScene(desc, builtinShaders());
-  double buildSeconds = seconds(t1);
+SceneFile loadScene(const std::string& path, const RenderArgs& args) {
+  checkInputFile(path, "scene file", kMaxSceneFileBytes);  // not /dev/zero, not 40 GB
+  return SceneFile::load(path, overridesWithResolution(args), builtinShaders(), builtinLights());
+}
 
-  RenderJobOptions options;
-  options.threads = args.threads;
-  options.progress = !args.quiet;
-  if (!args.region.empty())
-    options.region = Region{args.region[0], args.region[1], args.region[2], args.region[3]};
-  RenderJobResult result = renderBuiltScene(desc, built, options);
-  for (const std::string& w : result.warnings) fmt::print(stderr, "passforge: warning: {}\n", w);
+// The error of one frame of several, naming it.
+template <typename Error>
+[[noreturn]] void rethrowForFrame(const Error& e, int frame) {
+  throw Error(fmt::format("frame {}: {}", frame, e.what()));
+}
 
-  auto t2 = Clock::now();
-  writeExr(outputs.exr, result.image, exrOptions);
-  const std::string& preview = outputs.preview;
-  if (!preview.empty())
-    writePreview(preview, result.image, *built.color, desc.options.color.display,
-                 desc.options.color.view);
-
-  RenderStats& stats = result.stats;
-  stats.phases.insert(stats.phases.begin(), {{"parse", parseSeconds}, {"build", buildSeconds}});
-  stats.phases.push_back({"write", seconds(t2)});
-  if (!args.quiet) {
-    fmt::print("{}", stats.format());
-    fmt::print("wrote {}{}\n", outputs.exr, preview.empty() ? "" : " and " + preview);
+int runRender(const RenderArgs& args) {
+  // A scene file per frame ('shot.####.json'), or one scene file for every frame.
+  const bool scenePerFrame = hasFramePattern(args.scene);
+  std::optional<SceneFile> shared;
+  std::vector<int> frames;
+  if (scenePerFrame) {
+    if (!args.frame && args.frames.empty())
+      throw InputError("the scene name '" + args.scene +
+                       "' has a frame placeholder: give --frames or --frame");
+    frames = framesToRender(args, OptionsDesc{});
+  } else {
+    shared.emplace(loadScene(args.scene, args));
+    frames = framesToRender(args, shared->options());
+  }
+  const bool sequence = frames.size() > 1;
+  ShotRender shot(args);
+  for (int frame : frames) {
+    try {
+      if (scenePerFrame)
+        shot.frame(loadScene(expandFramePattern(args.scene, frame), args), frame, sequence, true);
+      else
+        shot.frame(*shared, frame, sequence, false);
+    } catch (const InputError& e) {
+      if (!sequence) throw;
+      rethrowForFrame(e, frame);
+    } catch (const RuntimeError& e) {
+      if (!sequence) throw;
+      rethrowForFrame(e, frame);
+    }
   }
   return 0;
 }
@@ -135,12 +246,15 @@ int runRender(const RenderArgs& args) {
 
 CommandAction setupRenderCommand(CLI::App& sub) {
   auto args = std::make_shared<RenderArgs>();
-  sub.add_option("scene", args->scene, "Scene file (.json; comments allowed)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub.add_option("-o,--output", args->output, "Output EXR (default: outputs.exr of the scene)");
+  sub.add_option("scene", args->scene,
+                 "Scene file (.json; comments allowed); 'shot.####.json' reads one per frame")
+      ->required();
+  sub.add_option("-o,--output", args->output,
+                 "Output EXR (default: outputs.exr of the scene); for frames name it "
+                 "shot.####.exr (or %04d, $F4)");
   sub.add_option("--preview", args->preview,
-                 "Preview image (.png/.jpg/.tif; 'none' to skip; default: the EXR name with .png)");
+                 "Preview image (.png/.jpg/.tif; 'none' to skip; default: the EXR name with "
+                 ".png); frames as in -o");
   sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
   sub.add_option("--region", args->region,
@@ -155,6 +269,14 @@ CommandAction setupRenderCommand(CLI::App& sub) {
                  "Override any scene value before parsing, e.g. --set options.shadows=false "
                  "--set shaders.floor.params.exponent=40 (VALUE is JSON, else a string)")
       ->type_name("KEY=VALUE");
+  sub.add_option("--frames", args->frames,
+                 "Render frames START-END[xSTEP], e.g. 1001-1048 or 1001-1048x2 (default: "
+                 "options.frames of the scene)")
+      ->type_name("A-B[xS]");
+  sub.add_option("--frame", args->frame, "Render only frame N of an animated scene")
+      ->type_name("N");
+  sub.add_flag("--skip-existing", args->skipExisting,
+               "Leave frames alone whose EXR exists and reads back complete");
   sub.add_flag("-q,--quiet", args->quiet, "No progress bar and no statistics");
   sub.footer(
       "Renders a scene file (JSON, docs/scene-format.md) to a multilayer OpenEXR with the\n"
@@ -164,6 +286,8 @@ CommandAction setupRenderCommand(CLI::App& sub) {
       "  passforge render examples/cornell.json -o cornell.exr\n"
       "  passforge render scene.json --resolution 1920x1080 --samples 16 --threads 8\n"
       "  passforge render scene.json --region 0 0 64 64 -o corner.exr\n"
+      "  passforge render examples/turntable.json --frames 1001-1048 -o shot.####.exr\n"
+      "  passforge render 'export/shot.####.json' --frames 1-10 --skip-existing\n"
       "Exit codes: 0 success, 1 runtime failure, 2 bad scene or arguments (outputs are checked\n"
       "before rendering); 130/143 interrupted by SIGINT/SIGTERM (docs/reliability.md).");
   return [args] { return runRender(*args); };

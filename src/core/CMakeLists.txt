@@ -7,8 +7,11 @@ pf_add_room(core SOURCES
   input_file.cpp
   interrupt_cleanup.cpp
   json_source.cpp
+  frame_pattern.cpp
+  keyframe_curve.cpp
   sampler.cpp
   sampling.cpp
 )
 pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp json_source_test.cpp box2i_test.cpp
+  keyframe_curve_test.cpp frame_pattern_test.cpp
   atomic_output_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp)

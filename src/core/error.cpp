@@ -11,6 +11,6 @@ std::string SourceLocation::describe() const {
 }
 
 InputError::InputError(const SourceLocation& where, const std::string& what)
-    : std::runtime_error(where.describe() + ": " + what), where_(where) {}
+    : std::runtime_error(where.describe() + ": " + what), where_(where), message_(what) {}
 
 }  // namespace pf

@@ -20,11 +20,14 @@ struct SourceLocation {
 class InputError : public std::runtime_error {
  public:
   InputError(const SourceLocation& where, const std::string& what);
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+  explicit InputError(const std::string& what) : std::runtime_error(what), message_(what) {}
   const SourceLocation& where() const { return where_; }
+  // What is wrong, without the location.
+  const std::string& message() const { return message_; }
 
  private:
   SourceLocation where_;
+  std::string message_;
 };
 
 // Failure while running (I/O, out of memory, library errors): exit code 1.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 namespace pf {
 
@@ -22,6 +23,17 @@ template <typename... Ts>
 uint64_t hashValues(uint64_t first, Ts... rest) {
   uint64_t h = mixBits(first + 0x2545f4914f6cdd1dull);
   ((h = hashCombine(h, static_cast<uint64_t>(rest))), ...);
+  return h;
+}
+
+// FNV-1a over bytes: fixed by its definition, so the same on every host and compiler
+// (std::hash is not).
+inline uint64_t hashBytes(std::string_view bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
   return h;
 }
 

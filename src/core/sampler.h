@@ -21,6 +21,7 @@ enum class SamplePurpose : uint32_t {
   GlossyDispersion,
   FinalGather,
   Environment,
+  ShutterTime,  // when over the shutter a camera sample flies (motion blur)
   User = 100,
 };
 

@@ -16,6 +16,7 @@ std::map<std::string, std::string> printed(const ImageMetadata& m) {
   for (const auto& [k, v] : m.strings) out[k] = v;
   for (const auto& [k, v] : m.ints) out[k] = std::to_string(v);
   for (const auto& [k, v] : m.floats) out[k] = fmt::format("{:.9g}", v);
+  for (const auto& [k, v] : m.rationals) out[k] = fmt::format("{}/{}", v[0], v[1]);
   for (const auto& [k, v] : m.matrices) {
     std::string s;
     for (int r = 0; r < 4; ++r)

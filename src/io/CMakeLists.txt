@@ -8,6 +8,7 @@ pf_add_room(io ROOMS core SOURCES
   preview_writer.cpp
   exr_writer.cpp
   exr_reader.cpp
+  exr_complete.cpp
   exr_describe.cpp
   texture_cache.cpp
   exr_strip_writer.cpp

@@ -33,6 +33,8 @@ json metadataJson(const PartInfo& part) {
   const ImageMetadata& m = part.metadata;
   for (const auto& [name, value] : m.strings) meta[name] = {{"type", "string"}, {"value", value}};
   for (const auto& [name, value] : m.ints) meta[name] = {{"type", "int"}, {"value", value}};
+  for (const auto& [name, value] : m.rationals)
+    meta[name] = {{"type", "rational"}, {"value", fmt::format("{}/{}", value[0], value[1])}};
   for (const auto& [name, value] : m.floats)
     meta[name] = {{"type", "float"}, {"value", floatJson(value)}};
   for (const auto& [name, value] : m.matrices) {

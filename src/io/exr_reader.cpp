@@ -51,6 +51,9 @@ ImageMetadata readMetadata(const OIIO::ImageSpec& spec,
       meta.ints[name] = param.get_int();
     } else if (type == OIIO::TypeFloat) {
       meta.floats[name] = param.get_float();
+    } else if (type == OIIO::TypeRational) {
+      const int* v = static_cast<const int*>(param.data());
+      meta.rationals[name] = {v[0], v[1]};
     } else if (type == OIIO::TypeMatrix44) {
       Mat4 m;
       std::memcpy(m.getValue(), param.data(), sizeof(float) * 16);

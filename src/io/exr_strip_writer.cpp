@@ -68,6 +68,8 @@ void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
   for (const auto& [name, value] : s.metadata.floats) spec.attribute(name, value);
   for (const auto& [name, value] : s.metadata.matrices)
     spec.attribute(name, OIIO::TypeMatrix44, value.getValue());
+  for (const auto& [name, value] : s.metadata.rationals)
+    spec.attribute(name, OIIO::TypeRational, value.data());
   spec.attribute("compression", s.compression);
 
   out = OIIO::ImageOutput::create("openexr");

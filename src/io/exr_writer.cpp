@@ -191,6 +191,8 @@ OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
   for (const auto& [name, value] : meta.floats) spec.attribute(name, value);
   for (const auto& [name, value] : meta.matrices)
     spec.attribute(name, OIIO::TypeMatrix44, value.getValue());
+  for (const auto& [name, value] : meta.rationals)
+    spec.attribute(name, OIIO::TypeRational, value.data());
   // The writer's own attributes win over same-named caller metadata.
   spec.attribute("passforge/passes", passes);
   if (!part.colorInteropId.empty()) spec.attribute("colorInteropID", part.colorInteropId);

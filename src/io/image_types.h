@@ -1,6 +1,7 @@
 // Plain data exchanged between the renderer, the EXR writer/reader, comp and diff.
 #pragma once
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +44,8 @@ struct ImageMetadata {
   std::map<std::string, int> ints;
   std::map<std::string, float> floats;
   std::map<std::string, Mat4> matrices;
+  // Numerator and denominator, e.g. framesPerSecond 24000/1001 (EXR's `rational`).
+  std::map<std::string, std::array<int, 2>> rationals;
 };
 
 struct RenderImage {

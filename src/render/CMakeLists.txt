@@ -6,6 +6,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   environment.cpp
   latlong_environment.cpp
   film.cpp
+  motion_vectors.cpp
   final_gather.cpp
   pass_layout.cpp
   pass_registry.cpp
@@ -32,6 +33,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
 )
 # The render tests use the built-in shaders, so they link passes (which links render).
 pf_add_test(render_test LINKS pf_passes SOURCES
+  shot_render_test.cpp
   render_core_test.cpp
   camera_test.cpp
   pass_registry_test.cpp

@@ -45,4 +45,17 @@ CameraRay Camera::generate(float x, float y) const {
   return ray;
 }
 
+bool Camera::rasterOf(const Vec3& world, Vec2& raster) const {
+  const Vec3 p = transformPoint(worldToCamera_, world);
+  float sx = p.x, sy = p.y;
+  if (!orthographic_) {
+    if (!(p.z < 0.f)) return false;
+    sx /= -p.z;
+    sy /= -p.z;
+  }
+  raster.x = (sx / (halfHeight_ * aspect_) + 1.f) * 0.5f * static_cast<float>(width_);
+  raster.y = (1.f - sy / halfHeight_) * 0.5f * static_cast<float>(height_);
+  return true;
+}
+
 }  // namespace pf

@@ -18,6 +18,9 @@ class Camera {
 
   // (x, y) in raster pixels of the full frame, y down; pixel centers at +0.5.
   CameraRay generate(float x, float y) const;
+  // Where a world point lands in raster pixels (y down), as generate() would aim at it;
+  // false when it is behind a perspective camera.
+  bool rasterOf(const Vec3& world, Vec2& raster) const;
 
   const Mat4& cameraToWorld() const { return cameraToWorld_; }
   const Mat4& worldToCamera() const { return worldToCamera_; }

@@ -63,16 +63,31 @@ int EmbreeScene::addObject(const Geometry& geometry) {
   return static_cast<int>(objects_.size() - 1);
 }
 
-int EmbreeScene::addInstance(int object, const Mat4& objectToWorld) {
-  RTCGeometry inst = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(inst, objects_.at(object));
+namespace {
+
+void setTransforms(RTCGeometry inst, const std::vector<Mat4>& objectToWorld) {
+  rtcSetGeometryTimeStepCount(inst, static_cast<unsigned>(objectToWorld.size()));
   // Imath's row-vector matrix laid out row by row is Embree's column-major
   // 4x4 for column vectors: the same numbers.
-  rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, objectToWorld.getValue());
+  for (size_t step = 0; step < objectToWorld.size(); ++step)
+    rtcSetGeometryTransform(inst, static_cast<unsigned>(step), RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
+                            objectToWorld[step].getValue());
   rtcCommitGeometry(inst);
+}
+
+}  // namespace
+
+int EmbreeScene::addInstance(int object, const std::vector<Mat4>& objectToWorld) {
+  RTCGeometry inst = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(inst, objects_.at(object));
+  setTransforms(inst, objectToWorld);
   unsigned id = rtcAttachGeometry(top_, inst);
   rtcReleaseGeometry(inst);
   return static_cast<int>(id);
+}
+
+void EmbreeScene::setInstanceTransforms(int instance, const std::vector<Mat4>& objectToWorld) {
+  setTransforms(rtcGetGeometry(top_, static_cast<unsigned>(instance)), objectToWorld);
 }
 
 void EmbreeScene::commit() {
@@ -80,7 +95,7 @@ void EmbreeScene::commit() {
 }
 
 bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
-                            RayHitRecord& out) const {
+                            float time, RayHitRecord& out) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -92,7 +107,7 @@ bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   rh.ray.dir_z = dir.z;
   rh.ray.tnear = tnear;
   rh.ray.tfar = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
-  rh.ray.time = 0.f;
+  rh.ray.time = time;
   rh.ray.mask = 0xffffffffu;
   rh.ray.id = 0;
   rh.ray.flags = 0;
@@ -109,7 +124,8 @@ bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   return true;
 }
 
-bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar) const {
+bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+                           float time) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;
@@ -121,7 +137,7 @@ bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, flo
   ray.dir_z = dir.z;
   ray.tnear = tnear;
   ray.tfar = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
-  ray.time = 0.f;
+  ray.time = time;
   ray.mask = 0xffffffffu;
   ray.id = 0;
   ray.flags = 0;

@@ -28,13 +28,17 @@ class EmbreeScene {
 
   // Returns the object index. Geometry must outlive the scene (buffers are shared).
   int addObject(const Geometry& geometry);
-  // Returns the instance index (== Embree instance geometry id).
-  int addInstance(int object, const Mat4& objectToWorld);
+  // Returns the instance index (== Embree instance geometry id). More than one transform:
+  // time steps evenly over the shutter, which Embree interpolates linearly for ray.time.
+  int addInstance(int object, const std::vector<Mat4>& objectToWorld);
+  // New transforms for an instance (a frame of a shot); takes effect at commit().
+  void setInstanceTransforms(int instance, const std::vector<Mat4>& objectToWorld);
   void commit();
 
-  bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+  // `time` in [0, 1] over the shutter (ignored by geometry without time steps).
+  bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
                  RayHitRecord& out) const;
-  bool occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar) const;
+  bool occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time) const;
 
   RTCScene handle() const { return top_; }
   size_t objectCount() const { return objects_.size(); }

@@ -40,6 +40,14 @@ void putData(float* dst, DataField field, const DataSample& d) {
     case DataField::MaterialId:
       dst[0] = static_cast<float>(d.materialId);
       break;
+    case DataField::Motion:
+      dst[0] = d.motion.x;
+      dst[1] = d.motion.y;
+      break;
+    case DataField::MotionBack:
+      dst[0] = d.motionBack.x;
+      dst[1] = d.motionBack.y;
+      break;
   }
 }
 

@@ -20,6 +20,7 @@ struct DataSample {
   Vec2 uv{0.f, 0.f};
   int instanceId = 0;  // 1-based, 0 = none
   int materialId = 0;
+  Vec2 motion{0.f, 0.f}, motionBack{0.f, 0.f};  // pixels, X right, Y up
 };
 
 class Film {

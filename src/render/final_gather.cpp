@@ -37,7 +37,8 @@ FinalGatherResult gatherFinal(const RenderScene& scene, const ShadingContext& ct
     ShadingContext c = ctx.child(hashValues(kGatherPatternId, i));
     c.insideFinalGather = true;
     Color radiance;
-    if (scene.intersect(ctx.spawnOrigin(d), d, 0.f, fg.maxDistance, RayKind::FinalGather, c.hit)) {
+    if (scene.intersect(ctx.spawnOrigin(d), d, 0.f, fg.maxDistance, ctx.hit.time,
+                        RayKind::FinalGather, c.hit)) {
       radiance = scene.shadeSurface(c);
     } else {
       radiance = scene.environment(ctx, d, nullptr);

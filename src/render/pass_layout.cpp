@@ -18,10 +18,11 @@ PassLayout PassLayout::resolve(const PassLayoutRequest& request) {
   for (const std::string& name : request.passes) {
     bool matched = false;
     for (const PassDef& p : candidates) {
-      bool inGroup = (name == "lighting" && p.passClass == PassClass::Lighting) ||
-                     (name == "utility" && p.passClass == PassClass::Utility) ||
-                     (name == "data" && p.passClass == PassClass::Data) ||
-                     (name == "light_groups" && p.passClass == PassClass::LightGroup);
+      bool inGroup =
+          p.inClassGroup && ((name == "lighting" && p.passClass == PassClass::Lighting) ||
+                             (name == "utility" && p.passClass == PassClass::Utility) ||
+                             (name == "data" && p.passClass == PassClass::Data) ||
+                             (name == "light_groups" && p.passClass == PassClass::LightGroup));
       if (inGroup || p.name == name) {
         wanted.insert(p.name);
         matched = true;
@@ -49,6 +50,9 @@ PassLayout PassLayout::resolve(const PassLayoutRequest& request) {
       def.defaultType = it->second;
     }
     layout.needsDataRay_ = layout.needsDataRay_ || def.source == PassDef::Source::Data;
+    layout.needsMotion_ = layout.needsMotion_ ||
+                          (def.source == PassDef::Source::Data &&
+                           (def.field == DataField::Motion || def.field == DataField::MotionBack));
     layout.passes_.push_back(def);
   }
   return layout;

@@ -24,6 +24,7 @@ class PassLayout {
 
   const std::vector<PassDef>& passes() const { return passes_; }
   bool needsDataRay() const { return needsDataRay_; }
+  bool needsMotion() const { return needsMotion_; }  // a motion pass is written
   // Names of the written lighting passes, in beauty's summation order.
   std::vector<std::string> lightingPassNames() const;
   // Lighting terms that contribute to beauty but are not written (a warning).
@@ -32,6 +33,7 @@ class PassLayout {
  private:
   std::vector<PassDef> passes_;
   bool needsDataRay_ = false;
+  bool needsMotion_ = false;
 };
 
 }  // namespace pf

@@ -148,6 +148,24 @@ const std::vector<PassDef>& builtinPasses() {
        .field = DataField::MaterialId,
        .doc = "1 + index of the material (scene `materials`, then generated OBJ/default "
               "materials); 0 = none"},
+      {.name = "motion",
+       .channels = {"X", "Y"},
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::Motion,
+       .doc = "screen-space motion in pixels of the surface at the pixel center from this frame "
+              "to the next, camera motion included; X right, Y up (Nuke's forward vectors); 0 "
+              "where no surface. Not in \"data\": name it",
+       .inClassGroup = false},
+      {.name = "motion_back",
+       .channels = {"X", "Y"},
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Data,
+       .field = DataField::MotionBack,
+       .doc = "the same to the previous frame (Nuke's backward vectors). Not in \"data\": name it",
+       .inClassGroup = false},
   };
   return passes;
 }

@@ -11,7 +11,7 @@
 namespace pf {
 
 // Per-pixel geometric values of the pixel-center ray (data passes).
-enum class DataField { Depth, Normal, Position, Uv, InstanceId, MaterialId };
+enum class DataField { Depth, Normal, Position, Uv, InstanceId, MaterialId, Motion, MotionBack };
 
 struct PassDef {
   enum class Source { Beauty, Term, GroupTerm, Data };
@@ -28,6 +28,8 @@ struct PassDef {
   bool splitByLightGroup = false;
   int group = -1;  // Source::GroupTerm
   std::string doc;
+  // Written for its class's group name ("data", ...); false: only when named.
+  bool inClassGroup = true;
 };
 
 // Every built-in pass in canonical file order (beauty, lighting, utility, data).

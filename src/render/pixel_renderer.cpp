@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/motion_vectors.h"
+
 namespace pf {
 namespace {
 
@@ -41,11 +43,15 @@ float PixelRenderer::renderSample(int x, int y, uint32_t s, TermSink& sample,
                                   PixelStats& /*stats*/) const {
   SampleKey pixelKey = SampleKey::forPixel(x, y);
   Vec2 jitter = sample2D(pixelKey.with(SamplePurpose::PixelFilter), s);
+  // Over the shutter, stratified across the pixel's samples like the jitter.
+  const float time =
+      scene_.motionBlurred() ? sample1D(pixelKey.with(SamplePurpose::ShutterTime), s) : 0.5f;
   CameraRay ray =
-      scene_.camera().generate(static_cast<float>(x) + jitter.x, static_cast<float>(y) + jitter.y);
+      scene_.cameraRay(static_cast<float>(x) + jitter.x, static_cast<float>(y) + jitter.y, time);
   ShadingContext ctx(scene_, pixelKey, s);
   ctx.setTermSink(&sample);
-  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, RayKind::Camera, ctx.hit)) {
+  ctx.hit.time = time;
+  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, time, RayKind::Camera, ctx.hit)) {
     ctx.hit.I = ray.direction;
     Color env = scene_.cameraEnvironment(ctx, ray.direction);
     sample.add(Term::Background, Color(env.r, env.g, env.b, 0.f));
@@ -63,10 +69,11 @@ float PixelRenderer::renderSample(int x, int y, uint32_t s, TermSink& sample,
 
 DataSample PixelRenderer::dataSample(int x, int y) const {
   DataSample d;
+  // The middle of the shutter, so ids, depth and positions are of one instant.
   CameraRay ray =
-      scene_.camera().generate(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+      scene_.cameraRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, 0.5f);
   SurfacePoint hit;
-  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, RayKind::Data, hit)) return d;
+  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, 0.5f, RayKind::Data, hit)) return d;
   d.hit = true;
   d.depth = -transformPoint(scene_.camera().worldToCamera(), hit.P).z;
   d.normal = hit.N;
@@ -74,6 +81,10 @@ DataSample PixelRenderer::dataSample(int x, int y) const {
   d.uv = hit.uv;
   d.instanceId = hit.instance + 1;
   d.materialId = hit.material + 1;
+  if (layout_.needsMotion()) {
+    d.motion = screenMotion(scene_, hit, MotionDirection::Forward);
+    d.motionBack = screenMotion(scene_, hit, MotionDirection::Backward);
+  }
   return d;
 }
 

@@ -5,9 +5,10 @@
 #include <tbb/info.h>
 
 #include <chrono>
+#include <cmath>
 
-#include "render/default_recipe.h"
 #include "core/error.h"
+#include "render/default_recipe.h"
 #include "render/pass_layout.h"
 #include "render/progress.h"
 
@@ -32,6 +33,15 @@ Region validRegion(const SceneDesc& desc, const std::optional<Region>& requested
   return r;
 }
 
+// fps as EXR's rational: whole rates exactly, NTSC rates as n*1000/1001, else in 1/1000.
+std::array<int, 2> framesPerSecond(float fps) {
+  const double rounded = std::round(fps);
+  if (std::fabs(fps - rounded) < 1e-4) return {static_cast<int>(rounded), 1};
+  const double ntsc = std::round(fps * 1.001);
+  if (std::fabs(fps - ntsc * 1000.0 / 1001.0) < 1e-3) return {static_cast<int>(ntsc) * 1000, 1001};
+  return {static_cast<int>(std::lround(fps * 1000.0)), 1000};
+}
+
 void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& built,
                  const PassLayout& layout, const RenderStats& stats) {
   ImageMetadata& md = image.metadata;
@@ -40,6 +50,13 @@ void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& bu
   md.matrices["worldToCamera"] = cam.worldToCamera();
   md.matrices["worldToNDC"] = cam.worldToNdc();
   md.strings["passforge/scene"] = desc.file;
+  md.strings["passforge/sceneHash"] = desc.sceneHash;
+  md.ints["passforge/frame"] = static_cast<int>(std::lround(desc.frame));
+  md.rationals["framesPerSecond"] = framesPerSecond(desc.options.fps);
+  if (desc.options.motionBlur.enabled) {
+    md.floats["passforge/shutterOpen"] = desc.options.motionBlur.shutterOpen;
+    md.floats["passforge/shutterClose"] = desc.options.motionBlur.shutterClose;
+  }
   md.strings["passforge/camera/projection"] = desc.camera.projection;
   md.floats["passforge/camera/fov"] = desc.camera.fovDegrees;
   md.ints["passforge/samples"] = desc.options.samples;

@@ -52,6 +52,18 @@ void sphereAttributes(float radius, const Vec3& Pobj, Vec3& Ns, Vec2& uv, Vec3& 
   dPdv = kPi * radius * Vec3(ct * std::cos(phi), -st, -ct * std::sin(phi));
 }
 
+// The matrix between evenly spaced time steps at `time` (0..1), elementwise as Embree
+// interpolates an instance's transforms.
+Mat4 interpolateSteps(const std::vector<Mat4>& steps, float time) {
+  const float at = std::clamp(time, 0.f, 1.f) * static_cast<float>(steps.size() - 1);
+  const size_t i = std::min(static_cast<size_t>(at), steps.size() - 2);
+  const float u = at - static_cast<float>(i);
+  Mat4 m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[r][c] = (1.f - u) * steps[i][r][c] + u * steps[i + 1][r][c];
+  return m;
+}
+
 }  // namespace
 
 RenderScene::RenderScene(OptionsDesc options, Camera camera)
@@ -67,9 +79,53 @@ int RenderScene::addObject(std::unique_ptr<Geometry> geometry) {
 
 int RenderScene::addInstance(RenderInstance instance) {
   instance.worldToObject = instance.objectToWorld.inverse();
-  embree_.addInstance(instance.object, instance.objectToWorld);
+  embree_.addInstance(instance.object, instance.shutter.size() > 1
+                                           ? instance.shutter
+                                           : std::vector<Mat4>{instance.objectToWorld});
+  if (instance.shutter.size() > 1) ++movingInstances_;
   instances_.push_back(std::move(instance));
   return static_cast<int>(instances_.size() - 1);
+}
+
+void RenderScene::setInstanceMotion(int index, std::vector<Mat4> shutter, Mat4 atDataTime,
+                                    std::optional<Mat4> next, std::optional<Mat4> previous) {
+  RenderInstance& inst = instances_.at(static_cast<size_t>(index));
+  if (inst.shutter.size() > 1) --movingInstances_;
+  if (shutter.size() > 1) ++movingInstances_;
+  inst.shutter = std::move(shutter);
+  inst.objectToWorld = atDataTime;
+  inst.worldToObject = atDataTime.inverse();
+  inst.next = next;
+  inst.previous = previous;
+  embree_.setInstanceTransforms(
+      index, inst.shutter.size() > 1 ? inst.shutter : std::vector<Mat4>{inst.objectToWorld});
+}
+
+void RenderScene::setCamera(Camera camera, std::vector<Camera> shutter, std::optional<Camera> next,
+                            std::optional<Camera> previous) {
+  camera_ = std::move(camera);
+  shutterCameras_ = std::move(shutter);
+  nextCamera_ = std::move(next);
+  previousCamera_ = std::move(previous);
+}
+
+CameraRay RenderScene::cameraRay(float x, float y, float time) const {
+  if (shutterCameras_.size() < 2) return camera_.generate(x, y);
+  const float at = std::clamp(time, 0.f, 1.f) * static_cast<float>(shutterCameras_.size() - 1);
+  const size_t i = std::min(static_cast<size_t>(at), shutterCameras_.size() - 2);
+  const float u = at - static_cast<float>(i);
+  const CameraRay a = shutterCameras_[i].generate(x, y);
+  const CameraRay b = shutterCameras_[i + 1].generate(x, y);
+  return CameraRay{(1.f - u) * a.origin + u * b.origin,
+                   normalize((1.f - u) * a.direction + u * b.direction)};
+}
+
+void RenderScene::clearShading() {
+  materials_.clear();
+  lightViews_.clear();
+  lights_.clear();
+  cameraEnvironment_ = nullptr;
+  shaders_.clear();
 }
 
 int RenderScene::addMaterial(RenderMaterial material) {
@@ -92,28 +148,36 @@ void RenderScene::commit() {
 }
 
 bool RenderScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
-                            RayKind kind, SurfacePoint& out) const {
+                            float time, RayKind kind, SurfacePoint& out) const {
   countRay(kind);
   RayHitRecord rec;
-  if (!embree_.intersect(origin, dir, tnear, tfar, rec)) return false;
+  if (!embree_.intersect(origin, dir, tnear, tfar, time, rec)) return false;
 
   const RenderInstance& inst = instances_[rec.instance];
+  out.time = time;
+  if (inst.shutter.size() > 1) {
+    out.objectToWorld = interpolateSteps(inst.shutter, time);
+    out.worldToObject = out.objectToWorld.inverse();
+  } else {
+    out.objectToWorld = inst.objectToWorld;
+    out.worldToObject = inst.worldToObject;
+  }
   const Geometry& geom = *objects_[inst.object];
   Vec3 Pobj, Ns, dPdu, dPdv;
   Vec2 uv;
   if (geom.kind == Geometry::Kind::Sphere) {
-    Pobj = transformPoint(inst.worldToObject, origin + rec.t * dir);
+    Pobj = transformPoint(out.worldToObject, origin + rec.t * dir);
     sphereAttributes(geom.radius, Pobj, Ns, uv, dPdu, dPdv);
     Pobj = Ns * geom.radius;  // back onto the surface
   } else {
     triangleAttributes(geom.mesh, rec.prim, rec.u, rec.v, Pobj, Ns, uv, dPdu, dPdv);
   }
 
-  out.P = transformPoint(inst.objectToWorld, Pobj);
-  out.Ng = normalize(transformNormal(inst.worldToObject, rec.NgObject));
-  out.N = Ns.length2() > 0.f ? normalize(transformNormal(inst.worldToObject, Ns)) : out.Ng;
-  out.dPdu = transformDir(inst.objectToWorld, dPdu);
-  out.dPdv = transformDir(inst.objectToWorld, dPdv);
+  out.P = transformPoint(out.objectToWorld, Pobj);
+  out.Ng = normalize(transformNormal(out.worldToObject, rec.NgObject));
+  out.N = Ns.length2() > 0.f ? normalize(transformNormal(out.worldToObject, Ns)) : out.Ng;
+  out.dPdu = transformDir(out.objectToWorld, dPdu);
+  out.dPdv = transformDir(out.objectToWorld, dPdv);
   out.uv = uv;
   out.I = dir;
   out.t = rec.t;
@@ -128,8 +192,6 @@ bool RenderScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   out.dotNd = dot(dir, out.N);
   out.instance = rec.instance;
   out.label = inst.label;
-  out.objectToWorld = &inst.objectToWorld;
-  out.worldToObject = &inst.worldToObject;
   if (inst.material >= 0) {
     out.material = inst.material;
   } else {
@@ -168,32 +230,33 @@ TraceResult RenderScene::trace(const ShadingContext& from, const Vec3& dir, RayK
       c.refractionDepth > options_.maxRefractionDepth)
     return TraceResult{false, 0.f, environment(from, dir, nullptr)};
 
-  if (!intersect(from.spawnOrigin(dir), dir, 0.f, maxDistance, kind, c.hit))
+  if (!intersect(from.spawnOrigin(dir), dir, 0.f, maxDistance, from.hit.time, kind, c.hit))
     return TraceResult{false, 0.f, environment(from, dir, nullptr)};
   Color color = shadeSurface(c);
   return TraceResult{true, c.hit.t, color};
 }
 
-bool RenderScene::probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
-                        ProbeHit& out) const {
+bool RenderScene::probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
+                        RayKind kind, ProbeHit& out) const {
   countRay(kind);
   RayHitRecord rec;
-  if (!embree_.intersect(origin, dir, tnear, tfar, rec)) return false;
+  if (!embree_.intersect(origin, dir, tnear, tfar, time, rec)) return false;
   out.distance = rec.t;
   out.instance = rec.instance;
   out.label = instances_[rec.instance].label;
   return true;
 }
 
-bool RenderScene::occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const {
+bool RenderScene::occluded(const Vec3& origin, const Vec3& dir, float maxDistance,
+                           float time) const {
   countRay(RayKind::Shadow);
-  return embree_.occluded(origin, dir, 0.f, maxDistance);
+  return embree_.occluded(origin, dir, 0.f, maxDistance, time);
 }
 
-bool RenderScene::anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+bool RenderScene::anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
                          RayKind kind) const {
   countRay(kind);
-  return embree_.occluded(origin, dir, tnear, tfar);
+  return embree_.occluded(origin, dir, tnear, tfar, time);
 }
 
 FinalGatherResult RenderScene::finalGather(const ShadingContext& ctx) const {

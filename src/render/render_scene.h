@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,14 @@ struct RenderMaterial {
 struct RenderInstance {
   std::string name;
   int object = -1;
+  // At the shutter's middle: the time of the data rays (the frame without motion blur).
   Mat4 objectToWorld, worldToObject;
+  // Over the shutter, open to close, when the instance moves with motion blur on; else
+  // empty. Embree interpolates them linearly, and so does intersect().
+  std::vector<Mat4> shutter;
+  // A frame later and a frame earlier than objectToWorld (the motion passes); unset: the
+  // same as objectToWorld.
+  std::optional<Mat4> next, previous;
   int material = -1;               // instance override, -1 = per-slot materials
   std::vector<int> slotMaterials;  // OBJ material slot -> material index
   int defaultMaterial = -1;        // for triangles without a slot
@@ -57,9 +65,28 @@ class RenderScene : public SceneServices {
   void setLightGroups(std::vector<std::string> groups) { lightGroups_ = std::move(groups); }
   void commit();
 
+  // --- the next frame of a shot (scene_builder) ---
+  // The camera at the data rays' time, over the shutter (empty: no motion blur) and a frame
+  // later and earlier (the motion passes).
+  void setCamera(Camera camera, std::vector<Camera> shutter, std::optional<Camera> next,
+                 std::optional<Camera> previous);
+  // New transforms for instance `index` (RenderInstance's fields); takes effect at commit().
+  void setInstanceMotion(int index, std::vector<Mat4> shutter, Mat4 atDataTime,
+                         std::optional<Mat4> next, std::optional<Mat4> previous);
+  // Drops shader nodes, lights, materials and the camera environment, to be added again
+  // for a frame whose shading values changed. Objects and instances stay.
+  void clearShading();
+
   // --- rendering ---
   const OptionsDesc& options() const { return options_; }
   const Camera& camera() const { return camera_; }
+  // The camera a frame later / earlier, when the shot says where it is.
+  const std::optional<Camera>& nextCamera() const { return nextCamera_; }
+  const std::optional<Camera>& previousCamera() const { return previousCamera_; }
+  // A camera ray through raster (x, y) at shutter time `time` (0..1): between the shutter's
+  // cameras as Embree is between an instance's time steps.
+  CameraRay cameraRay(float x, float y, float time) const;
+  bool motionBlurred() const { return !shutterCameras_.empty() || movingInstances_ > 0; }
   const std::vector<std::string>& lightGroups() const { return lightGroups_; }
   const std::vector<RenderInstance>& instances() const { return instances_; }
   const std::vector<RenderMaterial>& materials() const { return materials_; }
@@ -68,9 +95,10 @@ class RenderScene : public SceneServices {
   // A built shader node by its scene name (nullptr when there is none).
   const Shader* shaderNamed(const std::string& name) const;
 
-  // Nearest surface along a ray, as a shading point (N, Ng flipped to face it).
-  bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
-                 SurfacePoint& out) const;
+  // Nearest surface along a ray at shutter time `time`, as a shading point (N, Ng flipped
+  // to face it).
+  bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
+                 RayKind kind, SurfacePoint& out) const;
   // The material that shades a surface point (never null: a default exists).
   const RenderMaterial& materialAt(const SurfacePoint& p) const;
   // Evaluates the surface shader at ctx.hit (sets the material environment).
@@ -83,10 +111,10 @@ class RenderScene : public SceneServices {
   // --- SceneServices ---
   TraceResult trace(const ShadingContext& from, const Vec3& dir, RayKind kind, float maxDistance,
                     uint64_t sampleId) const override;
-  bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
+  bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time, RayKind kind,
              ProbeHit& out) const override;
-  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const override;
-  bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+  bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance, float time) const override;
+  bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
               RayKind kind) const override;
   Color environment(const ShadingContext& ctx, const Vec3& dir,
                     const Shader* shader) const override;
@@ -102,6 +130,9 @@ class RenderScene : public SceneServices {
  private:
   OptionsDesc options_;
   Camera camera_;
+  std::vector<Camera> shutterCameras_;
+  std::optional<Camera> nextCamera_, previousCamera_;
+  int movingInstances_ = 0;
   EmbreeScene embree_;
   std::vector<std::unique_ptr<Geometry>> objects_;
   std::vector<RenderInstance> instances_;

@@ -29,44 +29,124 @@ std::string resolvePath(const SceneDesc& desc, const std::string& file) {
   return p.is_absolute() ? file : (fs::path(desc.directory) / p).lexically_normal().string();
 }
 
-class Builder {
- public:
-  Builder(const SceneDesc& desc, const ShaderRegistry& registry)
-      : desc_(desc), registry_(registry) {}
+// One instance's transforms for a frame: at the data time, over the shutter (only when they
+// differ), a frame later and earlier.
+struct InstanceFrame {
+  Mat4 now;
+  std::vector<Mat4> shutter;
+  std::optional<Mat4> next, previous;
+};
 
-  BuiltScene build() {
+InstanceFrame instanceFrame(const FrameMotion& m, size_t i) {
+  InstanceFrame f;
+  f.now = m.now.instances.at(i);
+  bool moves = false;
+  for (const MotionSample& s : m.shutter) moves = moves || s.instances.at(i) != f.now;
+  if (moves)
+    for (const MotionSample& s : m.shutter) f.shutter.push_back(s.instances.at(i));
+  if (m.next) f.next = m.next->instances.at(i);
+  if (m.previous) f.previous = m.previous->instances.at(i);
+  return f;
+}
+
+}  // namespace
+
+class ShotBuilder::Impl {
+ public:
+  explicit Impl(const ShaderRegistry& registry) : registry_(registry) {}
+
+  BuiltScene build(const SceneDesc& desc, const FrameMotion& motion) {
+    desc_ = &desc;
     BuiltScene out;
-    out.color = ColorManager::load(desc_.options.color);
+    out.color = ColorManager::load(desc.options.color);
     color_ = out.color.get();
     out.scene = std::make_unique<RenderScene>(
-        desc_.options, Camera(desc_.camera, desc_.options.width, desc_.options.height));
+        desc.options, Camera(motion.now.camera, desc.options.width, desc.options.height));
     scene_ = out.scene.get();
 
-    for (size_t i = 0; i < desc_.lights.size(); ++i) lightIndex_[desc_.lights[i].name] = int(i);
-    buildContext_.sceneDirectory = desc_.directory;
-    buildContext_.color = color_;
-    buildContext_.lightCount = static_cast<int>(desc_.lights.size());
+    for (size_t i = 0; i < desc.lights.size(); ++i) lightIndex_[desc.lights[i].name] = int(i);
     // Textures are converted to the working space once, at build time; the
     // cache must outlive the shaders that look them up.
-    auto textures = std::make_shared<TextureCache>(*color_);
-    buildContext_.textures = textures.get();
-    scene_->setTextureCache(textures);
+    textures_ = std::make_shared<TextureCache>(*color_);
+    scene_->setTextureCache(textures_);
 
-    buildShaders();
-    buildLights();
-    scene_->setCameraEnvironment(scene_->addShader(
-        makeEnvironmentShader(desc_.environment, *color_, desc_.directory, textures.get())));
-    buildMaterials();
-    buildObjectsAndInstances(out.triangles);
+    buildObjects(out.triangles);
+    buildShading();
+    buildInstances(motion);
+    setCamera(motion);
     scene_->commit();
     return out;
   }
 
+  void update(BuiltScene& built, const SceneDesc& desc, const FrameMotion& motion, bool shading) {
+    desc_ = &desc;
+    color_ = built.color.get();
+    scene_ = built.scene.get();
+    if (shading) {
+      scene_->clearShading();
+      shaders_.clear();
+      buildShading();
+    }
+    for (size_t i = 0; i < desc.instances.size(); ++i) {
+      InstanceFrame f = instanceFrame(motion, i);
+      const RenderInstance& before = scene_->instances()[i];
+      if (f.now == before.objectToWorld && f.shutter == before.shutter && f.next == before.next &&
+          f.previous == before.previous)
+        continue;  // a static instance keeps its Embree geometry untouched
+      scene_->setInstanceMotion(static_cast<int>(i), std::move(f.shutter), f.now, f.next,
+                                f.previous);
+    }
+    setCamera(motion);
+    scene_->commit();
+  }
+
  private:
+  // Shader nodes, lights, the camera environment and every material, in the order that
+  // gives materials their indices (the material_id pass): the scene's, the objects' OBJ
+  // materials, then the default.
+  void buildShading() {
+    buildContext_ = ShaderBuildContext{};
+    buildContext_.sceneDirectory = desc_->directory;
+    buildContext_.color = color_;
+    buildContext_.lightCount = static_cast<int>(desc_->lights.size());
+    buildContext_.textures = textures_.get();
+    buildShaders();
+    buildLights();
+    scene_->setCameraEnvironment(scene_->addShader(
+        makeEnvironmentShader(desc_->environment, *color_, desc_->directory, textures_.get())));
+    buildMaterials();
+    buildObjectMaterials();
+    if (defaultMaterial_ >= 0) {
+      defaultMaterial_ = -1;
+      defaultMaterial();
+    }
+  }
+
+  void setCamera(const FrameMotion& motion) {
+    const OptionsDesc& o = desc_->options;
+    auto camera = [&](const MotionSample& s) { return Camera(s.camera, o.width, o.height); };
+    std::vector<Camera> shutter;
+    bool moves = false;
+    for (const MotionSample& s : motion.shutter)
+      moves = moves || !sameCamera(s.camera, motion.now.camera);
+    if (moves)
+      for (const MotionSample& s : motion.shutter) shutter.push_back(camera(s));
+    std::optional<Camera> next, previous;
+    if (motion.next) next = camera(*motion.next);
+    if (motion.previous) previous = camera(*motion.previous);
+    scene_->setCamera(camera(motion.now), std::move(shutter), std::move(next), std::move(previous));
+  }
+
+  static bool sameCamera(const CameraDesc& a, const CameraDesc& b) {
+    return a.projection == b.projection && a.eye == b.eye && a.target == b.target && a.up == b.up &&
+           a.fovDegrees == b.fovDegrees && a.orthoHeight == b.orthoHeight &&
+           a.cameraToWorld == b.cameraToWorld;
+  }
+
   // Shader nodes in dependency order (the parser has rejected cycles).
   void buildShaders() {
     std::map<std::string, const ShaderDesc*> byName;
-    for (const ShaderDesc& s : desc_.shaders) byName[s.name] = &s;
+    for (const ShaderDesc& s : desc_->shaders) byName[s.name] = &s;
     std::function<const Shader*(const ShaderDesc&)> build = [&](const ShaderDesc& s) {
       auto it = shaders_.find(s.name);
       if (it != shaders_.end()) return it->second;
@@ -109,7 +189,7 @@ class Builder {
       shaders_[s.name] = built;
       return built;
     };
-    for (const ShaderDesc& s : desc_.shaders) build(s);
+    for (const ShaderDesc& s : desc_->shaders) build(s);
   }
 
   void convertSceneColors(ParamValue& v) const {
@@ -142,7 +222,7 @@ class Builder {
   }
 
   void buildMaterials() {
-    for (const MaterialDesc& m : desc_.materials) {
+    for (const MaterialDesc& m : desc_->materials) {
       RenderMaterial rm{m.name, shaderNamed(m.surface), shaderNamed(m.environment)};
       if (!rm.surface) throw InputError(m.where, "unknown surface shader '" + m.surface + "'");
       materialIndex_[m.name] = scene_->addMaterial(rm);
@@ -158,14 +238,12 @@ class Builder {
     return defaultMaterial_;
   }
 
-  void buildObjectsAndInstances(size_t& triangles) {
-    auto mtlToWorking = color_->toWorking(kMtlColorSpace);
-    std::map<std::string, int> objectIndex;
-    std::vector<std::vector<int>> objectMaterials;
-    for (const ObjectDesc& o : desc_.objects) {
+  // Geometry once per shot: objects keep their BVHs from frame to frame.
+  void buildObjects(size_t& triangles) {
+    for (const ObjectDesc& o : desc_->objects) {
       auto g = std::make_unique<Geometry>();
       if (o.type == "mesh") {
-        g->mesh = loadObj(resolvePath(desc_, o.file));
+        g->mesh = loadObj(resolvePath(*desc_, o.file));
       } else if (o.type == "sphere") {
         g->kind = Geometry::Kind::Sphere;
         g->radius = o.radius;
@@ -176,26 +254,41 @@ class Builder {
       } else {
         throw InputError(o.where, "unknown object type '" + o.type + "'");
       }
+      triangles += g->kind == Geometry::Kind::Mesh ? g->mesh.triangleCount() : 0;
+      objectIndex_[o.name] = scene_->addObject(std::move(g));
+    }
+  }
+
+  // A mib_illum_phong material per OBJ/MTL material of each object.
+  void buildObjectMaterials() {
+    auto mtlToWorking = color_->toWorking(kMtlColorSpace);
+    objectMaterials_.clear();
+    for (size_t k = 0; k < desc_->objects.size(); ++k) {
       std::vector<int> mats;
-      for (const ObjMaterial& om : g->mesh.materials) {
-        std::string name = o.name + "/" + om.name;
+      for (const ObjMaterial& om : scene_->object(static_cast<int>(k)).mesh.materials) {
+        std::string name = desc_->objects[k].name + "/" + om.name;
         const Shader* phong =
             makePhong(name, mtlToWorking->apply(om.ambient), mtlToWorking->apply(om.diffuse),
                       mtlToWorking->apply(om.specular), om.exponent);
         mats.push_back(scene_->addMaterial(RenderMaterial{name, phong, nullptr}));
       }
-      triangles += g->kind == Geometry::Kind::Mesh ? g->mesh.triangleCount() : 0;
-      objectIndex[o.name] = scene_->addObject(std::move(g));
-      objectMaterials.push_back(std::move(mats));
+      objectMaterials_.push_back(std::move(mats));
     }
+  }
 
-    for (const InstanceDesc& i : desc_.instances) {
-      auto obj = objectIndex.find(i.object);
-      if (obj == objectIndex.end()) throw InputError(i.where, "unknown object '" + i.object + "'");
+  void buildInstances(const FrameMotion& motion) {
+    for (size_t k = 0; k < desc_->instances.size(); ++k) {
+      const InstanceDesc& i = desc_->instances[k];
+      auto obj = objectIndex_.find(i.object);
+      if (obj == objectIndex_.end()) throw InputError(i.where, "unknown object '" + i.object + "'");
+      InstanceFrame f = instanceFrame(motion, k);
       RenderInstance ri;
       ri.name = i.name;
       ri.object = obj->second;
-      ri.objectToWorld = i.transform;
+      ri.objectToWorld = f.now;
+      ri.shutter = std::move(f.shutter);
+      ri.next = f.next;
+      ri.previous = f.previous;
       ri.label = i.label;
       if (!i.material.empty()) {
         auto m = materialIndex_.find(i.material);
@@ -203,7 +296,7 @@ class Builder {
           throw InputError(i.where, "unknown material '" + i.material + "'");
         ri.material = m->second;
       }
-      ri.slotMaterials = objectMaterials[obj->second];
+      ri.slotMaterials = objectMaterials_[static_cast<size_t>(obj->second)];
       if (ri.material < 0) ri.defaultMaterial = defaultMaterial();
       if (i.lights)
         for (const std::string& l : *i.lights) {
@@ -215,23 +308,26 @@ class Builder {
     }
   }
 
-  const SceneDesc& desc_;
+  const SceneDesc* desc_ = nullptr;
   const ShaderRegistry& registry_;
   const ColorManager* color_ = nullptr;
   RenderScene* scene_ = nullptr;
+  std::shared_ptr<TextureCache> textures_;
   ShaderBuildContext buildContext_;
   std::map<std::string, const Shader*> shaders_;
   std::map<std::string, int> lightIndex_;
   std::map<std::string, int> materialIndex_;
+  std::map<std::string, int> objectIndex_;
+  std::vector<std::vector<int>> objectMaterials_;  // per object: its OBJ materials' indices
   int defaultMaterial_ = -1;
 };
 
-void Builder::buildLights() {
-  std::vector<std::string> groups = lightGroupNames(desc_);
+void ShotBuilder::Impl::buildLights() {
+  std::vector<std::string> groups = lightGroupNames(*desc_);
   LightBuildContext ctx;
   ctx.color = color_;
   ctx.findShader = [this](const std::string& name) { return shaderNamed(name); };
-  for (const LightDesc& l : desc_.lights) {
+  for (const LightDesc& l : desc_->lights) {
     std::string group = l.group().empty() ? "default" : l.group();
     auto it = std::find(groups.begin(), groups.end(), group);
     ctx.group = it == groups.end() ? -1 : static_cast<int>(it - groups.begin());
@@ -239,8 +335,6 @@ void Builder::buildLights() {
   }
   scene_->setLightGroups(std::move(groups));
 }
-
-}  // namespace
 
 std::vector<std::string> lightGroupNames(const SceneDesc& desc) {
   if (!desc.outputs.lightGroups.empty()) return desc.outputs.lightGroups;
@@ -258,7 +352,19 @@ std::vector<std::string> lightGroupNames(const SceneDesc& desc) {
 }
 
 BuiltScene buildScene(const SceneDesc& desc, const ShaderRegistry& shaders) {
-  return Builder(desc, shaders).build();
+  return ShotBuilder(shaders).build(desc, stillMotion(desc));
+}
+
+ShotBuilder::ShotBuilder(const ShaderRegistry& shaders) : impl_(std::make_unique<Impl>(shaders)) {}
+ShotBuilder::~ShotBuilder() = default;
+
+BuiltScene ShotBuilder::build(const SceneDesc& desc, const FrameMotion& motion) {
+  return impl_->build(desc, motion);
+}
+
+void ShotBuilder::update(BuiltScene& built, const SceneDesc& desc, const FrameMotion& motion,
+                         bool shading) {
+  impl_->update(built, desc, motion, shading);
 }
 
 }  // namespace pf

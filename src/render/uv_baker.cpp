@@ -298,8 +298,8 @@ BakeResult bakeInstance(const RenderScene& scene, int instance, const Shader& sh
         p.instance = instance;
         p.label = inst.label;
         p.material = materialOf(scene, inst, geom, triangle);
-        p.objectToWorld = &inst.objectToWorld;
-        p.worldToObject = &inst.worldToObject;
+        p.objectToWorld = inst.objectToWorld;
+        p.worldToObject = inst.worldToObject;
         ShadingContext ctx(scene, SampleKey::forPixel(x, y).with(kBakePatternKey), 0);
         ctx.hit = p;
         if (p.material >= 0)

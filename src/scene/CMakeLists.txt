@@ -2,8 +2,12 @@
 pf_add_room(scene ROOMS shading io core SOURCES
   obj_loader.cpp
   primitives.cpp
+  scene_animation.cpp
+  scene_file.cpp
+  frame_motion.cpp
   scene_parser.cpp
   shader_params_parser.cpp
 )
 # The parser tests read scenes against the built-in shader tables (passes links scene).
-pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp)
+pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp
+  scene_animation_test.cpp)

@@ -22,6 +22,19 @@ struct FinalGatherDesc {
   float maxDistance = 0.f;  // 0 = unbounded
 };
 
+// The frames of a shot, `options.frames`; a still renders `start`.
+struct FrameRangeDesc {
+  int start = 1, end = 1, step = 1;
+  bool endGiven = false;  // only `start`: the frame of a still render
+};
+
+// `options.motion_blur`: the shutter, in frames relative to the frame.
+struct MotionBlurDesc {
+  bool enabled = false;
+  float shutterOpen = -0.25f, shutterClose = 0.25f;
+  int steps = 3;  // transform samples over the shutter (Embree time steps)
+};
+
 struct OptionsDesc {
   int width = 640, height = 480;
   int samples = 4;  // camera samples per pixel
@@ -31,6 +44,9 @@ struct OptionsDesc {
   int maxRefractionDepth = 2;
   FinalGatherDesc finalGather;
   ColorSettings color;
+  FrameRangeDesc frames;
+  float fps = 24.f;
+  MotionBlurDesc motionBlur;
   SourceLocation where;
 };
 
@@ -131,6 +147,10 @@ struct OutputDesc {
 struct SceneDesc {
   std::string file;       // the scene file path
   std::string directory;  // for resolving relative paths
+  double frame = 1.0;     // the frame the animated values were evaluated at
+  // A hash of the evaluated scene text (with --set overrides) at this frame, as 16 hex
+  // digits: files rendered from the same scene and frame carry the same one.
+  std::string sceneHash;
   OptionsDesc options;
   CameraDesc camera;
   EnvironmentDesc environment;

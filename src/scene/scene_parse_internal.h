@@ -8,6 +8,7 @@
 
 #include "core/json_source.h"
 #include "scene/scene_desc.h"
+#include "shading/light_type.h"
 #include "shading/shader.h"
 
 namespace pf {
@@ -59,5 +60,14 @@ void checkConnectionCycles(const std::vector<ShaderDesc>& shaders);
 // nothing it reaches may evaluate lights itself (a shader type with a light
 // list): that would recurse without end. Throws InputError at the light's value.
 void checkLightShaders(const SceneDesc& scene, const ShaderRegistry& registry);
+
+// The scene in `root` (the source's own JSON, or one frame of it) as plain data; locations
+// come from `source`.
+SceneDesc parseSceneJson(const JsonSource& source, const nlohmann::json& root,
+                         const std::string& directory, const ShaderRegistry& shaders,
+                         const LightRegistry& lights);
+
+// `directory` made absolute and normal, without a trailing slash.
+std::string absoluteDirectory(const std::string& directory);
 
 }  // namespace pf

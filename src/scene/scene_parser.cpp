@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene/scene_file.h"
 #include "scene/scene_parse_internal.h"
 
 namespace pf {
@@ -51,6 +52,8 @@ constexpr int kMaxSamples = 65536;
 constexpr int kMaxTileSize = 4096;
 constexpr int kMaxTraceDepth = 64;
 constexpr int kMaxGatherRays = 65536;
+constexpr int kMaxFrames = 1000000;  // frames in one range
+constexpr int kMaxMotionSteps = 16;  // transform samples over the shutter
 
 const std::vector<std::string> kSections = {"options", "camera",    "environment",
                                             "lights",  "shaders",   "materials",
@@ -140,14 +143,14 @@ float radians(float degrees) {
 
 class SceneParser {
  public:
-  SceneParser(const JsonSource& source, std::string directory, const ShaderRegistry& registry,
-              const LightRegistry& lights)
-      : source_(source), registry_(registry), lights_(lights) {
+  SceneParser(const JsonSource& source, const json& root, std::string directory,
+              const ShaderRegistry& registry, const LightRegistry& lights)
+      : source_(source), root_(root), registry_(registry), lights_(lights) {
     refs_.directory = std::move(directory);
   }
 
   SceneDesc parse() {
-    JsonNode root(source_, source_.root(), "");
+    JsonNode root(source_, root_, "");
     root.expectObject("the scene", kSections);
     collectNames(root);
     SceneDesc scene;
@@ -206,9 +209,9 @@ class SceneParser {
   }
 
   OptionsDesc options(const JsonNode& n) const {
-    n.expectObject("options",
-                   {"width", "height", "samples", "tile_size", "shadows", "max_reflection_depth",
-                    "max_refraction_depth", "final_gather", "color"});
+    n.expectObject("options", {"width", "height", "samples", "tile_size", "shadows",
+                               "max_reflection_depth", "max_refraction_depth", "final_gather",
+                               "color", "frames", "fps", "motion_blur"});
     OptionsDesc o;
     o.where = n.where();
     readInt(n, "width", 1, kMaxResolution, o.width);
@@ -235,7 +238,44 @@ class SceneParser {
       c.read("display", o.color.display);
       c.read("view", o.color.view);
     }
+    if (n.has("frames")) o.frames = frames(n["frames"]);
+    if (n.has("fps")) {
+      o.fps = n["fps"].number();
+      if (!(o.fps > 0.f && o.fps <= 1000.f))
+        n["fps"].fail(fmt::format("fps must be in (0, 1000], got {}", o.fps));
+    }
+    if (n.has("motion_blur")) o.motionBlur = motionBlur(n["motion_blur"]);
     return o;
+  }
+
+  // {"start": A, "end": B, "step": S}: whole frames; only `start` gives a still's frame.
+  FrameRangeDesc frames(const JsonNode& n) const {
+    n.expectObject("options.frames", {"start", "end", "step"});
+    FrameRangeDesc f;
+    f.start = n.require("start").integer();
+    f.end = f.start;
+    if (n.has("end") && n["end"].integer() < f.start)
+      n["end"].fail(fmt::format("end {} is before start {}", n["end"].integer(), f.start));
+    readInt(n, "end", f.start, f.start + kMaxFrames - 1, f.end);
+    f.endGiven = n.has("end");
+    readInt(n, "step", 1, kMaxFrames, f.step);
+    return f;
+  }
+
+  MotionBlurDesc motionBlur(const JsonNode& n) const {
+    n.expectObject("options.motion_blur", {"enabled", "shutter_open", "shutter_close", "steps"});
+    MotionBlurDesc m;
+    n.read("enabled", m.enabled);
+    n.read("shutter_open", m.shutterOpen);
+    n.read("shutter_close", m.shutterClose);
+    for (const char* key : {"shutter_open", "shutter_close"})
+      if (n.has(key) && std::fabs(n[key].number()) > 1.f)
+        n[key].fail(fmt::format("{} is {} frames from the frame: at most 1", key, n[key].number()));
+    if (m.shutterClose < m.shutterOpen)
+      n.fail(
+          fmt::format("shutter_close {} is before shutter_open {}", m.shutterClose, m.shutterOpen));
+    readInt(n, "steps", 2, kMaxMotionSteps, m.steps);
+    return m;
   }
 
   CameraDesc camera(const JsonNode& n) const {
@@ -467,11 +507,14 @@ class SceneParser {
   }
 
   const JsonSource& source_;
+  const json& root_;  // the source's, or one frame of it (scene_file.cpp)
   const ShaderRegistry& registry_;
   const LightRegistry& lights_;
   SceneRefs refs_;
   const json empty_ = json::object();
 };
+
+}  // namespace
 
 std::string absoluteDirectory(const std::string& directory) {
   std::string dir = fs::absolute(directory.empty() ? "." : directory).lexically_normal().string();
@@ -479,31 +522,26 @@ std::string absoluteDirectory(const std::string& directory) {
   return dir;
 }
 
-}  // namespace
-
-SceneDesc parseSceneText(const std::string& text, const std::string& fileName,
-                         const std::string& directory, const std::vector<std::string>& overrides,
+SceneDesc parseSceneJson(const JsonSource& source, const json& root, const std::string& directory,
                          const ShaderRegistry& shaders, const LightRegistry& lights) {
-  JsonSource source(text, fileName);
-  for (const std::string& o : overrides) source.applyOverride(o);
   std::string dir = absoluteDirectory(directory);
-  SceneDesc scene = SceneParser(source, dir, shaders, lights).parse();
-  scene.file = fileName;
+  SceneDesc scene = SceneParser(source, root, dir, shaders, lights).parse();
+  scene.file = source.fileName();
   scene.directory = dir;
   return scene;
 }
 
+SceneDesc parseSceneText(const std::string& text, const std::string& fileName,
+                         const std::string& directory, const std::vector<std::string>& overrides,
+                         const ShaderRegistry& shaders, const LightRegistry& lights) {
+  SceneFile file(text, fileName, directory, overrides, shaders, lights);
+  return file.at(file.stillFrame());
+}
+
 SceneDesc loadSceneFile(const std::string& path, const std::vector<std::string>& overrides,
                         const ShaderRegistry& shaders, const LightRegistry& lights) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw InputError(SourceLocation{path, "", 0, 0}, "no such scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in.is_open()) throw InputError(SourceLocation{path, "", 0, 0}, "cannot read the scene file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseSceneText(text.str(), path, fs::path(path).parent_path().string(), overrides, shaders,
-                        lights);
+  SceneFile file = SceneFile::load(path, overrides, shaders, lights);
+  return file.at(file.stillFrame());
 }
 
 }  // namespace pf

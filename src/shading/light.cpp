@@ -46,7 +46,7 @@ bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, cons
   const SceneServices& scene = ctx.scene();
   // The shortened distance keeps the light's own geometry (if any) from shadowing.
   if (light.castsShadows && scene.shadowsEnabled() &&
-      scene.occluded(ctx.spawnOrigin(dir), dir, distance * (1.f - 1e-4f)))
+      scene.occluded(ctx.spawnOrigin(dir), dir, distance * (1.f - 1e-4f), ctx.hit.time))
     return false;
   out.color = color;
   out.color.a = 1.f;

@@ -30,6 +30,7 @@ ShadingContext ShadingContext::child(uint64_t sampleId) const {
   c.refractionDepth = refractionDepth;
   c.insideGlossySamples = insideGlossySamples;
   c.insideFinalGather = insideFinalGather;
+  c.hit.time = hit.time;  // a secondary ray flies when its parent did
   return c;
 }
 

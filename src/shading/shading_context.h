@@ -43,8 +43,12 @@ struct SurfacePoint {
   int instance = -1;
   int label = 0;      // the instance's integer label (tag)
   int material = -1;  // index into the scene's materials
-  const Mat4* objectToWorld = nullptr;
-  const Mat4* worldToObject = nullptr;
+  // The instance's transform when the ray met it (identity off an instance): a moving
+  // instance's transform at `time`, so object-space lookups stick to the surface.
+  Mat4 objectToWorld, worldToObject;
+  // When over the shutter the ray that found this point flew: 0 = open, 1 = close
+  // (Embree's ray time). Rays spawned here fly at the same time.
+  float time = 0.5f;
 };
 
 // The result of tracing a secondary ray and shading what it found.
@@ -78,17 +82,19 @@ class SceneServices {
   // the environment. `sampleId` decorrelates the child's sample patterns.
   virtual TraceResult trace(const ShadingContext& from, const Vec3& dir, RayKind kind,
                             float maxDistance, uint64_t sampleId) const = 0;
-  // Nearest hit in (tnear, tfar) from `origin`, no shading. tfar <= 0: unbounded.
-  virtual bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, RayKind kind,
-                     ProbeHit& out) const = 0;
+  // Nearest hit in (tnear, tfar) from `origin`, no shading. tfar <= 0: unbounded. `time`
+  // is the shutter time of the ray (SurfacePoint::time of the point it leaves).
+  virtual bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
+                     RayKind kind, ProbeHit& out) const = 0;
   // Any hit in (0, maxDistance): shadow rays.
-  virtual bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance) const = 0;
+  virtual bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance,
+                        float time) const = 0;
   // Any hit in (tnear, tfar) (tfar <= 0: unbounded), counted as `kind`: probes
   // that need no distance (occlusion without a max distance).
-  virtual bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+  virtual bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
                       RayKind kind) const {
     ProbeHit ignored;
-    return probe(origin, dir, tnear, tfar, kind, ignored);
+    return probe(origin, dir, tnear, tfar, time, kind, ignored);
   }
   // The environment along `dir`: `shader` if given, else the material's, else the scene's.
   virtual Color environment(const ShadingContext& ctx, const Vec3& dir,

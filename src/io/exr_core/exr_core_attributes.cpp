@@ -184,6 +184,8 @@ bool setAll(exr_context_t context, int part, const ImageMetadata& metadata,
     if (!put(name, OIIO::ParamValue(name, value))) return false;
   for (const auto& [name, value] : metadata.matrices)
     if (!put(name, OIIO::ParamValue(name, OIIO::TypeMatrix44, 1, value.getValue()))) return false;
+  for (const auto& [name, value] : metadata.rationals)
+    if (!put(name, OIIO::ParamValue(name, OIIO::TypeRational, 1, value.data()))) return false;
   // OIIO's writer stamps files that have no date with the time of writing; so does this.
   if (!metadata.strings.count("DateTime") && !metadata.strings.count("capDate"))
     return put("DateTime", OIIO::ParamValue("DateTime", nowAsExifDate()));
