@@ -44,6 +44,7 @@ add_subdirectory(src/render)
 add_subdirectory(passes)
 add_subdirectory(src/comp)
 add_subdirectory(src/diff)
+add_subdirectory(src/farm)
 
 if(PASSFORGE_BUILD_TESTS)
   # Test-only shaders and scenes shared by the tests of several rooms.

@@ -6,7 +6,7 @@
 # header from a room the library does not link, so an include that climbs back up fails
 # before anything compiles, naming the file and the line. Tests (*_test*, testing/) may
 # reach further: they are checked by linking, not here.
-set(PF_ROOM_NAMES core io shading scene render passes comp diff cmd)
+set(PF_ROOM_NAMES core io shading scene render passes comp diff farm cmd)
 
 function(pf_room_dir room out)
   if(room STREQUAL "passes")

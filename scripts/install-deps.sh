@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages passforge needs, only those that are missing.
+# --test adds the tools the test suite drives for real (a local Slurm cluster).
 set -euo pipefail
 
 packages=(
@@ -10,6 +11,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openimageio-tools opencolorio-tools python3-imath fonts-dejavu-core time
 )
+if [ "${1:-}" = "--test" ]; then
+  packages+=(slurm-wlm munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

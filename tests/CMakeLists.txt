@@ -11,6 +11,18 @@ foreach(scene ${PF_EXAMPLE_SCENES})
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# passforge merge: each example at 2 and 5 tiles, merged, bit-identical to the whole render.
+foreach(scene ${PF_EXAMPLE_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  foreach(tiles 2 5)
+    add_test(NAME merge_identity_${name}_${tiles}_tiles
+      COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSCENE=${scene}
+              -DTILES=${tiles} -DWORK=${CMAKE_BINARY_DIR}/merge-identity/${name}-${tiles}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/merge_identity.cmake
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endforeach()
+endforeach()
+
 
 # The render command: exit codes and no partial output on failure.
 add_test(NAME render_cli_small_cornell
@@ -73,6 +85,23 @@ foreach(case
             -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_cli.cmake
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# passforge merge refusing tiles that do not make one frame (exit 2, naming the file).
+foreach(case missing_tile overlapping_tile foreign_tile not_a_tile output_is_a_tile)
+  add_test(NAME merge_${case}
+    COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
+            -DWORK=${CMAKE_BINARY_DIR}/test-out/merge/${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/merge_cli.cmake
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
+# passforge farm on a real one-node Slurm cluster (scripts/slurm-local.sh); skipped, with
+# the reason, where Slurm cannot run.
+add_test(NAME farm_on_slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_slurm_test.sh $<TARGET_FILE:passforge>
+          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/farm-slurm)
+set_tests_properties(farm_on_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 500
+                     RUN_SERIAL TRUE)
 
 # Sequences from the command line (docs/cli.md "Sequences").
 foreach(case frames_and_patterns several_frames_need_a_placeholder skip_existing

@@ -2,6 +2,8 @@ add_executable(passforge
   main.cpp
   command.cpp
   render_command.cpp
+  merge_command.cpp
+  farm_command.cpp
   bake_command.cpp
   info_command.cpp
   diff_command.cpp
@@ -10,7 +12,7 @@ add_executable(passforge
   reference_commands.cpp
   passes_command.cpp
 )
-target_link_libraries(passforge PRIVATE pf_passes pf_comp pf_diff)
+target_link_libraries(passforge PRIVATE pf_passes pf_comp pf_diff pf_farm)
 
 if(PASSFORGE_BUILD_TESTS)
   # docs/shader-reference.md is generated from the parameter tables; it must be current

@@ -24,5 +24,7 @@ CommandAction setupBakeCommand(CLI::App& sub);
 CommandAction setupShadersCommand(CLI::App& sub);
 CommandAction setupLightsCommand(CLI::App& sub);
 CommandAction setupPassesCommand(CLI::App& sub);
+CommandAction setupMergeCommand(CLI::App& sub);
+CommandAction setupFarmCommand(CLI::App& sub);
 
 }  // namespace pf

@@ -23,6 +23,10 @@ struct CommandEntry {
 const CommandEntry kCommands[] = {
     {"render", "Render a scene to a multilayer OpenEXR and a preview image",
      pf::setupRenderCommand},
+    {"merge", "Merge the tiles of one frame (render --tile I/N) into the whole frame, bit-exact",
+     pf::setupMergeCommand},
+    {"farm", "Render a shot on a Slurm cluster: submit, status, resume (docs/farm.md)",
+     pf::setupFarmCommand},
     {"bake", "Bake a shader (default: bent normals + occlusion) into an instance's uv texture",
      pf::setupBakeCommand},
     {"info", "Describe an EXR file: parts, layers, channels, compression, metadata",

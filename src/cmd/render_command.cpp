@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "cmd/command.h"
+#include "cmd/render_run.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
@@ -15,6 +16,7 @@
 #include "io/exr_writer.h"
 #include "io/preview_writer.h"
 #include "render/pass_layout.h"
+#include "render/tile_merge.h"
 #include "render/render_job.h"
 #include "render/render_outputs.h"
 #include "render/scene_builder.h"
@@ -27,20 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-struct RenderArgs {
-  std::string scene;
-  std::string output;
-  std::string preview;
-  int threads = 0;
-  std::vector<int> region;
-  std::string resolution;
-  int samples = 0;
-  std::vector<std::string> overrides;
-  std::string frames;        // --frames A-B[xS]
-  std::optional<int> frame;  // --frame N
-  bool skipExisting = false;
-  bool quiet = false;
-};
 
 // "WIDTHxHEIGHT", both whole numbers from 1 to 65536 and nothing else.
 void parseResolution(const std::string& text, int& width, int& height) {
@@ -60,6 +48,13 @@ void parseResolution(const std::string& text, int& width, int& height) {
 // pixel count) judge it exactly as they judge the scene file.
 std::vector<std::string> overridesWithResolution(const RenderArgs& args) {
   std::vector<std::string> overrides = args.overrides;
+  // As an override, --samples is part of the evaluated scene and so of its hash: tiles
+  // rendered with other samples do not merge.
+  if (args.samples != 0) {
+    if (args.samples < 0 || args.samples > 65536)
+      throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
+    overrides.push_back(fmt::format("options.samples={}", args.samples));
+  }
   if (!args.resolution.empty()) {
     int width = 0, height = 0;
     parseResolution(args.resolution, width, height);
@@ -70,11 +65,6 @@ std::vector<std::string> overridesWithResolution(const RenderArgs& args) {
 }
 
 void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
-  if (args.samples != 0) {
-    if (args.samples < 0 || args.samples > 65536)
-      throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
-    desc.options.samples = args.samples;
-  }
   if (!args.output.empty()) desc.outputs.exr = args.output;
   if (!args.preview.empty()) desc.outputs.preview = args.preview;
 }
@@ -166,7 +156,17 @@ class ShotRender {
     options.progress = !args_.quiet;
     if (!args_.region.empty())
       options.region = Region{args_.region[0], args_.region[1], args_.region[2], args_.region[3]};
+    std::string tile;
+    if (!args_.tile.empty()) {
+      int index = 0, count = 0;
+      parseTileSpec(args_.tile, index, count);
+      const Box2i band = tileBand(index, count, desc.options.width, desc.options.height);
+      options.region = Region{band.minX, band.minY, band.maxX, band.maxY};
+      tile = fmt::format("{}/{}", index, count);
+    }
     RenderJobResult result = renderBuiltScene(desc, *built_, options);
+    // What passforge merge checks the tiles of a frame by (with the scene hash and frame).
+    if (!tile.empty()) result.image.metadata.strings["passforge/tile"] = tile;
     for (const std::string& w : result.warnings)
       fmt::print(stderr, "passforge: warning: {}{}\n",
                  sequence ? fmt::format("frame {}: ", frame) : "", w);
@@ -209,6 +209,8 @@ template <typename Error>
   throw Error(fmt::format("frame {}: {}", frame, e.what()));
 }
 
+}  // namespace
+
 int runRender(const RenderArgs& args) {
   // A scene file per frame ('shot.####.json'), or one scene file for every frame.
   const bool scenePerFrame = hasFramePattern(args.scene);
@@ -242,8 +244,6 @@ int runRender(const RenderArgs& args) {
   return 0;
 }
 
-}  // namespace
-
 CommandAction setupRenderCommand(CLI::App& sub) {
   auto args = std::make_shared<RenderArgs>();
   sub.add_option("scene", args->scene,
@@ -262,6 +262,11 @@ CommandAction setupRenderCommand(CLI::App& sub) {
                  "the pixels equal those of the full frame")
       ->expected(4)
       ->type_name("X0 Y0 X1 Y1");
+  sub.add_option("--tile", args->tile,
+                 "Render band I of N (0-based, rows I*H/N to (I+1)*H/N, full width) for "
+                 "passforge merge; the EXR's data window is the band")
+      ->type_name("I/N")
+      ->excludes("--region");
   sub.add_option("--resolution", args->resolution, "Override options.width/height, e.g. 1280x720")
       ->type_name("WxH");
   sub.add_option("--samples", args->samples, "Override options.samples (camera samples per pixel)");

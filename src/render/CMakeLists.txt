@@ -17,6 +17,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   render_stats.cpp
   render_scene.cpp
   scene_builder.cpp
+  tile_merge.cpp
   tile_renderer.cpp
   uv_baker.cpp
   # Lights: one file per type (its table and light), the list of types, the factory.

@@ -185,3 +185,26 @@ TEST(GeneratedMaterials, PhongLiteralsMustNameDeclaredParameters) {
 
 }  // namespace
 }  // namespace pf
+
+namespace pf {
+namespace {
+
+// Tiles rendered on different hosts and builds merge only if every sample pattern is keyed
+// by the same values: a fixed hash of shader node names and a fixed sampler. A change of
+// pattern (a new hash, a new scramble) shows here first.
+TEST(SamplePatterns, NodeIdsAndSampleValuesArePinned) {
+  EXPECT_EQ(shaderNodeIdOf("floor"), 17439032921528767322ull);
+  EXPECT_EQ(shaderNodeIdOf("passforge_default"), 5037436390917734306ull);
+  const SampleKey key =
+      SampleKey::forPixel(3, 5).with(shaderNodeIdOf("floor")).with(SamplePurpose::Glossy);
+  const Vec2 a = sample2D(key, 0), b = sample2D(key, 7);
+  EXPECT_EQ(a.x, 0x1.02e9aap-2f);
+  EXPECT_EQ(a.y, 0x1.b5923ep-3f);
+  EXPECT_EQ(b.x, 0x1.d7a0ecp-1f);
+  EXPECT_EQ(b.y, 0x1.2645c4p-1f);
+  EXPECT_EQ(sample1D(SampleKey::forPixel(0, 0).with(SamplePurpose::ShutterTime), 3),
+            0x1.e86e2ep-2f);
+}
+
+}  // namespace
+}  // namespace pf

@@ -20,10 +20,6 @@ namespace fs = std::filesystem;
 // Colors in MTL files are linear with Rec.709 primaries.
 constexpr const char* kMtlColorSpace = "Linear Rec.709 (sRGB)";
 
-uint64_t nodeIdOf(const std::string& name) {
-  return mixBits(std::hash<std::string>{}(name) ^ 0x6a09e667f3bcc908ull);
-}
-
 std::string resolvePath(const SceneDesc& desc, const std::string& file) {
   fs::path p(file);
   return p.is_absolute() ? file : (fs::path(desc.directory) / p).lexically_normal().string();
@@ -184,7 +180,7 @@ class ShotBuilder::Impl {
       } catch (const InputError& e) {
         throw InputError(s.where, std::string("shader '") + s.name + "': " + e.what());
       }
-      shader->setIdentity(s.name, nodeIdOf(s.name));
+      shader->setIdentity(s.name, shaderNodeIdOf(s.name));
       const Shader* built = scene_->addShader(std::move(shader));
       shaders_[s.name] = built;
       return built;
@@ -217,7 +213,7 @@ class ShotBuilder::Impl {
          {"exponent", ParamValue::ofScalar(exponent)},
          {"mode", ParamValue::ofInteger(4)}});  // the instance's (or every) light
     auto shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
-    shader->setIdentity(name, nodeIdOf(name));
+    shader->setIdentity(name, shaderNodeIdOf(name));
     return scene_->addShader(std::move(shader));
   }
 
@@ -334,6 +330,10 @@ void ShotBuilder::Impl::buildLights() {
     scene_->addLight(createLight(l, ctx));
   }
   scene_->setLightGroups(std::move(groups));
+}
+
+uint64_t shaderNodeIdOf(const std::string& name) {
+  return mixBits(hashBytes(name) ^ 0x6a09e667f3bcc908ull);
 }
 
 std::vector<std::string> lightGroupNames(const SceneDesc& desc) {

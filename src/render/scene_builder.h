@@ -41,6 +41,10 @@ class ShotBuilder {
   std::unique_ptr<Impl> impl_;
 };
 
+// The id a shader node's sample patterns are keyed by: a fixed hash of its name (FNV-1a,
+// not std::hash), so tiles rendered on different hosts and builds merge exactly.
+uint64_t shaderNodeIdOf(const std::string& name);
+
 // The light-group names of a scene in index order: the outputs' explicit list,
 // else every group a light names; lights without a group then form "default".
 std::vector<std::string> lightGroupNames(const SceneDesc& desc);
