@@ -16,6 +16,7 @@
 
 #include "core/atomic_output.h"
 #include "core/error.h"
+#include "io/exr_strip_writer.h"
 #include "io/exr_writer_internal.h"
 #include "io/oiio_windows.h"
 
@@ -251,6 +252,33 @@ std::string writeParts(const std::string& tempPath, const RenderImage& image,
   return "";
 }
 
+// A single-part file goes through the strip writer comp uses: OpenEXRCore + libdeflate for
+// none/zip/zips (about twice OIIO's speed), OIIO for the other compressions.
+void writeSinglePart(const std::string& path, const RenderImage& image, const PartPlan& part) {
+  ExrStripSpec spec;
+  spec.dataWindow = image.dataWindow;
+  spec.displayWindow = image.displayWindow;
+  for (const ImageLayer* layer : part.layers)
+    for (size_t c = 0; c < layer->channels.size(); ++c) {
+      spec.channelNames.push_back(layer->exrChannelName(c));
+      spec.channelTypes.push_back(writtenType(*layer));
+    }
+  spec.compression = part.compression;
+  spec.metadata = image.metadata;
+  // The writer's own attributes win over same-named caller metadata, as in partSpec.
+  spec.metadata.strings["passforge/passes"] = passesJson(image);
+  if (!part.colorInteropId.empty()) spec.metadata.strings["colorInteropID"] = part.colorInteropId;
+  ExrStripWriter writer(path, spec);
+  std::vector<float> strip;
+  const int channels = static_cast<int>(spec.channelNames.size());
+  for (int y0 = 0; y0 < image.dataWindow.height(); y0 += kStripRows) {
+    const int y1 = std::min(y0 + kStripRows, image.dataWindow.height());
+    fillStrip(image, part, channels, y0, y1, strip);
+    writer.writeRows(y0, y1, strip.data());
+  }
+  writer.commit();
+}
+
 }  // namespace
 
 bool isLossyCompression(const std::string& compression) {
@@ -283,6 +311,10 @@ void writeExrAtomically(const std::string& path, const RenderImage& image,
   validateCompression(options.compression);
   validateImage(image);
   std::vector<PartPlan> plans = planParts(image, options);
+  if (plans.size() == 1 && !afterPart) {
+    writeSinglePart(path, image, plans.front());
+    return;
+  }
 
   AtomicOutput output(path, ".exr");  // checks the destination before anything is written
   const std::string error = writeParts(output.tempPath(), image, plans, afterPart);
