@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages passforge needs, only those that are missing.
-# --test adds the tools the test suite drives for real (a local Slurm cluster).
+# Without arguments: what building and running passforge needs (the quickstart). --test adds
+# what the test suite and benchmarks need: GoogleTest, Google Benchmark, the OIIO/OCIO
+# command-line tools the tests compare against, and a local Slurm cluster.
 set -euo pipefail
 
 packages=(
@@ -8,11 +10,11 @@ packages=(
   libembree-dev libopenimageio-dev libopencolorio-dev libopenexr-dev libtbb-dev
   libdeflate-dev
   libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  openimageio-tools opencolorio-tools python3-imath fonts-dejavu-core time
+  python3-imath fonts-dejavu-core
 )
 if [ "${1:-}" = "--test" ]; then
-  packages+=(slurm-wlm munge)
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev openimageio-tools opencolorio-tools time
+             slurm-wlm munge)
 fi
 
 missing=()

@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh --target passforge
+# Only the tool: the tests and benchmarks are the test command's (scripts/test.sh).
+bash scripts/build.sh --target passforge -DPASSFORGE_BUILD_TESTS=OFF -DPASSFORGE_BUILD_BENCH=OFF
 mkdir -p out
 ./build/src/cmd/passforge render examples/cornell.json -o out/cornell.exr
 ./build/src/cmd/passforge info out/cornell.exr

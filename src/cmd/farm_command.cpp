@@ -132,6 +132,7 @@ void submitPlan(FarmJob& job, const FarmPlan& plan, Scheduler& scheduler, bool d
   fmt::print("submitted: render job {} ({} tasks), {} merge jobs{}\n",
              sub.renderJob.empty() ? "-" : sub.renderJob, sub.renderTasks.size(),
              sub.mergeJobs.size(), plan.empty() ? " (nothing left to do)" : "");
+  for (const auto& [frame, id] : sub.mergeJobs) fmt::print("merge job {}: frame {}\n", id, frame);
 }
 
 int runSubmit(const FarmArgs& args) {
