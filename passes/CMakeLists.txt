@@ -14,11 +14,13 @@ pf_add_room(passes ROOMS render scene shading io core SOURCES
   mib_glossy_reflection.cpp
   mib_glossy_refraction.cpp
   passforge_environment.cpp
+  passforge_emitter.cpp
   mib_amb_occlusion.cpp
   mib_fg_occlusion.cpp
   mib_bent_normal_env.cpp
 )
 pf_add_test(passes_test LINKS pf_passes SOURCES
+  emitter_test.cpp
   illumination_test.cpp
   shaders_doc_test.cpp
   texture_lookup_test.cpp

@@ -20,6 +20,7 @@ const ShaderRegistry& builtinShaders() {
       &mibGlossyReflectionType(),
       &mibGlossyRefractionType(),
       &passforgeEnvironmentType(),
+      &passforgeEmitterType(),
       &mibAmbOcclusionType(),
       &mibFgOcclusionType(),
       &mibBentNormalEnvType(),

@@ -9,6 +9,6 @@ namespace pf {
 const ShaderType &mibIllumLambertType(), &mibIllumPhongType(), &mibIllumWardType(),
     &mibIllumWardDerivType(), &mibIllumCookTorrType(), &mibIllumBlinnType(), &textureLookupType(),
     &mibGlossyReflectionType(), &mibGlossyRefractionType(), &passforgeEnvironmentType(),
-    &mibAmbOcclusionType(), &mibFgOcclusionType(), &mibBentNormalEnvType();
+    &mibAmbOcclusionType(), &mibFgOcclusionType(), &mibBentNormalEnvType(), &passforgeEmitterType();
 
 }  // namespace pf

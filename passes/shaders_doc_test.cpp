@@ -80,8 +80,9 @@ TEST(ShaderTables, DefaultsAreWithinTheirOwnChoicesAndRanges) {
       if (!constraintText(p).empty()) ++constrained;
     }
   // passforge_environment.type, texture_lookup wrap/filter/projection,
-  // mib_amb_occlusion samples/output_mode, mib_bent_normal_env coordinate_space/env_samples.
-  EXPECT_EQ(constrained, 8);
+  // mib_amb_occlusion samples/output_mode, mib_bent_normal_env coordinate_space/env_samples,
+  // passforge_emitter intensity.
+  EXPECT_EQ(constrained, 9);
   const ParamDecl* type = builtinShaders().find("passforge_environment")->findParam("type");
   EXPECT_EQ(type->choices, environmentTypes());
 }

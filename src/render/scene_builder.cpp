@@ -217,6 +217,20 @@ class ShotBuilder::Impl {
     return scene_->addShader(std::move(shader));
   }
 
+  // A generated passforge_emitter glowing `emission` over `base` (MTL Ke).
+  const Shader* makeEmitter(const std::string& name, const Color& emission, const Shader* base) {
+    const ShaderType* type = registry_.find("passforge_emitter");
+    if (!type) return base;  // a registry without it (a test's) renders no glow
+    std::vector<Input> inputs = literalInputs(
+        type->params,
+        {{"emission", ParamValue::ofColor(emission.r, emission.g, emission.b, emission.a)}});
+    for (size_t k = 0; k < type->params.size(); ++k)
+      if (type->params[k].name == "base") inputs[k].link = base;
+    auto shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
+    shader->setIdentity(name, shaderNodeIdOf(name));
+    return scene_->addShader(std::move(shader));
+  }
+
   void buildMaterials() {
     for (const MaterialDesc& m : desc_->materials) {
       RenderMaterial rm{m.name, shaderNamed(m.surface), shaderNamed(m.environment)};
@@ -263,10 +277,12 @@ class ShotBuilder::Impl {
       std::vector<int> mats;
       for (const ObjMaterial& om : scene_->object(static_cast<int>(k)).mesh.materials) {
         std::string name = desc_->objects[k].name + "/" + om.name;
-        const Shader* phong =
+        const Shader* surface =
             makePhong(name, mtlToWorking->apply(om.ambient), mtlToWorking->apply(om.diffuse),
                       mtlToWorking->apply(om.specular), om.exponent);
-        mats.push_back(scene_->addMaterial(RenderMaterial{name, phong, nullptr}));
+        if (!om.emission.isBlack())
+          surface = makeEmitter(name + "/Ke", mtlToWorking->apply(om.emission), surface);
+        mats.push_back(scene_->addMaterial(RenderMaterial{name, surface, nullptr}));
       }
       objectMaterials_.push_back(std::move(mats));
     }

@@ -16,6 +16,7 @@ struct ObjMaterial {
   Color diffuse{0.8f, 0.8f, 0.8f, 1.f};  // Kd
   Color specular{0.f, 0.f, 0.f, 1.f};    // Ks
   float exponent = 10.f;                 // Ns
+  Color emission{0.f, 0.f, 0.f, 1.f};    // Ke: the surface glows (passforge_emitter)
 };
 
 struct TriangleMesh {

@@ -93,6 +93,7 @@ TriangleMesh loadObj(const std::string& path) {
     om.ambient = toColor(m.ambient);
     om.diffuse = toColor(m.diffuse);
     om.specular = toColor(m.specular);
+    om.emission = toColor(m.emission);
     om.exponent = m.shininess > 0.f ? m.shininess : 1.f;
     mesh.materials.push_back(om);
   }
