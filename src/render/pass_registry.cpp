@@ -73,8 +73,9 @@ const std::vector<PassDef>& builtinPasses() {
        .defaultType = PixelType::Float,
        .source = S::Term,
        .term = Term::Emission,
-       .doc = "the result of a material that is not an illumination/glossy shader (a texture or "
-              "`mib_amb_occlusion` used as the material)"},
+       .doc = "what glows: `passforge_emitter` (MTL `Ke`), and the result of a material that is "
+              "not an illumination/glossy shader (a texture or `mib_amb_occlusion` used as the "
+              "material)"},
       {.name = "background",
        .channels = kRgb,
        .passClass = PassClass::Lighting,
