@@ -225,3 +225,39 @@ TEST(ShotBuilder, LaterFramesEqualAFreshBuild) {
 
 }  // namespace
 }  // namespace pf
+
+namespace pf {
+namespace {
+
+TEST(ShotBuilder, BlurredFramesUpdatedPastTheLastKeyEqualFreshBuilds) {
+  // Moving until frame 3, so blurred through frame 3 (its shutter opens at 2.75) and still
+  // at frame 4: by update, the instance's time steps go from 3 to 1 and the camera's
+  // shutter cameras away.
+  SceneFile shot = shotOf(R"({"options": {"width": 24, "height": 16, "samples": 4,
+      "motion_blur": {"enabled": true}},
+    "camera": {"eye": {"keys": [[1, [0, 1, 4]], [3, [0.5, 1, 4]]]}, "target": [0, 0.5, 0]},
+    "lights": [{"name": "key", "type": "point", "position": [1, 3, 2]}],
+    "objects": [{"name": "ball", "type": "sphere", "radius": 0.5},
+                {"name": "floor", "type": "quad", "size": [6, 6]}],
+    "instances": [{"name": "ball", "object": "ball", "transform":
+                    {"rotate": {"keys": [[1, [0, 0, 0]], [3, [0, 90, 0]]]},
+                     "translate": {"keys": [[1, [-1, 0.5, 0]], [3, [1, 0.5, 0]]]}}},
+                  {"name": "floor", "object": "floor"}],
+    "outputs": {"passes": ["beauty", "lighting", "data", "motion"]}})");
+  ShotBuilder builder(builtinShaders());
+  SceneDesc first = shot.at(1);
+  BuiltScene built = builder.build(first, frameMotion(shot, first, true));
+  for (int frame : {2, 3, 4}) {
+    SceneDesc desc = shot.at(frame);
+    builder.update(built, desc, frameMotion(shot, desc, true), false);
+    EXPECT_EQ(built.scene->motionBlurred(), frame < 4) << frame;  // 3 opens at 2.75
+    RenderImage updated = renderBuiltScene(desc, built, {}).image;
+    RenderImage fresh = renderFrame(shot, frame);
+    for (size_t i = 0; i < fresh.layers.size(); ++i)
+      EXPECT_TRUE(bitIdentical(updated.layers[i].pixels, fresh.layers[i].pixels))
+          << "frame " << frame << " " << fresh.layers[i].name;
+  }
+}
+
+}  // namespace
+}  // namespace pf
