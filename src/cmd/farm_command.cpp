@@ -59,15 +59,12 @@ std::string selfPath() {
 // The evaluated scene of every frame, checked before anything is submitted: a bad scene
 // fails here (exit 2), not on the farm.
 void evaluateFrames(FarmJob& job) {
-  std::vector<std::string> overrides = job.overrides;
-  if (!job.resolution.empty()) {
-    const size_t x = job.resolution.find_first_of("xX");
-    if (x == std::string::npos)
-      throw InputError("--resolution '" + job.resolution + "' is not WIDTHxHEIGHT");
-    overrides.push_back("options.width=" + job.resolution.substr(0, x));
-    overrides.push_back("options.height=" + job.resolution.substr(x + 1));
-  }
-  if (job.samples != 0) overrides.push_back(fmt::format("options.samples={}", job.samples));
+  // The same overrides the tasks' renders apply (render_run.h), checked the same way.
+  RenderArgs render;
+  render.overrides = job.overrides;
+  render.resolution = job.resolution;
+  render.samples = job.samples;
+  const std::vector<std::string> overrides = renderOverrides(render);
   const bool perFrame = hasFramePattern(job.scene);
   std::optional<SceneFile> shared;
   if (!perFrame)

@@ -16,10 +16,10 @@
 #include "io/exr_writer.h"
 #include "io/preview_writer.h"
 #include "render/pass_layout.h"
-#include "render/tile_merge.h"
 #include "render/render_job.h"
 #include "render/render_outputs.h"
 #include "render/scene_builder.h"
+#include "render/tile_merge.h"
 #include "scene/frame_motion.h"
 #include "scene/scene_file.h"
 
@@ -28,7 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
 
 // "WIDTHxHEIGHT", both whole numbers from 1 to 65536 and nothing else.
 void parseResolution(const std::string& text, int& width, int& height) {
@@ -42,26 +41,6 @@ void parseResolution(const std::string& text, int& width, int& height) {
   if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), width) ||
       !whole(std::string_view(text).substr(x + 1), height))
     throw InputError("--resolution '" + text + "' is not WIDTHxHEIGHT with sizes from 1 to 65536");
-}
-
-// --resolution becomes options.width/height overrides, so the scene's own limits (the
-// pixel count) judge it exactly as they judge the scene file.
-std::vector<std::string> overridesWithResolution(const RenderArgs& args) {
-  std::vector<std::string> overrides = args.overrides;
-  // As an override, --samples is part of the evaluated scene and so of its hash: tiles
-  // rendered with other samples do not merge.
-  if (args.samples != 0) {
-    if (args.samples < 0 || args.samples > 65536)
-      throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
-    overrides.push_back(fmt::format("options.samples={}", args.samples));
-  }
-  if (!args.resolution.empty()) {
-    int width = 0, height = 0;
-    parseResolution(args.resolution, width, height);
-    overrides.push_back(fmt::format("options.width={}", width));
-    overrides.push_back(fmt::format("options.height={}", height));
-  }
-  return overrides;
 }
 
 void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
@@ -200,7 +179,7 @@ class ShotRender {
 
 SceneFile loadScene(const std::string& path, const RenderArgs& args) {
   checkInputFile(path, "scene file", kMaxSceneFileBytes);  // not /dev/zero, not 40 GB
-  return SceneFile::load(path, overridesWithResolution(args), builtinShaders(), builtinLights());
+  return SceneFile::load(path, renderOverrides(args), builtinShaders(), builtinLights());
 }
 
 // The error of one frame of several, naming it.
@@ -210,6 +189,26 @@ template <typename Error>
 }
 
 }  // namespace
+
+// --resolution becomes options.width/height overrides, so the scene's own limits (the
+// pixel count) judge it exactly as they judge the scene file.
+std::vector<std::string> renderOverrides(const RenderArgs& args) {
+  std::vector<std::string> overrides = args.overrides;
+  // As an override, --samples is part of the evaluated scene and so of its hash: tiles
+  // rendered with other samples do not merge.
+  if (args.samples != 0) {
+    if (args.samples < 0 || args.samples > 65536)
+      throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
+    overrides.push_back(fmt::format("options.samples={}", args.samples));
+  }
+  if (!args.resolution.empty()) {
+    int width = 0, height = 0;
+    parseResolution(args.resolution, width, height);
+    overrides.push_back(fmt::format("options.width={}", width));
+    overrides.push_back(fmt::format("options.height={}", height));
+  }
+  return overrides;
+}
 
 int runRender(const RenderArgs& args) {
   // A scene file per frame ('shot.####.json'), or one scene file for every frame.

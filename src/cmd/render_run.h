@@ -24,6 +24,11 @@ struct RenderArgs {
   bool quiet = false;
 };
 
+// The scene overrides a render applies: --set, then --samples and --resolution as
+// options.* overrides (so they are part of the scene hash and judged like the file).
+// Throws InputError for a malformed --resolution or --samples.
+std::vector<std::string> renderOverrides(const RenderArgs& args);
+
 // Renders what `args` asks for (a still, a frame, a sequence, a tile); returns the exit code.
 // Throws InputError / RuntimeError like every command.
 int runRender(const RenderArgs& args);

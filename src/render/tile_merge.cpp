@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/json_source.h"
 #include "io/exr_reader.h"
 #include "io/layer_class.h"
 
@@ -98,15 +99,27 @@ void checkCoverage(const std::vector<Tile>& tiles, const Box2i& frame) {
   int64_t covered = 0;
   for (const Tile& t : tiles) covered += t.region.area();
   if (covered == frame.area()) return;
-  // Name the first rows that lack pixels (tiles are bands, so usually whole rows).
-  std::vector<int64_t> rowPixels(static_cast<size_t>(frame.height()), 0);
-  for (const Tile& t : tiles)
-    for (int y = t.region.minY; y < t.region.maxY; ++y)
-      rowPixels[static_cast<size_t>(y - frame.minY)] += t.region.width();
-  int y0 = 0;
-  while (rowPixels[static_cast<size_t>(y0)] == frame.width()) ++y0;
-  int y1 = y0;
-  while (y1 + 1 < frame.height() && rowPixels[static_cast<size_t>(y1 + 1)] < frame.width()) ++y1;
+  // Name the first rows that lack pixels. Rows are swept between the tiles' edges, never
+  // one by one: the display window comes from a file and may be huge.
+  std::vector<int> edges{frame.minY, frame.maxY};
+  for (const Tile& t : tiles) edges.insert(edges.end(), {t.region.minY, t.region.maxY});
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  auto rowPixels = [&](int y) {
+    int64_t n = 0;
+    for (const Tile& t : tiles)
+      if (y >= t.region.minY && y < t.region.maxY) n += t.region.width();
+    return n;
+  };
+  int y0 = frame.minY, y1 = frame.minY;
+  for (size_t k = 0; k + 1 < edges.size(); ++k)
+    if (rowPixels(edges[k]) < frame.width()) {
+      y0 = edges[k];
+      y1 = edges[k + 1] - 1;
+      while (k + 2 < edges.size() && rowPixels(edges[k + 1]) < frame.width())
+        y1 = edges[++k + 1] - 1;
+      break;
+    }
   std::vector<int> present;
   for (const Tile& t : tiles) present.push_back(t.index);
   std::sort(present.begin(), present.end());
@@ -119,8 +132,7 @@ void checkCoverage(const std::vector<Tile>& tiles, const Box2i& frame) {
     missing += (missing.empty() ? "" : ", ") + std::to_string(i);
   }
   throw InputError(fmt::format(
-      "the tiles do not cover the frame: rows {}-{} are missing{} ({} of {} tiles given)",
-      frame.minY + y0, frame.minY + y1,
+      "the tiles do not cover the frame: rows {}-{} are missing{} ({} of {} tiles given)", y0, y1,
       missing.empty() ? ""
                       : " (tile " + missing + " of " + std::to_string(tiles.front().count) + ")",
       tiles.size(), tiles.front().count));
@@ -134,12 +146,24 @@ std::vector<ImageLayer> frameLayers(const Tile& first, const Box2i& frame) {
     throw InputError(first.path + ": no passforge/passes attribute to rebuild the frame from");
   std::vector<ImageLayer> layers;
   for (const nlohmann::json& p : passes) {
+    if (!p.is_object() || !p.value("name", nlohmann::json()).is_string() ||
+        !p.value("channels", nlohmann::json()).is_array())
+      throw InputError(first.path + ": malformed passforge/passes entry " + jsonExcerpt(p));
     ImageLayer layer;
     layer.name = p.value("name", "");
     const LayerInfo* info = first.file->findLayer(layer.name);
     if (!info) throw InputError(first.path + ": no layer '" + layer.name + "' for its pass list");
-    layer.channels = p.value("channels", std::vector<std::string>{});
-    layer.type = p.value("type", "float") == "half" ? PixelType::Half : PixelType::Float;
+    for (const nlohmann::json& c : p["channels"])
+      if (!c.is_string())
+        throw InputError(first.path + ": malformed passforge/passes entry " + jsonExcerpt(p));
+    layer.channels = p["channels"].get<std::vector<std::string>>();
+    // Every channel the list names must be in the file before the frame is allocated.
+    for (const std::string& c : layer.channels)
+      if (std::none_of(info->channels.begin(), info->channels.end(),
+                       [&](const ChannelInfo& ch) { return ch.shortName == c; }))
+        throw InputError(first.path + ": layer '" + layer.name + "' has no channel " + c);
+    layer.type =
+        p.value("type", nlohmann::json("float")) == "half" ? PixelType::Half : PixelType::Float;
     layer.passClass = info->passClass;
     layer.pixels.assign(static_cast<size_t>(frame.area()) * layer.channels.size(), 0.f);
     layers.push_back(std::move(layer));
