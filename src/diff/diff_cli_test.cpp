@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -152,6 +154,32 @@ TEST_F(DiffCli, UpdateRefusesToCreateAReferenceFromAnUnreadableFile) {
                 .code,
             0);
   EXPECT_EQ(slurp(dir.file("missing-ref.exr")), whole);
+}
+
+// issue #15: a header declaring a 655841x418 data window over a file of a few KB made diff
+// and sheet run for minutes and map 15 GB. Both now refuse it at once, naming the file and
+// the window, and write nothing.
+TEST_F(DiffCli, HugeDeclaredWindowIsRefusedAtOnceByDiffAndSheet) {
+  difftest::write(dir.file("base.exr"), difftest::makeRender(16, 418));
+  std::string bytes = slurp(dir.file("base.exr"));
+  const std::string key("dataWindow\0box2i\0", 17);
+  const size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const int32_t maxX = 655840;
+  std::memcpy(&bytes[at + key.size() + 4 + 8], &maxX, 4);
+  const std::string hostile = dir.file("hostile.exr");
+  std::ofstream(hostile, std::ios::binary) << bytes;
+
+  const auto start = std::chrono::steady_clock::now();
+  ProcessResult r = passforge("diff " + hostile + " " + hostile);
+  EXPECT_EQ(r.code, 4) << r.out << r.err;
+  EXPECT_NE(r.err.find(hostile), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("655841x418"), std::string::npos) << r.err;
+  r = passforge("sheet " + hostile + " -o " + dir.file("sheet.png"));
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("655841x418"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("sheet.png")));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ pf_add_room(io ROOMS core SOURCES
   preview_writer.cpp
   exr_writer.cpp
   exr_reader.cpp
+  exr_header_check.cpp
   exr_describe.cpp
   texture_cache.cpp
   exr_strip_writer.cpp
@@ -26,6 +27,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   color_test.cpp
   exr_writer_test.cpp
   exr_reader_test.cpp
+  exr_header_check_test.cpp
   exr_describe_test.cpp
   layer_class_test.cpp
   id_palette_test.cpp

@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "io/exr_core/exr_core_scanlines.h"
 #include "io/exr_core/fast_path.h"
+#include "io/exr_header_check.h"
 #include "io/layer_class.h"
 
 namespace pf {
@@ -407,6 +408,8 @@ std::unique_ptr<ExrFile> ExrFile::open(const std::string& path) {
     throw RuntimeError(fmt::format("cannot open EXR '{}': no such file", path));
   if (!fs::is_regular_file(path, ec))
     throw RuntimeError(fmt::format("cannot open EXR '{}': not a regular file", path));
+  // Before OpenImageIO or OpenEXRCore allocate anything the header declares.
+  checkExrFile(path, maxImageMemoryBytes());
   return std::make_unique<ExrFileImpl>(path, openInput(path));
 }
 

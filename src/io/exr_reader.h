@@ -55,7 +55,10 @@ struct PartInfo {
 
 class ExrFile {
  public:
-  // Throws RuntimeError naming the file when it is missing, truncated or not an EXR.
+  // Throws RuntimeError naming the file when it is missing, truncated or not an EXR, when
+  // its header or chunk table promises more than the file holds, when a part is deep or
+  // subsampled, or when a part decodes to more than the image-memory limit
+  // (io/exr_header_check.h; checked before any reader allocates for the header).
   static std::unique_ptr<ExrFile> open(const std::string& path);
   virtual ~ExrFile() = default;
 

@@ -1,0 +1,44 @@
+// Checks an EXR's header and chunk table against the file itself and a memory budget
+// before any reader (OpenImageIO, OpenEXRCore) allocates for it. A header may declare any
+// data window; only the file can say whether the pixels are really there. Limits and
+// messages: docs/reliability.md ("EXR header limits").
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace pf {
+
+// The environment variable that raises (or lowers) the image-memory budget, in GiB.
+inline constexpr const char* kMaxImageMemoryVariable = "PASSFORGE_MAX_IMAGE_MEMORY";
+// The default budget: the decoded size (every channel as 32-bit float) of one part.
+inline constexpr uint64_t kDefaultMaxImageBytes = uint64_t(16) << 30;
+
+// The budget in bytes: PASSFORGE_MAX_IMAGE_MEMORY (GiB, e.g. "64" or "0.5") when set, else
+// kDefaultMaxImageBytes. Throws RuntimeError naming the variable for a value that is not a
+// positive number.
+uint64_t maxImageMemoryBytes();
+
+// What the check found, for tests and messages.
+struct ExrHeaderSummary {
+  int parts = 0;
+  uint64_t chunks = 0;          // offset-table entries over all parts
+  uint64_t decodedBytes = 0;    // the largest part, every channel as float
+  uint64_t headerBytes = 0;     // magic, version and headers, up to the first offset table
+};
+
+// Reads the header(s) and offset tables of the EXR at `path` and throws RuntimeError naming
+// the file (and the part, data window and limit) when: it is not an EXR of version 2; an
+// attribute runs past the end of the file; a part is deep or has a subsampled channel
+// (luminance/chroma images); a data window is empty, inverted or wider than 2^31; the
+// chunk count does not match the data window (or the part's chunkCount attribute); an
+// offset-table entry points outside the file or at a chunk of another part or row, or a
+// chunk runs past the end of the file; or a part's decoded size exceeds `maxImageBytes`.
+ExrHeaderSummary checkExrFile(const std::string& path, uint64_t maxImageBytes);
+
+// The same over bytes in memory; `name` stands for the file in messages (for fuzzing).
+ExrHeaderSummary checkExrBytes(const std::string& name, const uint8_t* data, size_t size,
+                               uint64_t maxImageBytes);
+
+}  // namespace pf
