@@ -12,6 +12,10 @@ endif()
 option(PASSFORGE_BUILD_TESTS "Build the test suite" ON)
 option(PASSFORGE_BUILD_BENCH "Build the benchmarks" ON)
 option(PASSFORGE_WERROR "Treat warnings as errors" OFF)
+# Sanitizers for every target, e.g. -DPASSFORGE_SANITIZE=address,undefined (scripts/test-sanitized.sh,
+# docs/reliability.md). Undefined behaviour aborts instead of printing and going on, so it fails tests.
+set(PASSFORGE_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+option(PASSFORGE_FUZZ "Build the fuzz targets with libFuzzer (clang only; fuzz/README.md)" OFF)
 
 include(cmake/Dependencies.cmake)
 
@@ -22,6 +26,18 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(PASSFORGE_WERROR)
   add_compile_options(-Werror)
+endif()
+if(PASSFORGE_SANITIZE)
+  add_compile_options(-fsanitize=${PASSFORGE_SANITIZE} -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=${PASSFORGE_SANITIZE})
+endif()
+if(PASSFORGE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PASSFORGE_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every library gets coverage instrumentation; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Where the read-only shared data lives (scenes, textures, envmaps).
@@ -58,6 +74,10 @@ add_subdirectory(src/cmd)
 
 if(PASSFORGE_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+# Fuzz targets: libFuzzer binaries with PASSFORGE_FUZZ, else corpus-replay tests (fuzz/README.md).
+if(PASSFORGE_FUZZ OR PASSFORGE_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 if(PASSFORGE_BUILD_BENCH)
   add_subdirectory(bench)

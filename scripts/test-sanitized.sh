@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer (GCC) into build-asan/
+# and runs the test suite there. Any report fails its test: UB aborts, ASan aborts, leaks fail.
+# Usage: scripts/test-sanitized.sh            the whole suite (~40 min on 2 cores, cold ccache)
+#        scripts/test-sanitized.sh --corpus   only the fuzz-corpus replays and the bad-input
+#                                             corpora (what CI runs; docs/reliability.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=all
+case "${1:-}" in
+  "") ;;
+  --corpus) mode=corpus ;;
+  *) echo "usage: $0 [--corpus]" >&2; exit 2 ;;
+esac
+
+bash scripts/install-deps.sh
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DPASSFORGE_WERROR=ON \
+  -DPASSFORGE_SANITIZE=address,undefined -DPASSFORGE_BUILD_BENCH=OFF "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG"  # -O1: as ASan recommends; compiles faster than -O3
+
+# Reports name our files; leaks in third-party libraries are suppressed (each explained in
+# scripts/sanitizers/lsan.supp).
+supp="$(pwd)/scripts/sanitizers"
+export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+
+if [ "$mode" = corpus ]; then
+  targets=(bad_input_corpus fuzz_scene fuzz_obj fuzz_recipe fuzz_thresholds fuzz_exr passforge)
+  cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500 -L 'fuzz-replay|bad-input'
+else
+  cmake --build build-asan -j "$(nproc)"
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500
+fi
