@@ -59,6 +59,9 @@ pf_add_test(image_test LINKS pf_passes SOURCES
 # The regression suite: example renders against committed references (docs/diff.md).
 add_subdirectory(regression)
 
+# The bad-input corpora: hundreds of damaged EXRs, OBJs, scenes, recipes and thresholds.
+add_subdirectory(bad_input)
+
 # comp --verbose says where the EXR fast path was left for OpenImageIO (a dwab render).
 add_test(NAME comp_cli_verbose_names_fast_path_fallbacks
   COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && \"$1\" render examples/cornell.json --resolution 16x12 --samples 1 --quiet --preview none --set outputs.compression=dwab -o \"$2/in.exr\" && \"$1\" comp \"$2/in.exr\" --verbose -q -o \"$2/out.exr\" 2>&1"
