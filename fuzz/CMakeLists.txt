@@ -28,6 +28,7 @@ foreach(i RANGE 0 ${last} 2)
     add_test(NAME fuzz_replay_${name} COMMAND ${target} ${corpus}
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(fuzz_replay_${name} PROPERTIES
-      PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs without a crash" LABELS fuzz-replay)
+      PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs without a crash" LABELS fuzz-replay
+      TIMEOUT 300)  # a reproducer of a hang fails by timeout
   endif()
 endforeach()

@@ -197,8 +197,9 @@ std::optional<std::string> JsonSource::indexPositions() {
       ++i;
     } else if (c == ':' || std::isspace(static_cast<unsigned char>(c))) {
       ++i;
-    } else {  // a number or a literal
+    } else {  // a number or a literal (or a stray byte after a NUL, where nlohmann stops)
       beginValue(i);
+      ++i;  // always advance: a lone '/' used to loop here forever
       while (i < n && std::string_view(",:[]{}/\" \t\r\n").find(t[i]) == std::string_view::npos)
         ++i;
     }

@@ -12,3 +12,11 @@ foreach(kind exr exr-diff obj scene recipe thresholds)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(bad_input_${kind} PROPERTIES LABELS bad-input TIMEOUT 1200)
 endforeach()
+
+# Found by fuzz_recipe and fuzz_scene: nlohmann stops at a NUL byte, and the located JSON
+# reader then looped forever on a lone '/' after it. The render must end, with exit 2.
+add_test(NAME bad_input_json_nul_then_slash_ends
+  COMMAND sh -c "printf '{}\\000 / x' > \"$2\" && \"$1\" render \"$2\" -o \"$2.exr\"; code=$?; test $code -eq 2 && test ! -e \"$2.exr\" || echo WRONG-EXIT-OR-FILE $code"
+          sh $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/bad-input-nul.json)
+set_tests_properties(bad_input_json_nul_then_slash_ends PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "passforge: error: " FAIL_REGULAR_EXPRESSION "WRONG-EXIT-OR-FILE")
