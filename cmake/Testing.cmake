@@ -2,6 +2,15 @@
 # room, registered with CTest test by test. It links the room library it tests (which brings
 # the rooms below it) and the shared test support. Tests run from the repo root so relative
 # paths like ../shared work.
+# Under PASSFORGE_SANITIZE, GCC 12 reports false -Wmaybe-uninitialized in libstdc++'s <regex>
+# (std::function moves in _NFA::_M_insert_subexpr_*), which only tests include: tests build
+# without that warning there; libraries and the Release build keep it.
+function(pf_sanitized_test_options target)
+  if(PASSFORGE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endfunction()
+
 function(pf_add_test name)
   if(NOT PASSFORGE_BUILD_TESTS)
     return()
@@ -11,6 +20,7 @@ function(pf_add_test name)
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LINKS} passforge_test_support GTest::gtest
     GTest::gmock GTest::gtest_main)
+  pf_sanitized_test_options(${name})
   target_compile_definitions(${name} PRIVATE
     PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}"

@@ -5,6 +5,7 @@ list(FILTER pf_cmd_sources EXCLUDE REGEX "(^|/)main\\.cpp$")
 list(TRANSFORM pf_cmd_sources PREPEND ${CMAKE_SOURCE_DIR}/src/cmd/)
 add_executable(bad_input_corpus bad_input_corpus.cpp passforge_main.cpp ${pf_cmd_sources})
 target_link_libraries(bad_input_corpus PRIVATE pf_passes pf_comp pf_diff)
+pf_sanitized_test_options(bad_input_corpus)
 target_include_directories(bad_input_corpus PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(bad_input_corpus PRIVATE PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 foreach(kind exr exr-diff obj scene recipe thresholds)
@@ -14,9 +15,10 @@ foreach(kind exr exr-diff obj scene recipe thresholds)
 endforeach()
 
 # Found by fuzz_recipe and fuzz_scene: nlohmann stops at a NUL byte, and the located JSON
-# reader then looped forever on a lone '/' after it. The render must end, with exit 2.
+# reader then looped forever on a lone '/' after it. The render must end, with exit 2 for
+# the unknown section before the NUL.
 add_test(NAME bad_input_json_nul_then_slash_ends
-  COMMAND sh -c "printf '{}\\000 / x' > \"$2\" && \"$1\" render \"$2\" -o \"$2.exr\"; code=$?; test $code -eq 2 && test ! -e \"$2.exr\" || echo WRONG-EXIT-OR-FILE $code"
+  COMMAND sh -c "rm -f \"$2.exr\" && printf '{\"nope\": 1}\\000 / x' > \"$2\" && \"$1\" render \"$2\" -o \"$2.exr\"; code=$?; test $code -eq 2 && test ! -e \"$2.exr\" || echo WRONG-EXIT-OR-FILE $code"
           sh $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/bad-input-nul.json)
 set_tests_properties(bad_input_json_nul_then_slash_ends PROPERTIES TIMEOUT 60
   PASS_REGULAR_EXPRESSION "passforge: error: " FAIL_REGULAR_EXPRESSION "WRONG-EXIT-OR-FILE")
