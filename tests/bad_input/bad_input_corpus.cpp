@@ -496,8 +496,10 @@ int main(int argc, char** argv) {
       }
     }
     if (!extra.empty()) problems.push_back("left " + extra.front());
-    slowest = std::max(slowest, o.seconds);
-    biggestKb = std::max(biggestKb, o.maxRssKb);
+    if (c.knownIssue.empty()) {  // the figures say what the checked cases cost
+      slowest = std::max(slowest, o.seconds);
+      biggestKb = std::max(biggestKb, o.maxRssKb);
+    }
     if (std::getenv("PF_BAD_INPUT_VERBOSE"))
       std::printf("case %zu (%s): exit %d, %.2f s, %ld MB: %.200s\n", i, c.name.c_str(), o.code,
                   o.seconds, o.maxRssKb / 1024, err.c_str());
