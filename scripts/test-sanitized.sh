@@ -2,8 +2,8 @@
 # Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer (GCC) into build-asan/
 # and runs the test suite there. Any report fails its test: UB aborts, ASan aborts, leaks fail.
 # Usage: scripts/test-sanitized.sh            the whole suite (~40 min on 2 cores, cold ccache)
-#        scripts/test-sanitized.sh --corpus   only the fuzz-corpus replays and the bad-input
-#                                             corpora (what CI runs; docs/reliability.md)
+#        scripts/test-sanitized.sh --corpus   only the fuzz-corpus replays (what CI runs;
+#                                             docs/reliability.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=all
@@ -30,9 +30,9 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
 if [ "$mode" = corpus ]; then
-  targets=(bad_input_corpus fuzz_scene fuzz_obj fuzz_recipe fuzz_thresholds fuzz_exr)
+  targets=(fuzz_scene fuzz_obj fuzz_recipe fuzz_thresholds fuzz_exr)
   cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500 -L 'fuzz-replay|bad-input'
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500 -L fuzz-replay
 else
   cmake --build build-asan -j "$(nproc)"
   ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500

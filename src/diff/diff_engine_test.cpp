@@ -322,7 +322,8 @@ TEST_F(DiffEngine, ThresholdsPerClass) {
     const Vec3 t = normalize(cross(v, Vec3(1, 0, 0)));  // perpendicular to v
     const Vec3 rotated = v * std::cos(a) + t * std::sin(a);
     for (int c = 0; c < 3; ++c) at(n, "N", 15, 10, size_t(c)) = rotated[c];
-    const LayerResult* l = layer(diff(ref(), writeNew(n)).result, "N");
+    const auto outputs = diff(ref(), writeNew(n));  // `l` points into it: keep it alive
+    const LayerResult* l = layer(outputs.result, "N");
     EXPECT_EQ(l->status, degrees < 0.5f ? DiffStatus::Warn : DiffStatus::Fail) << degrees;
     EXPECT_NEAR(l->maxAngle, degrees, 0.01) << degrees;
   }
