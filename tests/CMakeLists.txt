@@ -74,11 +74,12 @@ foreach(case
     scene_nested_100000_deep set_value_nested_60000_deep recipe_nested_100000_deep
     thresholds_nested_100000_deep recipe_number_overflow thresholds_number_overflow
     recipe_dev_zero recipe_fifo recipe_too_large thresholds_dev_zero scene_dev_zero scene_fifo
-    scene_too_large render_out_of_memory_exits_1
+    scene_too_large render_memory_estimate_refuses_at_once render_out_of_memory_exits_1
     render_preview_bmp_keeps_the_old_exr render_preview_without_beauty_keeps_the_old_files
     render_exr_named_png render_output_fifo render_output_directory
     render_writes_through_a_symlink comp_output_is_the_input comp_output_is_the_input_with_force
-    comp_output_fifo diff_outputs_checked_before_comparing bake_output_not_exr)
+    comp_output_fifo diff_outputs_checked_before_comparing diff_outputs_that_are_inputs
+    bake_output_not_exr)
   add_test(NAME hostile_${case}
     COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
             -DWORK=${CMAKE_BINARY_DIR}/test-out/hostile/${case} -DCASE=${case}
@@ -94,6 +95,13 @@ foreach(case missing_tile overlapping_tile foreign_tile not_a_tile output_is_a_t
             -P ${CMAKE_CURRENT_SOURCE_DIR}/merge_cli.cmake
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# Black passes: left out of stills, kept when named, in shots and in tiles (merge decides).
+add_test(NAME black_passes_left_out_of_stills
+  COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_BINARY_DIR}/test-out/black-passes
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/black_passes_cli.cmake
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # passforge farm on a real one-node Slurm cluster (scripts/slurm-local.sh); skipped, with
 # the reason, where Slurm cannot run.
@@ -123,6 +131,9 @@ endif()
 
 # The regression suite: example renders against committed references (docs/diff.md).
 add_subdirectory(regression)
+
+# The bad-input corpora: hundreds of damaged EXRs, OBJs, scenes, recipes and thresholds.
+add_subdirectory(bad_input)
 
 # comp --verbose says where the EXR fast path was left for OpenImageIO (a dwab render).
 add_test(NAME comp_cli_verbose_names_fast_path_fallbacks

@@ -140,9 +140,27 @@ elseif(CASE STREQUAL "scene_too_large")
   run(2 "big.json: cannot read the scene file: it is 269484032 bytes, more than the 256 MiB limit"
       bake "${W}/big.json" --instance x -o "${OUT}")
   expect_absent("${OUT}")
+elseif(CASE STREQUAL "render_memory_estimate_refuses_at_once")
+  # 16384x16384 needs ~37 GiB of film; under a 1 GB address-space limit the estimate made
+  # before rendering refuses it at once (it used to allocate, climb, then bad_alloc).
+  execute_process(COMMAND sh -c "ulimit -v 1000000 && exec \"$0\" render \"$1\" --resolution 16384x16384 --samples 1 --preview none -o \"$2\""
+                          "${PASSFORGE}" "${CORNELL}" "${OUT}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "passforge: error: the render needs about [0-9.]+ GiB for its passes \\(16384x16384 pixels x [0-9]+ channels x 4 bytes\\), more than the [0-9.]+ GiB this process can get .*--limit render_memory=<GiB>")
+    message(FATAL_ERROR "expected exit 2 and the estimate, got ${rc}:\n${err}")
+  endif()
+  if(out MATCHES "render +[0-9]")
+    message(FATAL_ERROR "it rendered before refusing:\n${out}")
+  endif()
+  expect_absent("${OUT}")
+  # A stated limit is named as such.
+  run(2 "more than the render_memory limit of 0.01 GiB" render "${CORNELL}" --resolution 512x512
+      --samples 1 --preview none --limit render_memory=0.01 -o "${OUT}")
+  expect_absent("${OUT}")
 elseif(CASE STREQUAL "render_out_of_memory_exits_1")
-  # 16384x16384 needs gigabytes of film; under a 1 GB address-space limit it cannot have them.
-  execute_process(COMMAND sh -c "ulimit -v 1000000 && exec \"$0\" render \"$1\" --quiet --resolution 16384x16384 --samples 1 --preview none -o \"$2\""
+  # Past the estimate (the limit raised over what there is), an allocation that fails still
+  # ends in a message and exit 1, never a crash.
+  execute_process(COMMAND sh -c "ulimit -v 1000000 && exec \"$0\" --limit render_memory=100 render \"$1\" --quiet --resolution 16384x16384 --samples 1 --preview none -o \"$2\""
                           "${PASSFORGE}" "${CORNELL}" "${OUT}"
                   RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 120)
   if(NOT rc EQUAL 1 OR NOT err MATCHES "passforge: error: out of memory while running 'render': an allocation failed")
@@ -226,6 +244,24 @@ elseif(CASE STREQUAL "diff_outputs_checked_before_comparing")
   run(2 "--diff-exr '[^']*difference.png' must end in .exr" diff "${W}/good.exr" "${W}/good.exr"
       --diff-exr "${W}/difference.png")
   expect_absent("${W}/difference.png")
+elseif(CASE STREQUAL "diff_outputs_that_are_inputs")
+  # --diff-exr REF.exr would have replaced the reference with the difference image.
+  make_good_exr()
+  file(COPY_FILE "${W}/good.exr" "${W}/ref.exr")
+  file(SHA256 "${W}/ref.exr" before)
+  run(2 "--diff-exr '[^']*ref.exr' is the reference '[^']*ref.exr': diff would replace a file it compares"
+      diff "${W}/ref.exr" "${W}/good.exr" --diff-exr "${W}/ref.exr")
+  run(2 "--json '[^']*good.exr' is the new render" diff "${W}/ref.exr" "${W}/good.exr"
+      --json "${W}/good.exr")
+  file(CREATE_LINK "ref.exr" "${W}/latest.exr" SYMBOLIC)
+  run(2 "--diff-exr '[^']*latest.exr' is the reference" diff "${W}/ref.exr" "${W}/good.exr"
+      --diff-exr "${W}/latest.exr")
+  file(SHA256 "${W}/ref.exr" after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "the reference was replaced")
+  endif()
+  expect_exr("${W}/good.exr")
+  expect_no_temp_files()
 elseif(CASE STREQUAL "bake_output_not_exr")
   run(2 "the bake output \\(-o\\) '[^']*floor.png' must end in .exr"
       bake "${SOURCE}/examples/bake-bent-normals.json" --instance floor --resolution 8

@@ -38,7 +38,7 @@ int instanceIndex(const SceneDesc& desc, const std::string& name) {
 }
 
 int runBake(const BakeArgs& args) {
-  checkInputFile(args.scene, "scene file", kMaxSceneFileBytes);
+  checkInputFile(args.scene, "scene file", Limit::SceneFile);
   checkExrOutputPath(args.output, "the bake output (-o)");  // before any baking
   const auto start = std::chrono::steady_clock::now();
   SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders(), builtinLights());

@@ -10,6 +10,7 @@
 #include "cmd/command.h"
 #include "core/error.h"
 #include "core/interrupt_cleanup.h"
+#include "core/limits.h"
 
 namespace {
 
@@ -74,6 +75,17 @@ int main(int argc, char** argv) {
       "scene, recipe, output path); 130 interrupted (SIGINT), 143 terminated (SIGTERM), with\n"
       "temporary files removed and the destination untouched. 'diff' documents its own codes.");
 
+  // Raisable limits, for every command (before or after its name): core/limits.h.
+  std::vector<std::string> limits;
+  std::string limitHelp =
+      "Raise (or lower) a resource limit for this run, e.g. "
+      "image_memory=64; repeatable. Limits:";
+  for (const pf::LimitDef& def : pf::limitTable())
+    limitHelp +=
+        fmt::format("\n  {} ({}, default {}): {}", def.name, def.unit, def.defaultValue, def.doc);
+  app.add_option("--limit", limits, limitHelp)->type_name("NAME=VALUE");
+  app.fallthrough();
+
   std::vector<std::pair<CLI::App*, pf::CommandAction>> commands;
   for (const CommandEntry& entry : kCommands) {
     CLI::App* sub = app.add_subcommand(entry.name, entry.description);
@@ -89,6 +101,7 @@ int main(int argc, char** argv) {
 
   std::string command;
   try {
+    for (const std::string& limit : limits) pf::applyLimitOption(limit);
     for (auto& [sub, action] : commands)
       if (sub->parsed()) {
         command = sub->get_name();

@@ -1,5 +1,6 @@
 // passforge render: scene file -> multilayer EXR + color-managed preview.
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <charconv>
 #include <chrono>
@@ -133,6 +134,9 @@ class ShotRender {
     RenderJobOptions options;
     options.threads = args_.threads;
     options.progress = !args_.quiet;
+    // A shot keeps one channel layout on every frame (Nuke reads a sequence's layers from
+    // its first frame); a still leaves out black passes it did not name.
+    options.dropBlackPasses = !sequence && !desc.options.frames.endGiven;
     if (!args_.region.empty())
       options.region = Region{args_.region[0], args_.region[1], args_.region[2], args_.region[3]};
     std::string tile;
@@ -162,6 +166,11 @@ class ShotRender {
     if (!args_.quiet) {
       if (sequence) fmt::print("frame {}\n", frame);
       fmt::print("{}", stats.format());
+      if (!result.droppedBlackPasses.empty())
+        fmt::print(
+            "left out black passes (nothing reached them; name one in outputs.passes to "
+            "keep it): {}\n",
+            fmt::join(result.droppedBlackPasses, ", "));
       fmt::print("wrote {}{}\n", outputs.exr,
                  outputs.preview.empty() ? "" : " and " + outputs.preview);
     }
@@ -178,7 +187,7 @@ class ShotRender {
 };
 
 SceneFile loadScene(const std::string& path, const RenderArgs& args) {
-  checkInputFile(path, "scene file", kMaxSceneFileBytes);  // not /dev/zero, not 40 GB
+  checkInputFile(path, "scene file", Limit::SceneFile);  // not /dev/zero, not 40 GB
   return SceneFile::load(path, renderOverrides(args), builtinShaders(), builtinLights());
 }
 

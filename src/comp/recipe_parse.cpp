@@ -342,7 +342,7 @@ Recipe parseRecipe(const std::string& jsonText, const std::string& origin,
 }
 
 Recipe loadRecipeFile(const std::string& path, std::string* text) {
-  const std::string contents = readInputFile(path, "recipe file", kMaxSmallJsonFileBytes);
+  const std::string contents = readInputFile(path, "recipe file", Limit::TextFile);
   std::string dir = std::filesystem::path(path).parent_path().string();
   if (text) *text = contents;
   return parseRecipe(contents, path, dir);

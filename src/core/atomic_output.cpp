@@ -4,6 +4,10 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <csignal>
 #include <filesystem>
 #include <random>
 #include <system_error>
@@ -34,7 +38,37 @@ const char* kindOf(fs::file_type type) {
   }
 }
 
+// This machine's name as it goes into temporary names: '-' and anything unusual become '_',
+// so the name parses back from `.NAME.tmp-HOST-PID-RANDOM`.
+std::string hostTag() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0 || !name[0]) return "host";
+  std::string tag;
+  for (const char* c = name; *c; ++c)
+    tag += std::isalnum(static_cast<unsigned char>(*c)) || *c == '.' ? *c : '_';
+  return tag;
+}
+
 }  // namespace
+
+void removeStaleTempFiles(const std::string& target) {
+  const fs::path t(target);
+  const std::string prefix = fmt::format(".{}.tmp-{}-", t.filename().string(), hostTag());
+  std::error_code ec;
+  const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    long pid = 0;
+    const char* first = name.data() + prefix.size();
+    const auto [rest, error] = std::from_chars(first, name.data() + name.size(), pid);
+    if (error != std::errc() || rest == first || *rest != '-' || pid <= 0) continue;
+    // Only a process of this machine that is gone: a live one may still be writing it.
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    fs::remove(it->path(), ignored);
+  }
+}
 
 std::string resolveOutputPath(const std::string& path) {
   constexpr int kMaxLinks = 40;  // as the kernel's ELOOP limit
@@ -71,9 +105,11 @@ AtomicOutput::AtomicOutput(const std::string& destination, const std::string& su
   checkOutputPath(destination);
   target_ = resolveOutputPath(destination);
   const fs::path target(target_);
+  // What a killed (SIGKILL) or crashed run of this machine left for the same file.
+  removeStaleTempFiles(target_);
   std::random_device random;
-  temp_ = (target.parent_path() / fmt::format(".{}.tmp-{}-{:08x}{}", target.filename().string(),
-                                              long(::getpid()), random(), suffix))
+  temp_ = (target.parent_path() / fmt::format(".{}.tmp-{}-{}-{:08x}{}", target.filename().string(),
+                                              hostTag(), long(::getpid()), random(), suffix))
               .string();
   slot_ = registerTempFile(temp_);
 }

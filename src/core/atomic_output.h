@@ -19,11 +19,18 @@ std::string resolveOutputPath(const std::string& path);
 // cannot replace a directory. Call it before the work whose result goes there.
 void checkOutputPath(const std::string& path);
 
+// Removes the hidden temporary files `.NAME.tmp-HOST-PID-RANDOM` of `target` that a process
+// of this machine left when it died without cleaning up (SIGKILL, a crash, a power cut):
+// those whose HOST is this one and whose PID no longer exists. Files of other machines (on
+// shared storage) and of live processes stay. AtomicOutput calls it for its target.
+void removeStaleTempFiles(const std::string& target);
+
 class AtomicOutput {
  public:
-  // Resolves and checks `destination` (checkOutputPath), then chooses the temporary name
-  // `.NAME.tmp-PID-RANDOM` + `suffix` beside the resolved file and registers it for
-  // removal on SIGINT/SIGTERM. Nothing is created yet: the writer creates tempPath().
+  // Resolves and checks `destination` (checkOutputPath), removes stale temporary files of
+  // it (removeStaleTempFiles), then chooses the temporary name `.NAME.tmp-HOST-PID-RANDOM`
+  // + `suffix` beside the resolved file and registers it for removal on SIGINT/SIGTERM.
+  // Nothing is created yet: the writer creates tempPath().
   explicit AtomicOutput(const std::string& destination, const std::string& suffix = "");
   ~AtomicOutput();  // removes the temporary file unless committed
   AtomicOutput(const AtomicOutput&) = delete;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -56,6 +58,36 @@ TEST(AtomicOutput, CommitRenamesTheHiddenTemporaryOverTheDestination) {
   output.commit();
   EXPECT_EQ(read(dir / "out.txt"), "new");
   EXPECT_EQ(entries(dir), 1);
+}
+
+TEST(AtomicOutput, StaleTemporariesOfDeadProcessesOfThisMachineAreRemoved) {
+  const test::TempDir tmp("pf-atomic-output-stale-");
+  const fs::path& dir = tmp.path();
+  write(dir / "out.exr", "old");
+  // This machine's tag, as AtomicOutput writes it: .out.exr.tmp-HOST-PID-RANDOM.
+  std::string tag;
+  {
+    AtomicOutput probe((dir / "out.exr").string());
+    const std::string name = fs::path(probe.tempPath()).filename().string();
+    const std::string rest = name.substr(std::string(".out.exr.tmp-").size());
+    tag = rest.substr(0, rest.find('-'));
+  }
+  const pid_t dead = fork();  // a PID that surely exited
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const fs::path stale =
+      dir / (".out.exr.tmp-" + tag + "-" + std::to_string(dead) + "-0badf00d.exr");
+  const fs::path live = dir / (".out.exr.tmp-" + tag + "-" + std::to_string(getppid()) + "-1.exr");
+  const fs::path otherHost = dir / (".out.exr.tmp-farmnode07-" + std::to_string(dead) + "-2.exr");
+  const fs::path otherFile = dir / (".beauty.exr.tmp-" + tag + "-" + std::to_string(dead) + "-3");
+  for (const fs::path& p : {stale, live, otherHost, otherFile}) write(p, "half");
+
+  AtomicOutput output((dir / "out.exr").string());
+  EXPECT_FALSE(fs::exists(stale));     // a killed run of this machine left it
+  EXPECT_TRUE(fs::exists(live));       // its writer may still be running
+  EXPECT_TRUE(fs::exists(otherHost));  // shared storage: that PID is another machine's
+  EXPECT_TRUE(fs::exists(otherFile));  // not this destination's
+  EXPECT_EQ(read(dir / "out.exr"), "old");
 }
 
 TEST(AtomicOutput, AnUncommittedOutputLeavesNothingAndTheOldFileAsItWas) {

@@ -25,16 +25,17 @@ const char* kindOf(mode_t mode) {
 
 // The common checks on a stat result; throws InputError.
 void checkStat(const struct stat& st, const std::string& path, const std::string& what,
-               uintmax_t maxBytes) {
+               uintmax_t maxBytes, const std::string& hint) {
   const SourceLocation where{path, "", 0, 0};
   if (!S_ISREG(st.st_mode))
     throw InputError(where, fmt::format("cannot read the {}: it is {}, not a regular file", what,
                                         kindOf(st.st_mode)));
   const auto size = static_cast<uintmax_t>(st.st_size);
   if (size > maxBytes)
-    throw InputError(where, fmt::format("cannot read the {}: it is {} bytes, more than the {} MiB "
-                                        "limit for {}s",
-                                        what, size, maxBytes >> 20, what));
+    throw InputError(
+        where, fmt::format("cannot read the {}: it is {} bytes, more than the {} MiB "
+                           "limit for {}s{}",
+                           what, size, maxBytes >> 20, what, hint.empty() ? "" : "; " + hint));
 }
 
 [[noreturn]] void failOpen(const std::string& path, const std::string& what, int error) {
@@ -42,15 +43,15 @@ void checkStat(const struct stat& st, const std::string& path, const std::string
                    fmt::format("cannot read the {}: {}", what, std::strerror(error)));
 }
 
-}  // namespace
-
-void checkInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes) {
+void checkFile(const std::string& path, const std::string& what, uintmax_t maxBytes,
+               const std::string& hint) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) failOpen(path, what, errno);
-  checkStat(st, path, what, maxBytes);
+  checkStat(st, path, what, maxBytes, hint);
 }
 
-std::string readInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes) {
+std::string readFile(const std::string& path, const std::string& what, uintmax_t maxBytes,
+                     const std::string& hint) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) failOpen(path, what, errno);
   struct Closer {
@@ -59,7 +60,7 @@ std::string readInputFile(const std::string& path, const std::string& what, uint
   } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) failOpen(path, what, errno);
-  checkStat(st, path, what, maxBytes);
+  checkStat(st, path, what, maxBytes, hint);
 
   std::string text(static_cast<size_t>(st.st_size), '\0');
   size_t got = 0;
@@ -72,6 +73,24 @@ std::string readInputFile(const std::string& path, const std::string& what, uint
   }
   text.resize(got);
   return text;
+}
+
+}  // namespace
+
+void checkInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes) {
+  checkFile(path, what, maxBytes, "");
+}
+
+void checkInputFile(const std::string& path, const std::string& what, Limit limit) {
+  checkFile(path, what, limitAmount(limit), limitHint(limit));
+}
+
+std::string readInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes) {
+  return readFile(path, what, maxBytes, "");
+}
+
+std::string readInputFile(const std::string& path, const std::string& what, Limit limit) {
+  return readFile(path, what, limitAmount(limit), limitHint(limit));
 }
 
 }  // namespace pf

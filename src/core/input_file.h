@@ -6,20 +6,22 @@
 #include <cstdint>
 #include <string>
 
-namespace pf {
+#include "core/limits.h"
 
-// Scene files (JSON): 256 MiB. A 200 000-instance one-line scene is 18 MiB.
-inline constexpr uintmax_t kMaxSceneFileBytes = uintmax_t(256) << 20;
-// Recipes and diff thresholds: 16 MiB (real ones are a few KiB).
-inline constexpr uintmax_t kMaxSmallJsonFileBytes = uintmax_t(16) << 20;
+namespace pf {
 
 // InputError "PATH: cannot read the WHAT: ..." unless `path` is (or links to) a regular
 // file of at most `maxBytes`: it names a missing file, a directory, a device, a FIFO or
 // a socket, and the size against the limit.
 void checkInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes);
+// The same with the size limit in force for `limit` (Limit::SceneFile: scene files, 256 MiB
+// by default; Limit::TextFile: recipes and thresholds, 16 MiB), its message saying how to
+// raise it.
+void checkInputFile(const std::string& path, const std::string& what, Limit limit);
 
 // checkInputFile, then the whole file. The checks are made on the opened file (opened
 // without blocking, so a FIFO cannot stall it), so the file cannot be swapped in between.
 std::string readInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes);
+std::string readInputFile(const std::string& path, const std::string& what, Limit limit);
 
 }  // namespace pf

@@ -54,15 +54,20 @@ TEST(InputFile, ReadsRegularFilesAndRefusesDevicesFifosAndLargeFiles) {
   // One byte over the limit, as a sparse file: refused from its size, unread.
   const fs::path big = dir / "big.json";
   write(big, "");
-  fs::resize_file(big, kMaxSmallJsonFileBytes + 1);
-  EXPECT_EQ(
-      inputErrorOf([&] { readInputFile(big.string(), "thresholds file", kMaxSmallJsonFileBytes); }),
-      big.string() +
-          ": cannot read the thresholds file: it is 16777217 bytes, more than the "
-          "16 MiB limit for thresholds files");
-  fs::resize_file(big, kMaxSmallJsonFileBytes);
-  EXPECT_EQ(readInputFile(big.string(), "thresholds file", kMaxSmallJsonFileBytes).size(),
-            kMaxSmallJsonFileBytes);
+  const uintmax_t limit = limitAmount(Limit::TextFile);
+  fs::resize_file(big, limit + 1);
+  EXPECT_EQ(inputErrorOf([&] { readInputFile(big.string(), "thresholds file", Limit::TextFile); }),
+            big.string() +
+                ": cannot read the thresholds file: it is 16777217 bytes, more than the "
+                "16 MiB limit for thresholds files; raise it with --limit text_file=<MiB> (or "
+                "PASSFORGE_LIMIT_TEXT_FILE)");
+  fs::resize_file(big, limit);
+  EXPECT_EQ(readInputFile(big.string(), "thresholds file", Limit::TextFile).size(), limit);
+  // Raised, the same file is read.
+  fs::resize_file(big, limit + 1);
+  ASSERT_EQ(setenv("PASSFORGE_LIMIT_TEXT_FILE", "17", 1), 0);
+  EXPECT_EQ(readInputFile(big.string(), "thresholds file", Limit::TextFile).size(), limit + 1);
+  ASSERT_EQ(unsetenv("PASSFORGE_LIMIT_TEXT_FILE"), 0);
 }
 
 }  // namespace

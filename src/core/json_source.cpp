@@ -182,6 +182,15 @@ JsonSource::JsonSource(std::string text, std::string fileName, std::string synta
       fileName_(std::move(fileName)),
       syntaxPrefix_(std::move(syntaxPrefix)) {
   indexLines();
+  // nlohmann stops at a NUL byte and accepts the document before it, so `{}\0garbage`
+  // would read as `{}`. JSON has no raw NUL anywhere (not even in strings): refuse it.
+  if (size_t nul = text_.find('\0'); nul != std::string::npos) {
+    SourceLocation where{fileName_, "", 0, 0};
+    lineColumn(nul, where.line, where.column);
+    throw InputError(where, fmt::format("{}a NUL byte in the text (is this a binary file?); "
+                                        "JSON text cannot contain one",
+                                        syntaxPrefix_));
+  }
   if (size_t deep = findTooDeepNesting(text_); deep != SIZE_MAX) {
     SourceLocation where{fileName_, "", 0, 0};
     lineColumn(deep, where.line, where.column);
@@ -288,8 +297,9 @@ std::optional<std::string> JsonSource::indexPositions() {
       ++i;
     } else if (c == ':' || std::isspace(static_cast<unsigned char>(c))) {
       ++i;
-    } else {  // a number or a literal
+    } else {  // a number or a literal (or a stray byte after a NUL, where nlohmann stops)
       beginValue(i);
+      ++i;  // always advance: a lone '/' used to loop here forever
       while (i < n && std::string_view(",:[]{}/\" \t\r\n").find(t[i]) == std::string_view::npos)
         ++i;
     }

@@ -126,6 +126,16 @@ TEST(JsonSource, OverridesAreNamedAsTheLocation) {
   EXPECT_EQ(source.locate("/options/samples").file, "--set options.samples=9");
 }
 
+TEST(JsonSource, ANulByteIsRefusedWhereItIsInsteadOfEndingTheText) {
+  // nlohmann alone would accept `{}` and ignore the rest.
+  const std::string text("{\n  \"a\": 1}\0garbage", 19);
+  const InputError e = errorOf([&] { JsonSource(text, "f.json", "invalid JSON: "); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 10);
+  EXPECT_NE(std::string(e.what()).find("invalid JSON: a NUL byte in the text"), std::string::npos)
+      << e.what();
+}
+
 TEST(JsonSource, NestingDeeperThanTheLimitFailsAtTheBracketBeforeParsing) {
   // 256 levels parse; the 257th `[` is named with its line and column.
   const std::string ok =

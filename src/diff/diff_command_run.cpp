@@ -42,15 +42,37 @@ void writeOutputs(const DiffCommandOptions& o, const DiffOutputs& d) {
   }
 }
 
+// A report written over an input would destroy the render it describes (`--diff-exr
+// REF.exr` replaced the reference with the difference image). Nothing asks for that.
+void checkOutputIsNoInput(const DiffCommandOptions& o, const std::string& output,
+                          const char* option) {
+  std::error_code ec;
+  if (!std::filesystem::exists(output, ec)) return;
+  for (const auto& [input, role] :
+       {std::pair{o.reference, "reference"}, std::pair{o.actual, "new render"}})
+    if (std::filesystem::equivalent(output, input, ec))
+      throw InputError(
+          fmt::format("{} '{}' is the {} '{}': diff would replace a file it "
+                      "compares (choose another {} path)",
+                      option, output, role, input, option));
+}
+
 // Before comparing: outputs that cannot be written as asked are usage errors (exit 2).
 void checkOutputPaths(const DiffCommandOptions& o) {
-  if (!o.jsonPath.empty()) checkOutputPath(o.jsonPath);
-  if (!o.diffExrPath.empty()) checkExrOutputPath(o.diffExrPath, "--diff-exr");
+  if (!o.jsonPath.empty()) {
+    checkOutputPath(o.jsonPath);
+    checkOutputIsNoInput(o, o.jsonPath, "--json");
+  }
+  if (!o.diffExrPath.empty()) {
+    checkExrOutputPath(o.diffExrPath, "--diff-exr");
+    checkOutputIsNoInput(o, o.diffExrPath, "--diff-exr");
+  }
   if (!o.htmlDir.empty()) {
     std::error_code ec;
     if (std::filesystem::exists(o.htmlDir, ec) && !std::filesystem::is_directory(o.htmlDir, ec))
       throw InputError(fmt::format("--html '{}' is not a directory", o.htmlDir));
     checkOutputPath((std::filesystem::path(o.htmlDir) / "index.html").string());
+    checkOutputIsNoInput(o, (std::filesystem::path(o.htmlDir) / "index.html").string(), "--html");
   }
   if (o.update) checkOutputPath(o.reference);
 }

@@ -297,7 +297,7 @@ DiffThresholds applyDiffConfig(const std::string& jsonText, const std::string& f
 DiffThresholds loadDiffThresholds(const std::string& path) {
   DiffThresholds t = defaultDiffThresholds();
   if (path.empty()) return t;
-  return applyDiffConfig(readInputFile(path, "thresholds file", kMaxSmallJsonFileBytes), path,
+  return applyDiffConfig(readInputFile(path, "thresholds file", Limit::TextFile), path,
                          std::move(t));
 }
 

@@ -128,7 +128,7 @@ void FarmJob::save() const {
 
 FarmJob FarmJob::load(const std::string& directory) {
   const std::string path = directory + "/job.json";
-  checkInputFile(path, "farm job file", kMaxSceneFileBytes);
+  checkInputFile(path, "farm job file", Limit::SceneFile);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();

@@ -1,5 +1,6 @@
 # render: SceneDesc -> RenderScene (Embree), camera, lights, tiles, passes and the Film.
 pf_add_room(render ROOMS scene shading io core SOURCES
+  black_passes.cpp
   camera.cpp
   default_recipe.cpp
   embree_scene.cpp
@@ -13,6 +14,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   pixel_renderer.cpp
   progress.cpp
   render_job.cpp
+  render_memory.cpp
   render_outputs.cpp
   render_stats.cpp
   render_scene.cpp
@@ -35,6 +37,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
 # The render tests use the built-in shaders, so they link passes (which links render).
 pf_add_test(render_test LINKS pf_passes SOURCES
   shot_render_test.cpp
+  black_passes_test.cpp
   render_core_test.cpp
   camera_test.cpp
   pass_registry_test.cpp

@@ -8,9 +8,11 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/black_passes.h"
 #include "render/default_recipe.h"
 #include "render/pass_layout.h"
 #include "render/progress.h"
+#include "render/render_memory.h"
 
 namespace pf {
 namespace {
@@ -43,7 +45,7 @@ std::array<int, 2> framesPerSecond(float fps) {
 }
 
 void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& built,
-                 const PassLayout& layout, const RenderStats& stats) {
+                 const RenderStats& stats) {
   ImageMetadata& md = image.metadata;
   const Camera& cam = built.scene->camera();
   md.strings["software"] = "passforge " PASSFORGE_VERSION;
@@ -66,7 +68,7 @@ void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& bu
   md.ints["passforge/finalGather"] = desc.options.finalGather.enabled ? 1 : 0;
   md.strings["passforge/ocioConfig"] = built.color->configPath();
   md.strings["passforge/workingSpace"] = built.color->workingSpace();
-  md.strings["passforge/recipe"] = defaultRecipeJson(layout.lightingPassNames());
+  md.strings["passforge/recipe"] = defaultRecipeJson(lightingLayerNames(image.layers));
   md.ints["passforge/nonFinite"] = static_cast<int>(stats.nonFiniteSamples);
   md.floats["passforge/renderSeconds"] = static_cast<float>(stats.renderSeconds());
 }
@@ -81,6 +83,8 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
 
   PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, scene.lightGroups()};
   PassLayout layout = PassLayout::resolve(request);
+  checkRenderMemory(estimateRenderMemory(layout, region.width(), region.height()), region.width(),
+                    region.height());
   Film film(layout, region.x0, region.y0, region.width(), region.height());
   PixelRenderer pixels(scene, layout, film);
 
@@ -120,8 +124,20 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   image.displayWindow = Box2i::fromOriginSize(0, 0, desc.options.width, desc.options.height);
   image.dataWindow = Box2i::fromOriginSize(region.x0, region.y0, region.width(), region.height());
   image.layers = film.takeLayers();
+  if (options.dropBlackPasses) {
+    const std::vector<std::string> droppable =
+        passesDroppableWhenBlack(layout, desc.outputs.passes);
+    if (region.x0 == 0 && region.y0 == 0 && region.x1 == desc.options.width &&
+        region.y1 == desc.options.height) {
+      result.droppedBlackPasses = dropBlackLayers(image.layers, droppable);
+    } else if (!droppable.empty()) {
+      std::string names;
+      for (const std::string& n : droppable) names += (names.empty() ? "" : ",") + n;
+      image.metadata.strings[kDropIfBlackAttribute] = names;
+    }
+  }
   image.colorInteropId = built.color->colorInteropId();
-  addMetadata(image, desc, built, layout, stats);
+  addMetadata(image, desc, built, stats);
   return result;
 }
 

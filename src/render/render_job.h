@@ -16,15 +16,21 @@ struct RenderJobOptions {
   int threads = 0;
   bool reverseTileOrder = false;
   bool progress = false;
+  // A still render to a file: lighting passes asked for only through a group and black
+  // everywhere are left out (render/black_passes.h). A --region or --tile render of part
+  // of the frame cannot know; it names them in passforge/dropIfBlack for merge instead.
+  bool dropBlackPasses = false;
 };
 
 struct RenderJobResult {
   RenderImage image;
   RenderStats stats;
   std::vector<std::string> warnings;
+  std::vector<std::string> droppedBlackPasses;  // with dropBlackPasses
 };
 
-// Builds (timing the phase), renders and assembles layers and metadata.
+// Builds (timing the phase), renders and assembles layers and metadata. Before the film is
+// allocated, throws InputError when its memory is over the limit (render/render_memory.h).
 RenderJobResult runRenderJob(const SceneDesc& desc, const RenderJobOptions& options);
 // Renders an already built scene.
 RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,

@@ -14,6 +14,8 @@
 #include "core/json_source.h"
 #include "io/exr_reader.h"
 #include "io/layer_class.h"
+#include "render/black_passes.h"
+#include "render/default_recipe.h"
 
 namespace pf {
 namespace {
@@ -279,6 +281,20 @@ RenderImage mergeTiles(const std::vector<std::string>& paths, std::string& compr
   image.metadata = part.metadata;
   image.metadata.strings.erase("passforge/tile");
   image.metadata.strings.erase("passforge/passes");  // the writer writes its own
+  // What a whole render of the still would have left out, decided over the whole frame.
+  if (auto it = image.metadata.strings.find(kDropIfBlackAttribute);
+      it != image.metadata.strings.end()) {
+    std::vector<std::string> candidates;
+    for (size_t start = 0; start <= it->second.size();) {
+      const size_t comma = std::min(it->second.find(',', start), it->second.size());
+      candidates.push_back(it->second.substr(start, comma - start));
+      start = comma + 1;
+    }
+    image.metadata.strings.erase(it);
+    if (!dropBlackLayers(image.layers, candidates).empty())
+      image.metadata.strings["passforge/recipe"] =
+          defaultRecipeJson(lightingLayerNames(image.layers));
+  }
   int nonFinite = 0;
   float seconds = 0.f;
   for (const Tile& t : tiles) {

@@ -2,20 +2,22 @@
 // checked against what the file declares.
 #include "scene/obj_loader.h"
 
+#include <fmt/core.h>
 #include <tiny_obj_loader.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace pf {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A regular file of at most kMaxObjFileBytes: a device or FIFO (`mtllib /dev/zero`) would
-// be read forever, and a larger file is not a mesh anyone renders here.
+// A regular file within the obj_file limit (4 GiB by default): a device or FIFO (`mtllib
+// /dev/zero`) would be read forever.
 bool isReadableInput(const fs::path& path, std::string& why) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
@@ -23,9 +25,10 @@ bool isReadableInput(const fs::path& path, std::string& why) {
     return false;
   }
   const uintmax_t size = fs::file_size(path, ec);
-  if (ec || size > kMaxObjFileBytes) {
+  if (ec || size > limitAmount(Limit::ObjFile)) {
     why = ec ? "cannot read its size"
-             : "larger than " + std::to_string(kMaxObjFileBytes >> 20) + " MiB";
+             : fmt::format("{} bytes, larger than the {} MiB limit for OBJ and MTL files; {}", size,
+                           limitAmount(Limit::ObjFile) >> 20, limitHint(Limit::ObjFile));
     return false;
   }
   return true;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/limits.h"
 #include "scene/scene_file.h"
 #include "scene/scene_parse_internal.h"
 
@@ -47,7 +48,6 @@ namespace {
 
 // Sizes beyond these are typos (or would exhaust memory), not requests.
 constexpr int kMaxResolution = 65536;
-constexpr long long kMaxPixels = 1LL << 28;
 constexpr int kMaxSamples = 65536;
 constexpr int kMaxTileSize = 4096;
 constexpr int kMaxTraceDepth = 64;
@@ -216,8 +216,9 @@ class SceneParser {
     o.where = n.where();
     readInt(n, "width", 1, kMaxResolution, o.width);
     readInt(n, "height", 1, kMaxResolution, o.height);
-    if (static_cast<long long>(o.width) * o.height > kMaxPixels)
-      n.fail(fmt::format("{} x {} is too many pixels (at most 2^28)", o.width, o.height));
+    if (static_cast<uint64_t>(o.width) * uint64_t(o.height) > limitAmount(Limit::Pixels))
+      n.fail(fmt::format("{} x {} is too many pixels (the limit is {}; {})", o.width, o.height,
+                         limitAmount(Limit::Pixels), limitHint(Limit::Pixels)));
     readInt(n, "samples", 1, kMaxSamples, o.samples);
     readInt(n, "tile_size", 1, kMaxTileSize, o.tileSize);
     n.read("shadows", o.shadows);

@@ -164,6 +164,35 @@ TEST(InterruptCli, SigintWhileARenderWritesExits130) {
   EXPECT_EQ(read(out), "the previous render");
 }
 
+std::vector<fs::path> tempFiles(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+      found.push_back(entry.path());
+  return found;
+}
+
+TEST(InterruptCli, SigkillWhileARenderWritesLeavesOnlyAHiddenTempThatTheNextRunRemoves) {
+  const fs::path dir = freshDir("render-sigkill");
+  const fs::path out = dir / "out.exr";
+  write(out, "the previous render");
+  // SIGKILL cannot be handled: what is left is what the rename design guarantees.
+  const Interrupted r =
+      interrupt(renderArgs(out, "768x768"), dir, SIGKILL, [&] { return hasTempFile(dir); });
+  EXPECT_EQ(r.exitCode, 1000 + SIGKILL) << r.log;
+  EXPECT_EQ(read(out), "the previous render");
+  const std::vector<fs::path> left = tempFiles(dir);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left.front().filename().string().rfind(".out.exr.tmp-", 0), 0u) << left.front();
+
+  // The next render of the same file removes it (its process is gone) and writes the EXR.
+  std::vector<std::string> again = renderArgs(out, "16x12");
+  again.push_back("-q");
+  EXPECT_EQ(waitExit(start(again, dir / "again.log")), 0) << read(dir / "again.log");
+  EXPECT_TRUE(tempFiles(dir).empty());
+  EXPECT_EQ(read(out).substr(0, 4), std::string("\x76\x2f\x31\x01", 4));
+}
+
 TEST(InterruptCli, SigtermWhileRenderingLeavesEveryFileAsItWas) {
   const fs::path dir = freshDir("render-rendering");
   const fs::path out = dir / "out.exr";

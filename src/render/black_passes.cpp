@@ -1,0 +1,43 @@
+// Leaving out black lighting passes that were asked for only through a group.
+#include "render/black_passes.h"
+
+#include <algorithm>
+
+namespace pf {
+
+std::vector<std::string> passesDroppableWhenBlack(const PassLayout& layout,
+                                                  const std::vector<std::string>& requested) {
+  std::vector<std::string> names;
+  for (const PassDef& p : layout.passes()) {
+    const bool lighting =
+        p.passClass == PassClass::Lighting || p.passClass == PassClass::LightGroup;
+    if (lighting && std::find(requested.begin(), requested.end(), p.name) == requested.end())
+      names.push_back(p.name);
+  }
+  return names;
+}
+
+std::vector<std::string> dropBlackLayers(std::vector<ImageLayer>& layers,
+                                         const std::vector<std::string>& candidates) {
+  std::vector<std::string> dropped;
+  auto black = [&](const ImageLayer& layer) {
+    if (std::find(candidates.begin(), candidates.end(), layer.name) == candidates.end())
+      return false;
+    // Exactly 0, not "small": a pass that is faint somewhere is still written.
+    if (std::any_of(layer.pixels.begin(), layer.pixels.end(), [](float v) { return v != 0.f; }))
+      return false;
+    dropped.push_back(layer.name);
+    return true;
+  };
+  layers.erase(std::remove_if(layers.begin(), layers.end(), black), layers.end());
+  return dropped;
+}
+
+std::vector<std::string> lightingLayerNames(const std::vector<ImageLayer>& layers) {
+  std::vector<std::string> names;
+  for (const ImageLayer& layer : layers)
+    if (layer.passClass == PassClass::Lighting) names.push_back(layer.name);
+  return names;
+}
+
+}  // namespace pf
