@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer (GCC) into build-asan/
-# and runs the test suite there. Any report fails its test: UB aborts, ASan aborts, leaks fail.
+# (--corpus: the fuzz targets into build-asan-replay/) and runs the tests there. Any report fails its test: UB aborts, ASan aborts, leaks fail.
 # Usage: scripts/test-sanitized.sh            the whole suite (~40 min on 2 cores, cold ccache)
 #        scripts/test-sanitized.sh --corpus   only the fuzz-corpus replays (what CI runs;
 #                                             docs/reliability.md)
@@ -16,9 +16,13 @@ esac
 bash scripts/install-deps.sh
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DPASSFORGE_WERROR=ON \
+# The whole suite: -O1, as ASan recommends (compiles faster than -O3, runs fast enough).
+# The corpus replays alone (CI): -O0, which compiles the libraries in ~60% of the time;
+# the replays are a few seconds either way. Separate folders, so neither rebuilds the other.
+if [ "$mode" = corpus ]; then dir=build-asan-replay opt=-O0; else dir=build-asan opt=-O1; fi
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DPASSFORGE_WERROR=ON \
   -DPASSFORGE_SANITIZE=address,undefined -DPASSFORGE_BUILD_BENCH=OFF "${launcher[@]}" \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG"  # -O1: as ASan recommends; compiles faster than -O3
+  -DCMAKE_CXX_FLAGS_RELEASE="$opt -DNDEBUG"
 
 # Reports name our files; leaks in third-party libraries are suppressed (each explained in
 # scripts/sanitizers/lsan.supp).
@@ -31,9 +35,9 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
 if [ "$mode" = corpus ]; then
   targets=(fuzz_scene fuzz_obj fuzz_recipe fuzz_thresholds fuzz_exr)
-  cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500 -L fuzz-replay
+  cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
+  ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 1500 -L fuzz-replay
 else
-  cmake --build build-asan -j "$(nproc)"
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 1500
+  cmake --build "$dir" -j "$(nproc)"
+  ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 1500
 fi

@@ -96,6 +96,13 @@ foreach(case missing_tile overlapping_tile foreign_tile not_a_tile output_is_a_t
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# Light-group regrading in comp: --gain GROUP= and the documented remix recipe.
+add_test(NAME comp_light_group_gains
+  COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_BINARY_DIR}/test-out/light-group-comp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/light_group_comp_cli.cmake
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 # Black passes: left out of stills, kept when named, in shots and in tiles (merge decides).
 add_test(NAME black_passes_left_out_of_stills
   COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}

@@ -90,7 +90,7 @@ elseif(CASE STREQUAL "recipe_nested_100000_deep")
 elseif(CASE STREQUAL "thresholds_nested_100000_deep")
   make_good_exr()
   write_nested("${W}/deep.json" 100000)
-  run(2 "deep.json:1:257: invalid JSON: ${NEST}" diff "${W}/good.exr" "${W}/good.exr"
+  run(5 "deep.json:1:257: invalid JSON: ${NEST}" diff "${W}/good.exr" "${W}/good.exr"
       --config "${W}/deep.json" --json "${W}/report.json")
   expect_absent("${W}/report.json")
 elseif(CASE STREQUAL "recipe_number_overflow")
@@ -102,7 +102,7 @@ elseif(CASE STREQUAL "recipe_number_overflow")
 elseif(CASE STREQUAL "thresholds_number_overflow")
   make_good_exr()
   file(WRITE "${W}/t.json" "{\"classes\": {\"lighting\": {\"fail\": {\"maxAbs\": -1e999}}}}")
-  run(2 "t.json:1:46: at /classes/lighting/fail/maxAbs: invalid JSON: number -1e999 is out of range"
+  run(5 "t.json:1:46: at /classes/lighting/fail/maxAbs: invalid JSON: number -1e999 is out of range"
       diff "${W}/good.exr" "${W}/good.exr" --config "${W}/t.json" --json "${W}/report.json")
   expect_absent("${W}/report.json")
 elseif(CASE STREQUAL "recipe_dev_zero")
@@ -124,7 +124,7 @@ elseif(CASE STREQUAL "recipe_too_large")
   expect_absent("${OUT}")
 elseif(CASE STREQUAL "thresholds_dev_zero")
   make_good_exr()
-  run(2 "/dev/zero: cannot read the thresholds file: it is a character device"
+  run(5 "/dev/zero: cannot read the thresholds file: it is a character device"
       diff "${W}/good.exr" "${W}/good.exr" --config /dev/zero --json "${W}/report.json")
   expect_absent("${W}/report.json")
 elseif(CASE STREQUAL "scene_dev_zero")
@@ -239,9 +239,9 @@ elseif(CASE STREQUAL "comp_output_fifo")
 elseif(CASE STREQUAL "diff_outputs_checked_before_comparing")
   make_good_exr()
   sh("mkfifo '${W}/report.json'")
-  run(2 "output '[^']*report.json' is a FIFO" diff "${W}/good.exr" "${W}/good.exr"
+  run(5 "output '[^']*report.json' is a FIFO" diff "${W}/good.exr" "${W}/good.exr"
       --json "${W}/report.json")
-  run(2 "--diff-exr '[^']*difference.png' must end in .exr" diff "${W}/good.exr" "${W}/good.exr"
+  run(5 "--diff-exr '[^']*difference.png' must end in .exr" diff "${W}/good.exr" "${W}/good.exr"
       --diff-exr "${W}/difference.png")
   expect_absent("${W}/difference.png")
 elseif(CASE STREQUAL "diff_outputs_that_are_inputs")
@@ -249,12 +249,12 @@ elseif(CASE STREQUAL "diff_outputs_that_are_inputs")
   make_good_exr()
   file(COPY_FILE "${W}/good.exr" "${W}/ref.exr")
   file(SHA256 "${W}/ref.exr" before)
-  run(2 "--diff-exr '[^']*ref.exr' is the reference '[^']*ref.exr': diff would replace a file it compares"
+  run(5 "--diff-exr '[^']*ref.exr' is the reference '[^']*ref.exr': diff would replace a file it compares"
       diff "${W}/ref.exr" "${W}/good.exr" --diff-exr "${W}/ref.exr")
-  run(2 "--json '[^']*good.exr' is the new render" diff "${W}/ref.exr" "${W}/good.exr"
+  run(5 "--json '[^']*good.exr' is the new render" diff "${W}/ref.exr" "${W}/good.exr"
       --json "${W}/good.exr")
   file(CREATE_LINK "ref.exr" "${W}/latest.exr" SYMBOLIC)
-  run(2 "--diff-exr '[^']*latest.exr' is the reference" diff "${W}/ref.exr" "${W}/good.exr"
+  run(5 "--diff-exr '[^']*latest.exr' is the reference" diff "${W}/ref.exr" "${W}/good.exr"
       --diff-exr "${W}/latest.exr")
   file(SHA256 "${W}/ref.exr" after)
   if(NOT before STREQUAL after)

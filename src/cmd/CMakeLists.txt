@@ -58,6 +58,13 @@ if(PASSFORGE_BUILD_TESTS)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(passforge_bake_example PROPERTIES
     PASS_REGULAR_EXPRESSION "baked 'floor' with 'floor_bent': 24x24 texels, 576 on the surface")
+  # The baked texture is raw data (class utility), not a beauty: info says so.
+  add_test(NAME passforge_bake_texture_is_class_utility
+    COMMAND sh -c "\"$1\" bake examples/bake-bent-normals.json --instance floor --resolution 8 -q -o \"$2\" && \"$1\" info \"$2\""
+            sh $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/bake-test-class.exr
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(passforge_bake_texture_is_class_utility PROPERTIES
+    PASS_REGULAR_EXPRESSION "beauty +utility +0 +R G B A \\(float\\)")
   add_test(NAME passforge_bake_unknown_instance_exits_2
     COMMAND sh -c "\"$1\" bake examples/bake-bent-normals.json --instance nope -o x.exr; test $? -eq 2"
             sh $<TARGET_FILE:passforge>

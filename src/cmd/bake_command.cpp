@@ -60,6 +60,7 @@ int runBake(const BakeArgs& args) {
   settings.dilation = args.dilation;
   settings.threads = args.threads;
   settings.pixelType = args.half ? PixelType::Half : PixelType::Float;
+  settings.progress = !args.quiet;
   BakeResult result = bakeInstance(*built.scene, instance, *shader, settings);
   writeExr(args.output, result.image, ExrWriteOptions{"zip", false});
 

@@ -54,6 +54,7 @@ CommandAction setupCompCommand(CLI::App& sub) {
       "output that is an input); 130/143 interrupted by SIGINT/SIGTERM.");
 
   return [options, quiet, verbose] {
+    options->progress = !*quiet;
     CompReport report = runComp(*options);
     if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!*quiet)

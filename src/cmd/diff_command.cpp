@@ -35,9 +35,10 @@ CommandAction setupDiffCommand(CLI::App& sub) {
       "Layers are matched by name whatever the part layout. Thresholds depend on the pass\n"
       "class (lighting noise-aware, ids exact, depth/P relative, N angular) and can be set\n"
       "per layer with --config. NaN or Inf against a number always fails.\n"
-      "Exit codes: 0 pass, 1 warnings only (with --warn), 2 failure (or a bad --config /\n"
-      "usage), 3 size or layout mismatch, 4 unreadable input, unwritable output or another\n"
-      "runtime failure; 130/143 interrupted by SIGINT/SIGTERM. See docs/diff.md.");
+      "Exit codes: 0 pass, 1 warnings only (with --warn), 2 failure, 3 size or layout\n"
+      "mismatch, 4 unreadable input, unwritable output or another runtime failure, 5 usage\n"
+      "error or bad --config (nothing compared); 130/143 interrupted by SIGINT/SIGTERM.\n"
+      "See docs/diff.md.");
   return [o] { return runDiffCommand(*o, std::cout, std::cerr); };
 }
 

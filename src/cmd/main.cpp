@@ -52,6 +52,25 @@ int runtimeFailureCode(const std::string& command) {
   return command == "diff" ? 4 : 1;
 }
 
+// Exit codes of usage errors and bad input: 2, but 5 for diff, whose 2 means "failed".
+int usageErrorCode(const std::string& command) {
+  return command == "diff" ? 5 : 2;
+}
+
+// The command named on the command line (for the exit code of a line CLI11 refused): the
+// first word that is not an option or the value of --limit.
+std::string commandOf(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--limit") {
+      ++i;
+    } else if (!arg.empty() && arg[0] != '-') {
+      return arg;
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,10 +115,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? 0 : usageErrorCode(commandOf(argc, argv));
   }
 
-  std::string command;
+  std::string command = commandOf(argc, argv);
   try {
     for (const std::string& limit : limits) pf::applyLimitOption(limit);
     for (auto& [sub, action] : commands)
@@ -109,7 +128,7 @@ int main(int argc, char** argv) {
       }
   } catch (const pf::InputError& e) {
     fmt::print(stderr, "passforge: error: {}\n", e.what());
-    return 2;
+    return usageErrorCode(command);
   } catch (const std::bad_alloc&) {
     fmt::print(stderr,
                "passforge: error: out of memory while running '{}': an allocation failed "

@@ -268,7 +268,8 @@ CommandAction setupRenderCommand(CLI::App& sub) {
   sub.add_option("--region", args->region,
                  "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (the EXR data window); "
                  "the pixels equal those of the full frame")
-      ->expected(4)
+      ->type_size(4)  // one value of four numbers: help shows "X0 Y0 X1 Y1", not "x 4"
+      ->expected(1)
       ->type_name("X0 Y0 X1 Y1");
   sub.add_option("--tile", args->tile,
                  "Render band I of N (0-based, rows I*H/N to (I+1)*H/N, full width) for "

@@ -38,6 +38,7 @@ CommandAction setupSheetCommand(CLI::App& sub) {
       "Exit codes: 0 success, 1 runtime failure, 2 unreadable input or bad option.");
 
   return [options, quiet, verbose] {
+    options->progress = !*quiet;
     SheetReport report = runSheet(*options);
     if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!report.labeled)

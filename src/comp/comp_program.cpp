@@ -78,6 +78,8 @@ class Compiler {
                                   fmt::join(program_.resultNames, ", ")));
     program_.output = it->second;
     for (const PassGain& g : gains) applyGain(g);
+    // The regrading steps run first: every step that read a regraded pass now reads them.
+    program_.steps.insert(program_.steps.begin(), regrades_.begin(), regrades_.end());
     finalizeSources();
     return std::move(program_);
   }
@@ -347,10 +349,79 @@ class Compiler {
       for (size_t k = 0; k < colors.size(); ++k)
         scale[colors[k]] *= gain.factors.size() == 1 ? gain.factors[0] : gain.factors[k];
     }
-    if (!matched)
-      throw InputError(
-          fmt::format("--gain {}: the recipe reads no layer named \"{}\" (it reads: {})", gain.text,
-                      gain.pass, fmt::join(read, ", ")));
+    if (!matched && !applyGroupGain(gain))
+      throw InputError(fmt::format(
+          "--gain {}: the recipe reads no layer named \"{}\", and no layer it reads has a light "
+          "group of that name (it reads: {})",
+          gain.text, gain.pass, fmt::join(read, ", ")));
+  }
+
+  // --gain GROUP=... (e.g. key=1,0.9,0.8) or --gain PASS_GROUP=... (diffuse_key=-1): a light
+  // group's share of a pass the recipe reads, regraded as a change on top of the pass:
+  // PASS + (gain - 1) x PASS_GROUP, for every such pass. At gain 1 that is PASS bit for bit;
+  // rebuilding PASS from its groups would not be (they sum to it only up to float rounding).
+  bool applyGroupGain(const PassGain& gain) {
+    bool matched = false;
+    const size_t sourceCount = program_.sources.size();
+    for (size_t i = 0; i < sourceCount; ++i) {
+      const SourceRead source = program_.sources[i];  // a copy: sourceIndex grows the list
+      if (source.file != 0) continue;
+      const std::string groupLayer = gain.pass.rfind(source.layer + "_", 0) == 0
+                                         ? gain.pass
+                                         : source.layer + "_" + gain.pass;
+      const std::vector<std::string>* channels = catalog_.findLayer("", groupLayer);
+      if (!channels) continue;
+      if (*channels != layerChannels_[i])
+        throw InputError(fmt::format("--gain {}: light group layer \"{}\" has channels {}, but "
+                                     "\"{}\" has {}",
+                                     gain.text, groupLayer, fmt::join(*channels, ","),
+                                     source.layer, fmt::join(layerChannels_[i], ",")));
+      const std::vector<int> colors = colorChannels(*channels);
+      if (gain.factors.size() != 1 && gain.factors.size() != colors.size())
+        throw InputError(fmt::format("--gain {}: {} values, but layer \"{}\" has {} color channels",
+                                     gain.text, gain.factors.size(), groupLayer, colors.size()));
+      matched = true;
+      std::vector<float> delta(channels->size(), 0.f);  // A stays
+      for (size_t k = 0; k < colors.size(); ++k)
+        delta[colors[k]] = (gain.factors.size() == 1 ? gain.factors[0] : gain.factors[k]) - 1.f;
+      const int group = sourceIndex("", groupLayer, groupLayer, *channels);
+      CompiledStep& step = regradeOf(static_cast<int>(i));
+      CompiledValue value;
+      value.kind = Kind::Source;
+      value.index = group;
+      value.channels = iota(static_cast<int>(channels->size()));
+      step.inputs.push_back(value);
+      step.weights.push_back(delta);
+    }
+    return matched;
+  }
+
+  // The step that regrades source `source` (created on first use): a weighted sum starting
+  // from the pass itself, which every step reading the pass reads instead.
+  CompiledStep& regradeOf(int source) {
+    for (CompiledStep& r : regrades_)
+      if (r.inputs.front().index == source) return r;
+    const std::vector<std::string>& channels = layerChannels_[size_t(source)];
+    CompiledStep step;
+    step.kind = OpKind::Plus;
+    CompiledValue pass;
+    pass.kind = Kind::Source;
+    pass.index = source;
+    pass.channels = iota(static_cast<int>(channels.size()));
+    step.inputs.push_back(pass);
+    step.weights.push_back(std::vector<float>(channels.size(), 1.f));
+    program_.resultNames.push_back(program_.sources[size_t(source)].layer + " (light groups regraded)");
+    program_.resultChannels.push_back(channels);
+    step.result = static_cast<int>(program_.resultNames.size()) - 1;
+    // Result channels are the layer's channels in order, so channel positions carry over.
+    for (CompiledStep& s : program_.steps)
+      for (CompiledValue& v : s.inputs)
+        if (v.kind == Kind::Source && v.index == source) {
+          v.kind = Kind::Result;
+          v.index = step.result;
+        }
+    regrades_.push_back(std::move(step));
+    return regrades_.back();
   }
 
   // Reads only the channels some step uses, in the layer's order, and points values at them.
@@ -387,6 +458,7 @@ class Compiler {
   std::map<std::string, int> latest_;                    // result name -> newest result index
   std::vector<std::vector<std::string>> layerChannels_;  // per source: all channels of the layer
   std::vector<std::vector<float>> fullScale_;            // per source, per layer channel
+  std::vector<CompiledStep> regrades_;                   // light-group regrading, run first
 };
 
 }  // namespace

@@ -221,6 +221,33 @@ TEST(CompOps, GainOnOnePassChangesExactlyThatTerm) {
   EXPECT_EQ(tinted.pixels, (V{0.5f, 2.5f, 2.f, 0.25f, 0.5f, 0.25f}));
 }
 
+TEST(CompOps, LightGroupGainsRegradeTheGroupsShareOfThePassesRead) {
+  const std::string sum = R"({"op": "plus", "inputs": ["diffuse", "specular"], "out": "x"})";
+  const Comp base = comp(sum);
+  MemFile f = sampleCatalog().files[""];
+  // key one stop up: diffuse + (2 - 1) x diffuse_key, specular has no key group.
+  const Comp lifted = comp(sum, {"key=1"});
+  for (size_t i = 0; i < base.pixels.size(); ++i)
+    EXPECT_EQ(lifted.pixels[i], f["diffuse"].pixels[i] + f["diffuse_key"].pixels[i] * 1.f +
+                                    f["specular"].pixels[i])
+        << i;
+  // The layer name works the same; gain 1 (0 stops, or 1,1,1) is the pass bit for bit.
+  EXPECT_EQ(comp(sum, {"diffuse_key=1"}).pixels, lifted.pixels);
+  EXPECT_EQ(comp(sum, {"key=0", "fill=1,1,1"}).pixels, base.pixels);
+  // Groups combine, and combine with a gain on the pass itself (applied as it is read).
+  const Comp tinted = comp(sum, {"key=0,1,1", "fill=1,1,0.5"});
+  for (size_t p = 0; p < kPixels; ++p)
+    for (size_t c = 0; c < 3; ++c) {
+      const size_t i = p * 3 + c;
+      const float key = c == 0 ? -1.f : 0.f, fill = c == 2 ? -0.5f : 0.f;
+      const float diffuse = f["diffuse"].pixels[i] + f["diffuse_key"].pixels[i] * key +
+                            f["diffuse_fill"].pixels[i] * fill;
+      EXPECT_FLOAT_EQ(tinted.pixels[i], diffuse + f["specular"].pixels[i]) << i;
+    }
+  EXPECT_NE(compError(sum, {"rim=1"}).find("no layer it reads has a light group of that name"),
+            std::string::npos);
+}
+
 TEST(CompOps, ReadsOnlyTheChannelsUsed) {
   MemCatalog catalog = sampleCatalog();
   Recipe recipe = parseRecipe(
@@ -292,7 +319,8 @@ TEST(CompErrors, MappedLayerMissing) {
 
 TEST(CompErrors, GainOnALayerTheRecipeDoesNotRead) {
   std::string e = compError(R"({"op": "plus", "inputs": ["diffuse"], "out": "x"})", {"specular=1"});
-  EXPECT_NE(e.find("the recipe reads no layer named \"specular\" (it reads: diffuse)"),
+  EXPECT_NE(e.find("the recipe reads no layer named \"specular\", and no layer it reads has a "
+                   "light group of that name (it reads: diffuse)"),
             std::string::npos)
       << e;
   EXPECT_THROW(parsePassGain("diffuse"), InputError);

@@ -19,6 +19,7 @@
 #include "comp/comp_program.h"
 #include "comp/recipe_source.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "io/color_manager.h"
 #include "io/exr_reader.h"
 
@@ -280,7 +281,7 @@ int stripRowsFor(const CompOptions& options, const CompProgram& program,
 // Reads, computes and writes every strip; returns the number of strips. Strips are handed
 // out in order, read (decoded) and computed in parallel, and written in order.
 int runStrips(const CompProgram& program, const std::vector<FileReader>& readers, int rows,
-              int threads, CompOutput& output) {
+              int threads, CompOutput& output, ProgressReporter& progress) {
   const Box2i& window = readers[0].window;
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   const int tokens = arena.max_concurrency() + 1;
@@ -316,6 +317,7 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
   };
   auto write = [&](Strip* s) {
     output.writeRows(s->y0, s->y1, s->result);
+    progress.advance(size_t(s->y1 - s->y0));
     idle.push(s);
   };
   arena.execute([&] {
@@ -343,7 +345,9 @@ CompReport runComp(const CompOptions& options) {
 
   std::unique_ptr<CompOutput> output = openOutput(options, bits, recipe, program, readers[0]);
   const int rows = stripRowsFor(options, program, readers, *output);
-  const int strips = runStrips(program, readers, rows, options.threads, *output);
+  ProgressReporter progress("comp", size_t(readers[0].window.height()), options.progress, "rows");
+  const int strips = runStrips(program, readers, rows, options.threads, *output, progress);
+  progress.finish();
   output->commit();
 
   CompReport report;

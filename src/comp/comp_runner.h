@@ -18,6 +18,7 @@ struct CompOptions {
   int threads = 0;                 // 0 = every core
   int stripRows = 0;               // 0 = chosen from the width, channel count and compression
   bool force = false;              // allow the output to replace one of the inputs
+  bool progress = false;           // rows written, on stderr (core/progress.h)
 };
 
 struct CompReport {

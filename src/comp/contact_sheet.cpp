@@ -19,6 +19,7 @@
 #include "comp/chunk_rows.h"
 #include "comp/thumbnail.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "io/color_manager.h"
 #include "io/display_image.h"
 #include "io/exr_reader.h"
@@ -86,7 +87,8 @@ struct ReadGroup {  // layers whose parts share one data window, read together
   std::vector<const ChannelInfo*> channels;
 };
 
-void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTile*>& tiles) {
+void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTile*>& tiles,
+               ProgressReporter& progress) {
   const size_t stride = group.channels.size();
   const size_t bytesPerRow =
       std::max<size_t>(1, size_t(group.window.width()) * stride * sizeof(float));
@@ -120,6 +122,7 @@ void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTil
     tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
       tiles[i]->thumbnail->add(s->data.data(), stride, tiles[i]->stripOffset, s->y0, s->y1);
     });
+    progress.advance(size_t(s->y1 - s->y0));
   };
   tbb::parallel_pipeline(2, tbb::make_filter<void, std::shared_ptr<Strip>>(
                                 tbb::filter_mode::serial_in_order, readNext) &
@@ -274,14 +277,18 @@ SheetReport runSheet(const SheetOptions& options) {
     tiles.push_back(std::move(tile));
   }
 
+  size_t totalRows = 0;
+  for (const ReadGroup& g : groups) totalRows += size_t(g.window.height());
+  ProgressReporter progress("sheet", totalRows, options.progress, "rows");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     for (size_t g = 0; g < groups.size(); ++g) {
       std::vector<LayerTile*> members;
       for (LayerTile& t : tiles)
         if (t.group == int(g)) members.push_back(&t);
-      readGroup(*file, groups[g], members);
+      readGroup(*file, groups[g], members, progress);
     }
+    progress.finish();
     tbb::parallel_for(size_t(0), tiles.size(),
                       [&](size_t i) { finishTile(tiles[i], *displayView); });
   });

@@ -17,6 +17,7 @@ struct SheetOptions {
   int columns = 0;            // 0 = up to 4
   int bits = 8;
   int threads = 0;  // 0 = every core
+  bool progress = false;  // rows read, on stderr (core/progress.h)
 };
 
 struct SheetTile {

@@ -10,9 +10,10 @@ pf_add_room(core SOURCES
   frame_pattern.cpp
   keyframe_curve.cpp
   limits.cpp
+  progress.cpp
   sampler.cpp
   sampling.cpp
 )
 pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp json_source_test.cpp box2i_test.cpp
   keyframe_curve_test.cpp frame_pattern_test.cpp
-  atomic_output_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp limits_test.cpp)
+  atomic_output_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp limits_test.cpp progress_test.cpp)

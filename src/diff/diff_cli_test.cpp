@@ -104,18 +104,55 @@ TEST_F(DiffCli, UnreadableInputExit4) {
   EXPECT_NE(r.err.find("cut.exr"), std::string::npos) << r.err;
 }
 
-TEST_F(DiffCli, BadConfigAndUsageExit2WithTheReason) {
+TEST_F(DiffCli, BadConfigAndUsageExit5WithTheReason) {
   {
     std::ofstream cfg(dir.file("bad.json"));
     cfg << R"({"layers": {"N": {"mode": "degrees"}}})";
   }
   const ProcessResult r = passforge("diff " + dir.file("ref.exr") + " " + dir.file("ref.exr") +
                                     " --config " + dir.file("bad.json"));
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.code, 5);  // not 2: nothing was compared, so nothing failed
   EXPECT_NE(r.err.find("bad.json:1:19: at /layers/N/mode: unknown mode 'degrees'"),
             std::string::npos)
       << r.err;
-  EXPECT_EQ(passforge("diff " + dir.file("ref.exr")).code, 2);  // NEW missing
+  EXPECT_EQ(passforge("diff " + dir.file("ref.exr")).code, 5);  // NEW missing
+  EXPECT_EQ(passforge("diff --bogus " + dir.file("ref.exr") + " " + dir.file("ref.exr")).code, 5);
+  EXPECT_EQ(passforge("--limit image_memory=4 diff " + dir.file("ref.exr")).code, 5);
+  EXPECT_EQ(passforge("--limit nope=4 diff " + dir.file("ref.exr") + " " + dir.file("ref.exr")).code,
+            5);
+  // Other commands keep 2 for usage errors.
+  EXPECT_EQ(passforge("sheet --bogus").code, 2);
+}
+
+// Lossy storage changes beauty and the passes independently, so they cannot sum exactly:
+// a DWA render diffed against itself used to fail its recombination check (max 0.048 against
+// 1e-4). The check now allows what the compression may leave, and says so; a pass really
+// missing from the sum still fails.
+TEST_F(DiffCli, LossyRendersPassTheirRecombinationWithinWhatTheCompressionLeaves) {
+  for (const char* compression : {"dwaa", "dwab", "b44"}) {
+    const std::string exr = dir.file(std::string("lossy-") + compression + ".exr");
+    ProcessResult r = passforge(std::string("render ") + PASSFORGE_SOURCE_DIR +
+                                "/examples/shader-gallery.json --resolution 128x96 --samples 4 "
+                                "--preview none -q --set outputs.compression=" + compression +
+                                " -o " + exr);
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = passforge("diff " + exr + " " + exr + " --verbose");
+    EXPECT_EQ(r.code, 0) << compression << "\n" << r.out << r.err;
+    if (std::string(compression) != "b44") {  // B44 leaves the float passes exact
+      EXPECT_NE(r.out.find(std::string("stored with lossy ") + compression + " compression"),
+                std::string::npos)
+          << r.out;
+    }
+  }
+  // Beauty no longer the sum (one pass a quarter brighter everywhere, as if a pass were
+  // missing from it): still a failure under DWA.
+  RenderImage broken = image;
+  for (float& v : difftest::findLayer(broken, "diffuse")->pixels) v *= 1.25f;
+  difftest::write(dir.file("broken.exr"), broken, false, "dwaa");
+  const ProcessResult r =
+      passforge("diff " + dir.file("broken.exr") + " " + dir.file("broken.exr") + " --verbose");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("FAIL recombination (reference)"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffCli, HelpDocumentsTheExitCodes) {
@@ -124,8 +161,9 @@ TEST_F(DiffCli, HelpDocumentsTheExitCodes) {
   EXPECT_NE(r.out.find("Exit codes: 0 pass, 1 warnings only (with --warn), 2 failure"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("3 size or layout mismatch, 4 unreadable input"), std::string::npos)
+  EXPECT_NE(r.out.find("3 size or layout\nmismatch, 4 unreadable input"), std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("5 usage\nerror or bad --config"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffCli, UpdateAcceptsTheNewRender) {

@@ -106,6 +106,7 @@ int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream&
   options.thumbnailSize = o.thumbnailSize;
   options.differenceImage = !o.diffExrPath.empty();
   options.stripRows = o.stripRows;
+  options.progress = !o.quiet;
   const DiffOutputs d = runDiff(options, thresholds);
   const DiffResult& r = d.result;
 

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/progress.h"
 #include "diff/layer_match.h"
 #include "diff/metadata_diff.h"
 #include "diff/metrics.h"
@@ -111,6 +112,7 @@ struct LayerJob {
 struct RecombinationJob {
   size_t result = 0;  // index in DiffResult::recombination
   bool onReference = true;
+  LayerThreshold threshold;  // the configured one, widened for lossy storage
   std::vector<size_t> beautySlots;
   std::vector<std::vector<size_t>> termSlots;
 };
@@ -271,8 +273,6 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
 
   std::vector<RecombinationJob> recombinationJobs;
   if (thresholds.recombination.enabled) {
-    LayerThreshold residualThreshold{CompareMode::Tolerance, thresholds.recombination.fail,
-                                     thresholds.recombination.warn, false};
     for (bool onReference : {true, false}) {
       const ExrFile& file = onReference ? *ref : *act;
       ReadList& list = onReference ? refList : newList;
@@ -282,7 +282,14 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
       r.note = plan.note;
       r.residual.name = "recombination";
       r.residual.passClass = PassClass::Beauty;
-      r.residual.threshold = residualThreshold;
+      r.residual.threshold = recombinationThreshold(thresholds.recombination.fail,
+                                                    thresholds.recombination.warn, plan);
+      if (plan.possible && !plan.lossyCompression.empty())
+        r.residual.notes.push_back(fmt::format(
+            "stored with lossy {} compression: checked against a relative error of {:g} (and "
+            "{:g} absolute), what it may leave",
+            plan.lossyCompression, r.residual.threshold.fail.relative,
+            r.residual.threshold.fail.abs));
       r.residual.referenceLabel = "beauty";
       r.residual.actualLabel = "sum";
       if (plan.possible) {
@@ -291,6 +298,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
         RecombinationJob job;
         job.result = result.recombination.size();
         job.onReference = onReference;
+        job.threshold = r.residual.threshold;
         for (const ChannelInfo* c : plan.beauty) job.beautySlots.push_back(list.add(c));
         for (const auto& term : plan.termChannels) {
           job.termSlots.emplace_back();
@@ -316,8 +324,6 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   const int stripCount = height > 0 ? (height + stripRows - 1) / stripRows : 0;
   std::vector<std::vector<LayerAccumulator>> layerStrips(static_cast<size_t>(stripCount));
   std::vector<std::vector<LayerAccumulator>> residualStrips(static_cast<size_t>(stripCount));
-  const LayerThreshold residualThreshold{CompareMode::Tolerance, thresholds.recombination.fail,
-                                         thresholds.recombination.warn, false};
   const bool anythingToRead = !refList.channels.empty() || !newList.channels.empty();
 
   // Per-thread buffers, reused from strip to strip.
@@ -328,8 +334,14 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
 
+  ProgressReporter progress("diff", size_t(std::max(height, 0)), options.progress, "rows");
   auto processStrip = [&](int s) {
     const int y0 = s * stripRows, y1 = std::min(height, y0 + stripRows);
+    struct Advance {  // however the strip ends
+      ProgressReporter& p;
+      size_t rows;
+      ~Advance() { p.advance(rows); }
+    } advance{progress, size_t(y1 - y0)};
     const int rows = y1 - y0;
     const size_t pixelCount = size_t(width) * size_t(rows);
     Scratch& local = scratch.local();
@@ -383,10 +395,11 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     std::vector<LayerAccumulator>& residuals = residualStrips[size_t(s)];
     for (const RecombinationJob& job : recombinationJobs) {
       // In identical strips the new file's residual is the reference's when both read
-      // the same channels.
+      // the same channels (under the same threshold).
       if (identical && !job.onReference && !residuals.empty() &&
           recombinationJobs.front().beautySlots == job.beautySlots &&
-          recombinationJobs.front().termSlots == job.termSlots) {
+          recombinationJobs.front().termSlots == job.termSlots &&
+          recombinationJobs.front().threshold == job.threshold) {
         residuals.push_back(residuals.front());
         continue;
       }
@@ -400,7 +413,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
         summed.channel.push_back(sum.data() + c);
         summed.stride.push_back(3);
       }
-      LayerAccumulator acc(residualThreshold, 3);
+      LayerAccumulator acc(job.threshold, 3);
       acc.add(view(buffer, slotCount, job.beautySlots), summed, g, nullptr);
       residuals.push_back(std::move(acc));
     }
@@ -408,6 +421,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
 
   try {
     if (anythingToRead) tbb::parallel_for(0, stripCount, processStrip);
+    progress.finish();
   } catch (const RuntimeError& e) {
     result.readable = false;
     result.error = e.what();
@@ -430,7 +444,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   }
   for (size_t j = 0; j < recombinationJobs.size(); ++j) {
     const RecombinationJob& job = recombinationJobs[j];
-    LayerAccumulator total(residualThreshold, 3);
+    LayerAccumulator total(job.threshold, 3);
     for (const auto& strip : residualStrips) total.merge(strip[j]);
     LayerResult& residual = result.recombination[job.result].residual;
     total.finish({"R", "G", "B"}, residual);

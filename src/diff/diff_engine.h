@@ -20,6 +20,7 @@ struct DiffOptions {
   int thumbnailSize = 192;                    // longest side, pixels
   bool differenceImage = false;               // new - reference per layer, for --diff-exr
   int stripRows = 0;                          // rows read per strip; 0 = whole chunks, about 4 MiB
+  bool progress = false;                      // rows compared, on stderr (core/progress.h)
 };
 
 struct DiffOutputs {

@@ -110,6 +110,9 @@ enum DiffExitCode : int {
   kDiffFail = 2,
   kDiffLayoutMismatch = 3,
   kDiffUnreadable = 4,
+  // A usage error, a bad --config, an output that cannot be written as asked: nothing was
+  // compared. Its own code, so a script never mistakes it for a regression (2).
+  kDiffUsage = 5,
 };
 
 struct DiffResult {

@@ -3,6 +3,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "diff/layer_match.h"
@@ -67,7 +69,39 @@ RecombinationPlan planRecombination(const ExrFile& file) {
     plan.termChannels.push_back(std::move(channels));
   }
   plan.possible = true;
+  std::vector<const ChannelInfo*> all = plan.beauty;
+  for (const auto& term : plan.termChannels) all.insert(all.end(), term.begin(), term.end());
+  for (const ChannelInfo* c : all) {
+    const std::string& compression = file.parts()[size_t(c->part)].compression;
+    const double error = lossyRelativeError(compression, c->type);
+    if (error > plan.lossyRelativeError) {
+      plan.lossyRelativeError = error;
+      plan.lossyCompression = compression;
+    }
+  }
   return plan;
+}
+
+double lossyRelativeError(const std::string& compression, PixelType type) {
+  // DWA is lossy for float colour channels too (OpenEXR 3.1 quantizes them through half).
+  if (compression == "dwaa" || compression == "dwab") return 0.1;
+  if (compression == "b44" || compression == "b44a") return type == PixelType::Half ? 0.05 : 0;
+  if (compression == "pxr24") return type == PixelType::Float ? 1e-4 : 0;
+  return 0;
+}
+
+LayerThreshold recombinationThreshold(const Tolerance& fail, const Tolerance& warn,
+                                      const RecombinationPlan& plan) {
+  LayerThreshold t{CompareMode::Tolerance, fail, warn, false};
+  if (plan.lossyRelativeError <= 0) return t;
+  // Absolute floor: what half storage of values near 1 already differs by.
+  t.fail.abs = std::max(t.fail.abs, 1e-3);
+  t.fail.relative = std::max(t.fail.relative, plan.lossyRelativeError);
+  // Block codecs (DWA's DCT, B44) ring next to edges, where a dark pixel beside a bright one
+  // takes a large relative error: up to 1 % of the pixels may exceed it.
+  if (plan.lossyRelativeError >= 0.05) t.fail.percent = std::max(t.fail.percent, 1.0);
+  t.warn = t.fail;
+  return t;
 }
 
 void sumTerms(const std::vector<StripChannels>& terms, size_t pixelCount, float* sumRgb) {

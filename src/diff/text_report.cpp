@@ -90,9 +90,12 @@ std::string diffTextReport(const DiffResult& r, bool warnIsError, bool verbose) 
       const LayerResult& res = rc.residual;
       s += fmt::format("  {} recombination ({}): beauty - sum of {} lighting passes: max {:.4g}\n",
                        upper(res.status), rc.file, rc.lightingLayers.size(), res.worst.error);
-      if (verbose || res.status != DiffStatus::Pass)
+      if (verbose || res.status != DiffStatus::Pass) {
         for (const std::string& reason : res.reasons)
           s += fmt::format("      {} recombination ({}): {}\n", upper(res.status), rc.file, reason);
+        for (const std::string& note : res.notes)
+          s += fmt::format("      note: recombination ({}): {}\n", rc.file, note);
+      }
     }
   }
   if (verbose)

@@ -12,7 +12,6 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   pass_layout.cpp
   pass_registry.cpp
   pixel_renderer.cpp
-  progress.cpp
   render_job.cpp
   render_memory.cpp
   render_outputs.cpp

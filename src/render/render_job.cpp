@@ -11,7 +11,7 @@
 #include "render/black_passes.h"
 #include "render/default_recipe.h"
 #include "render/pass_layout.h"
-#include "render/progress.h"
+#include "core/progress.h"
 #include "render/render_memory.h"
 
 namespace pf {
@@ -89,13 +89,12 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   PixelRenderer pixels(scene, layout, film);
 
   TileRenderSettings tiles{options.threads, desc.options.tileSize, options.reverseTileOrder};
-  size_t tileCount = static_cast<size_t>((region.width() + tiles.tileSize - 1) / tiles.tileSize) *
-                     static_cast<size_t>((region.height() + tiles.tileSize - 1) / tiles.tileSize);
-  ProgressReporter progress("render", tileCount, options.progress);
+  const size_t pixelCount = size_t(region.width()) * size_t(region.height());
+  ProgressReporter progress("render", pixelCount, options.progress, "pixels");
   // The scene counts rays over its lifetime; report only this render's.
   const RayCounts raysBefore = scene.rayCounts();
   auto start = Clock::now();
-  TileRenderResult rendered = renderTiles(pixels, region, tiles, [&] { progress.advance(); });
+  TileRenderResult rendered = renderTiles(pixels, region, tiles, [&](size_t n) { progress.advance(n); });
   progress.finish();
 
   RenderStats& stats = result.stats;

@@ -11,7 +11,7 @@ namespace pf {
 
 TileRenderResult renderTiles(const PixelRenderer& renderer, const Region& region,
                              const TileRenderSettings& settings,
-                             const std::function<void()>& onTileDone) {
+                             const std::function<void(size_t)>& onPixelsDone) {
   std::vector<Region> tiles;
   for (int y = region.y0; y < region.y1; y += settings.tileSize)
     for (int x = region.x0; x < region.x1; x += settings.tileSize)
@@ -26,9 +26,10 @@ TileRenderResult renderTiles(const PixelRenderer& renderer, const Region& region
     tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
       const Region& t = tiles[i];
       PixelStats& local = stats.local();
-      for (int y = t.y0; y < t.y1; ++y)
+      for (int y = t.y0; y < t.y1; ++y) {
         for (int x = t.x0; x < t.x1; ++x) renderer.render(x, y, local);
-      if (onTileDone) onTileDone();
+        if (onPixelsDone) onPixelsDone(static_cast<size_t>(t.width()));
+      }
     });
   });
 

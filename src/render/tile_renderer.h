@@ -28,9 +28,10 @@ struct TileRenderResult {
   size_t tiles = 0;
 };
 
-// `onTileDone` is called from worker threads after each tile.
+// `onPixelsDone(n)` is called from worker threads after each row of a tile (n pixels), so
+// progress moves within a slow tile too.
 TileRenderResult renderTiles(const PixelRenderer& renderer, const Region& region,
                              const TileRenderSettings& settings,
-                             const std::function<void()>& onTileDone);
+                             const std::function<void(size_t)>& onPixelsDone);
 
 }  // namespace pf

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/progress.h"
 
 namespace pf {
 namespace {
@@ -278,8 +279,13 @@ BakeResult bakeInstance(const RenderScene& scene, int instance, const Shader& sh
   std::vector<char> filled(count, 0);
   const int threads = settings.threads > 0 ? settings.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
+  ProgressReporter progress("bake", size_t(res), settings.progress, "rows");
   arena.execute([&] {
     tbb::parallel_for(0, res, [&](int y) {
+      struct Advance {  // however the row ends
+        ProgressReporter& p;
+        ~Advance() { p.advance(); }
+      } advance{progress};
       for (int x = 0; x < res; ++x) {
         const size_t i = static_cast<size_t>(y) * static_cast<size_t>(res) + static_cast<size_t>(x);
         SurfacePoint p;
@@ -309,6 +315,7 @@ BakeResult bakeInstance(const RenderScene& scene, int instance, const Shader& sh
       }
     });
   });
+  progress.finish();
   const RayCounts after = scene.rayCounts();
   for (size_t k = 0; k < after.size(); ++k) result.rays[k] = after[k] - before[k];
 
@@ -321,7 +328,9 @@ BakeResult bakeInstance(const RenderScene& scene, int instance, const Shader& sh
   ImageLayer layer;
   layer.name = "beauty";
   layer.channels = {"R", "G", "B", "A"};
-  layer.passClass = PassClass::Beauty;
+  // Bare RGBA, as textures are read, but not a beauty: raw values like the bent_normal and
+  // occlusion passes (class utility), so info and diff treat it as such.
+  layer.passClass = PassClass::Utility;
   layer.type = settings.pixelType;
   layer.pixels.resize(count * 4);
   for (size_t i = 0; i < count; ++i)

@@ -18,6 +18,7 @@ struct BakeSettings {
   int dilation = 4;                        // rings of empty texels filled from their neighbours
   int threads = 0;                         // 0 = all cores
   PixelType pixelType = PixelType::Float;  // of the written layer
+  bool progress = false;                   // texel rows baked, on stderr (core/progress.h)
 };
 
 struct BakeResult {

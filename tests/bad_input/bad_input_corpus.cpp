@@ -421,6 +421,7 @@ Setup makeKind(const std::string& name, int count, std::mt19937& rng) {
     k.valid = [](const std::string& json) {
       return json.find("\"exitCode\": 0") != std::string::npos;
     };
+    k.refused = {5};  // diff's code for a bad --config (its 2 means "failed")
     perSeed(seedsOf(corpus / "thresholds", "seed-.*"),
             [&](const std::string& n, const std::string& b, int c) {
               return textMutations(n, b, rng, c, true, n == first);
