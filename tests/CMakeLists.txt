@@ -87,6 +87,14 @@ foreach(case
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# Under AddressSanitizer `ulimit -v` cannot work (its shadow memory reserves terabytes of
+# address space), so the two cases that limit the address space are disabled there: ctest
+# lists them as "Not Run (Disabled)". The Release suite runs them.
+if(PASSFORGE_SANITIZE MATCHES "address")
+  set_tests_properties(hostile_render_memory_estimate_refuses_at_once
+    hostile_render_out_of_memory_exits_1 PROPERTIES DISABLED TRUE)
+endif()
+
 # passforge merge refusing tiles that do not make one frame (exit 2, naming the file).
 foreach(case missing_tile overlapping_tile foreign_tile not_a_tile output_is_a_tile)
   add_test(NAME merge_${case}

@@ -47,7 +47,7 @@ TEST(SceneAnimation, ValuesAtFramesFollowTheirKeys) {
   EXPECT_FLOAT_EQ(shot.at(2).shaders[0].params.at("diffuse").value.color.b, 0.5f);
 
   // The instance: rotation 45 degrees about Y at 1003, translated by 2 in X.
-  const Mat4& m = shot.at(1003).instances[0].transform;
+  const Mat4 m = shot.at(1003).instances[0].transform;  // a copy: at() returns a temporary
   const Vec3 p = transformPoint(m, Vec3(1, 0, 0));
   EXPECT_NEAR(p.x, 2.f + std::cos(kPi / 4), 1e-5f);
   EXPECT_NEAR(std::fabs(p.z), std::sin(kPi / 4), 1e-5f);
@@ -74,7 +74,7 @@ TEST(SceneAnimation, MatrixKeysInterpolatePerPart) {
     "instances": [{"name": "ball", "object": "ball", "transform": {"matrix": {"keys": [
       [0, [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]],
       [2, [0, 3, 0, 0,  -3, 0, 0, 0,  0, 0, 3, 0,  4, 0, 0, 1]]]}}}]})");
-  const Mat4& m = shot.at(1).instances[0].transform;
+  const Mat4 m = shot.at(1).instances[0].transform;  // a copy: at() returns a temporary
   // Halfway: scale 2, 45 degrees, translation (2, 0, 0). A matrix lerp would shrink the
   // rotation; the parts do not.
   const Vec3 x = transformDir(m, Vec3(1, 0, 0));
