@@ -5,6 +5,7 @@ find_package(TBB REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
 find_package(Imath REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)  # libtinygltf-dev 2.7: glTF 2.0 scenes
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
@@ -19,6 +20,6 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 add_library(passforge_deps INTERFACE)
 add_library(passforge::deps ALIAS passforge_deps)
 target_link_libraries(passforge_deps INTERFACE
-  embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath tinyobjloader::tinyobjloader
+  embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
   nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads
   PkgConfig::OIIO PkgConfig::OCIO PkgConfig::DEFLATE)

@@ -5,6 +5,7 @@
 set(PF_FUZZ_TARGETS
   scene      pf_passes
   obj        pf_scene
+  gltf       pf_scene
   recipe     pf_comp
   thresholds pf_diff
   exr        pf_io)

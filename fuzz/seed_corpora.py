@@ -110,5 +110,63 @@ if passforge:
                     "-o", out], check=True)
     put(d, "passforge-render.exr", open(out, "rb").read())
 shutil.rmtree(tmp)
+# glTF: small files built here (JSON with a data: URI buffer, and GLB), hostile variants,
+# and Blender's export of the Cornell box when tests/gltf has made one.
+import base64, struct
+d = reset("gltf")
+def gltf_doc(positions, indices, extra=None):
+    pos = struct.pack("<%df" % len(positions), *positions)
+    idx = struct.pack("<%dH" % len(indices), *indices)
+    pad = b"\0" * (-len(pos) % 4)
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+           "nodes": [{"name": "root", "translation": [1, 2, 3], "children": [1]},
+                     {"name": "child", "mesh": 0, "rotation": [0, 0.7071068, 0, 0.7071068]}],
+           "meshes": [{"name": "tri", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1,
+                                                      "material": 0}]}],
+           "materials": [{"name": "m", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1]}}],
+           "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos)},
+                           {"buffer": 0, "byteOffset": len(pos) + len(pad), "byteLength": len(idx)}],
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": len(positions) // 3,
+                          "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                         {"bufferView": 1, "componentType": 5123, "count": len(indices),
+                          "type": "SCALAR"}]}
+    doc.update(extra or {})
+    return doc, pos + pad + idx
+def as_gltf(doc, data):
+    doc = dict(doc, buffers=[{"byteLength": len(data), "uri": "data:application/octet-stream;base64,"
+                              + base64.b64encode(data).decode()}])
+    return json.dumps(doc)
+def as_glb(doc, data):
+    data += b"\0" * (-len(data) % 4)
+    text = json.dumps(dict(doc, buffers=[{"byteLength": len(data)}])).encode()
+    text += b" " * (-len(text) % 4)
+    return (b"glTF" + struct.pack("<II", 2, 12 + 8 + len(text) + 8 + len(data)) +
+            struct.pack("<I", len(text)) + b"JSON" + text + struct.pack("<I", len(data)) + b"BIN\0" + data)
+tri = [0, 0, 0, 1, 0, 0, 0, 1, 0]
+doc, data = gltf_doc(tri, [0, 1, 2])
+put(d, "triangle.gltf", as_gltf(doc, data))
+put(d, "triangle.glb", as_glb(doc, data))
+lights = {"extensionsUsed": ["KHR_lights_punctual"],
+          "extensions": {"KHR_lights_punctual": {"lights": [{"type": "spot", "intensity": 10}]}},
+          "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}]}
+doc, data = gltf_doc(tri, [0, 1, 2], lights)
+doc["nodes"].append({"camera": 0, "extensions": {"KHR_lights_punctual": {"light": 0}}})
+doc["scenes"][0]["nodes"].append(2)
+put(d, "camera-light.gltf", as_gltf(doc, data))
+for name, edit in {
+        "cycle": lambda doc: doc["nodes"][1].update(children=[0]),
+        "accessor-out-of-range": lambda doc: doc["meshes"][0]["primitives"][0].update(indices=9),
+        "view-past-buffer": lambda doc: doc["bufferViews"][0].update(byteLength=1 << 30),
+        "index-past-vertices": lambda doc: doc["accessors"][1].update(count=3),
+        "light-out-of-range": lambda doc: doc["nodes"][1].update(
+            extensions={"KHR_lights_punctual": {"light": 5}}),
+}.items():
+    doc, data = gltf_doc(tri, [0, 1, 7] if name == "index-past-vertices" else [0, 1, 2])
+    edit(doc)
+    put(d, name + ".gltf", as_gltf(doc, data))
+exported = os.path.join(root, "build", "test-out", "gltf-blender", "cornell.glb")
+if os.path.exists(exported):
+    put(d, "blender-cornell.glb", open(exported, "rb").read())
+
 for t in sorted(os.listdir(corpus)):
     print(t, len(os.listdir(os.path.join(corpus, t))))

@@ -51,13 +51,14 @@ Projection parseProjection(const std::string& node, const std::string& s) {
 class TextureLookup final : public Shader {
  public:
   TextureLookup(const TextureCache& cache, int handle, TextureLookupOptions options,
-                Projection projection, Vec3 scale, Vec3 offset)
+                Projection projection, Vec3 scale, Vec3 offset, Color gain)
       : cache_(cache),
         handle_(handle),
         options_(options),
         projection_(projection),
         scale_(scale),
-        offset_(offset) {}
+        offset_(offset),
+        gain_(gain) {}
 
   Color eval(ShadingContext& ctx) const override {
     const SurfacePoint& hit = ctx.hit;
@@ -81,7 +82,8 @@ class TextureLookup final : public Shader {
       if (lv > 0.f) dt = std::abs(scale_.y) * hit.footprint / lv;
     }
     // uv has v = 0 at the bottom of the image, OIIO's t = 0 at the top.
-    return cache_.lookup(handle_, Vec2(s, 1.f - t), options_, ds, 0.f, 0.f, dt);
+    const Color c = cache_.lookup(handle_, Vec2(s, 1.f - t), options_, ds, 0.f, 0.f, dt);
+    return Color(c.r * gain_.r, c.g * gain_.g, c.b * gain_.b, c.a * gain_.a);
   }
 
  private:
@@ -90,6 +92,7 @@ class TextureLookup final : public Shader {
   TextureLookupOptions options_;
   Projection projection_;
   Vec3 scale_, offset_;
+  Color gain_;
 };
 
 std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildContext& build) {
@@ -113,9 +116,9 @@ std::unique_ptr<Shader> create(const ShaderInputs& inputs, const ShaderBuildCont
   } catch (const InputError& e) {
     throw InputError(fmt::format("shader '{}': {}", node, e.what()));
   }
-  return std::make_unique<TextureLookup>(*build.textures, handle, options, projection,
-                                         inputs.get("uv_scale").value.vector,
-                                         inputs.get("uv_offset").value.vector);
+  return std::make_unique<TextureLookup>(
+      *build.textures, handle, options, projection, inputs.get("uv_scale").value.vector,
+      inputs.get("uv_offset").value.vector, inputs.get("gain").value.color);
 }
 
 }  // namespace
@@ -139,6 +142,8 @@ const ShaderType& textureLookupType() {
                       "object-space position."),
           vectorParam("uv_scale", Vec3(1.f, 1.f, 0.f), "Multiplies the coordinates (x, y)."),
           vectorParam("uv_offset", Vec3(0.f), "Added after uv_scale (x, y)."),
+          colorParam("gain", Color(1.f, 1.f, 1.f, 1.f),
+                     "Multiplies the looked-up color and alpha (a glTF baseColorFactor)."),
       },
       create,
   };

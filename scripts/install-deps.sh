@@ -9,11 +9,12 @@ packages=(
   cmake g++ make pkg-config
   libembree-dev libopenimageio-dev libopencolorio-dev libopenexr-dev libtbb-dev
   libdeflate-dev
-  libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3-imath fonts-dejavu-core
 )
 if [ "${1:-}" = "--test" ]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev openimageio-tools opencolorio-tools time
+             blender
              slurm-wlm munge)
 fi
 

@@ -66,6 +66,7 @@ pf_add_test(image_test LINKS pf_passes SOURCES
   image/illumination_image_test.cpp
   image/example_passes_test.cpp
   image/texture_color_image_test.cpp
+  image/gltf_image_test.cpp
 )
 
 # Hostile input on the command line (docs/reliability.md): each case checks the exit code,
@@ -186,3 +187,16 @@ add_test(NAME shaders_unknown_name_suggests_the_closest
 set_tests_properties(shaders_unknown_name_suggests_the_closest PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown shader type 'mib_illum_phon' \\(did you mean \"mib_illum_phong\"\\?\\)"
   FAIL_REGULAR_EXPRESSION "WRONG-EXIT")
+
+# glTF from a real client (docs/scene-format.md "glTF"): Blender 3.4 exports, passforge
+# renders. Skipped (exit 77) when blender is not installed.
+add_executable(gltf_blender_check gltf/gltf_blender_check.cpp)
+target_link_libraries(gltf_blender_check PRIVATE pf_scene)
+foreach(mode cornell scene)
+  add_test(NAME gltf_blender_${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf/blender_gltf_test.sh ${mode}
+            $<TARGET_FILE:passforge> $<TARGET_FILE:gltf_blender_check> ${PASSFORGE_SHARED_DIR}
+            ${CMAKE_BINARY_DIR}/test-out/gltf-blender)
+  set_tests_properties(gltf_blender_${mode} PROPERTIES LABELS blender SKIP_RETURN_CODE 77
+                       TIMEOUT 300)
+endforeach()

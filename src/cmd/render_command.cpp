@@ -22,6 +22,7 @@
 #include "render/scene_builder.h"
 #include "render/tile_merge.h"
 #include "scene/frame_motion.h"
+#include "scene/gltf_file.h"
 #include "scene/scene_file.h"
 
 namespace pf {
@@ -187,7 +188,8 @@ class ShotRender {
 };
 
 SceneFile loadScene(const std::string& path, const RenderArgs& args) {
-  checkInputFile(path, "scene file", Limit::SceneFile);  // not /dev/zero, not 40 GB
+  // Not /dev/zero, not 40 GB; a glTF scene carries its geometry, so it has the mesh limit.
+  checkInputFile(path, "scene file", isGltfPath(path) ? Limit::ObjFile : Limit::SceneFile);
   return SceneFile::load(path, renderOverrides(args), builtinShaders(), builtinLights());
 }
 
@@ -255,7 +257,8 @@ int runRender(const RenderArgs& args) {
 CommandAction setupRenderCommand(CLI::App& sub) {
   auto args = std::make_shared<RenderArgs>();
   sub.add_option("scene", args->scene,
-                 "Scene file (.json; comments allowed); 'shot.####.json' reads one per frame")
+                 "Scene file (.json, comments allowed; or a glTF 2.0 .gltf/.glb); 'shot.####.json' "
+                 "reads one per frame")
       ->required();
   sub.add_option("-o,--output", args->output,
                  "Output EXR (default: outputs.exr of the scene); for frames name it "
@@ -298,6 +301,7 @@ CommandAction setupRenderCommand(CLI::App& sub) {
       "display/view (docs/color.md).\n\n"
       "Examples:\n"
       "  passforge render examples/cornell.json -o cornell.exr\n"
+      "  passforge render model.glb --set options.samples=16\n"
       "  passforge render scene.json --resolution 1920x1080 --samples 16 --threads 8\n"
       "  passforge render scene.json --region 0 0 64 64 -o corner.exr\n"
       "  passforge render examples/turntable.json --frames 1001-1048 -o shot.####.exr\n"

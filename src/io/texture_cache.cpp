@@ -9,13 +9,16 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <mutex>
 #include <system_error>
 #include <thread>
 #include <vector>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
+#include "core/hash.h"
 #include "io/color_manager.h"
 
 namespace pf {
@@ -179,6 +182,25 @@ TextureCache::TextureCache(const ColorManager& color, fs::path cacheDir) {
 }
 
 TextureCache::~TextureCache() = default;
+
+std::string TextureCache::storeEmbedded(std::string_view bytes, const std::string& extension) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const fs::path file = impl_->cacheDir / fmt::format("embedded-{:016x}-{}{}", hashBytes(bytes),
+                                                      bytes.size(), extension);
+  std::error_code ec;
+  if (fs::is_regular_file(file, ec) && fs::file_size(file, ec) == bytes.size())
+    return file.string();
+  // Written whole under a temporary name, then renamed: a reader never sees half a file.
+  AtomicOutput out(file.string());
+  {
+    std::ofstream f(out.tempPath(), std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f.flush())
+      throw RuntimeError(fmt::format("cannot write the embedded image '{}'", file.string()));
+  }
+  out.commit();
+  return file.string();
+}
 
 int TextureCache::acquire(const std::string& path, const std::string& colorSpace, bool data) {
   std::lock_guard<std::mutex> lock(impl_->mutex);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "core/color.h"
 #include "core/math.h"
@@ -39,6 +40,11 @@ class TextureCache {
   // naming the file when it is missing or unreadable, or the space is unknown.
   // Call while building the scene (not concurrently with lookup()).
   int acquire(const std::string& path, const std::string& colorSpace, bool data);
+
+  // Writes an image embedded in a scene file (a glTF's PNG or JPEG bytes) into the cache
+  // directory under a name made from its content, once, and returns that file's path for
+  // acquire(). `extension` (".png", ".jpg") tells readers the format.
+  std::string storeEmbedded(std::string_view bytes, const std::string& extension);
 
   // Filtered lookup at texture coordinates (s, t) (OIIO's convention: t = 0 at
   // the top row), with the st footprint derivatives (0 = finest level).

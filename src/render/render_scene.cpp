@@ -37,6 +37,17 @@ void triangleAttributes(const TriangleMesh& m, unsigned prim, float u, float v, 
   } else {
     dPdu = dPdv = Vec3(0.f);
   }
+  // A mesh's own tangents (glTF TANGENT) give the direction of dP/du; its length stays
+  // the uv layout's (unit where the layout gives none).
+  if (!m.cornerTangents.empty()) {
+    Vec3 t = w * m.cornerTangents[3 * prim] + u * m.cornerTangents[3 * prim + 1] +
+             v * m.cornerTangents[3 * prim + 2];
+    float len = length(t);
+    if (len > 0.f) {
+      float scale = length(dPdu);
+      dPdu = t * ((scale > 0.f ? scale : 1.f) / len);
+    }
+  }
 }
 
 // A sphere parameterized by longitude phi = 2 pi u around +Y (from +X toward

@@ -1,6 +1,9 @@
 // SceneDesc (plain data) -> RenderScene (Embree, shader nodes, lights).
 #include "render/scene_builder.h"
 
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -9,6 +12,7 @@
 #include "io/texture_cache.h"
 #include "render/environment.h"
 #include "render/lights/light_factory.h"
+#include "scene/gltf_file.h"
 #include "scene/obj_loader.h"
 #include "scene/primitives.h"
 
@@ -17,8 +21,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Colors in MTL files are linear with Rec.709 primaries.
-constexpr const char* kMtlColorSpace = "Linear Rec.709 (sRGB)";
+// Colors in MTL and glTF files are linear with Rec.709 primaries; glTF colour textures are
+// sRGB-encoded.
+constexpr const char* kLinearRec709 = "Linear Rec.709 (sRGB)";
+constexpr const char* kSrgbTexture = "sRGB - Texture";
+// The Fresnel ior of a fully metallic glTF material: reflectance 0.92 at normal incidence.
+constexpr float kMetalIor = 50.f;
+// The smallest Beckmann slope a glTF roughness maps to (roughness 0 is a mirror, which a
+// highlight lobe cannot draw).
+constexpr float kMinBeckmannSlope = 0.01f;
 
 std::string resolvePath(const SceneDesc& desc, const std::string& file) {
   fs::path p(file);
@@ -250,10 +261,13 @@ class ShotBuilder::Impl {
 
   // Geometry once per shot: objects keep their BVHs from frame to frame.
   void buildObjects(size_t& triangles) {
+    std::map<std::string, std::unique_ptr<GltfFile>> gltfFiles;  // each file read once
     for (const ObjectDesc& o : desc_->objects) {
       auto g = std::make_unique<Geometry>();
       if (o.type == "mesh") {
         g->mesh = loadObj(resolvePath(*desc_, o.file));
+      } else if (o.type == "gltf") {
+        g->mesh = loadGltfObject(o, gltfFiles);
       } else if (o.type == "sphere") {
         g->kind = Geometry::Kind::Sphere;
         g->radius = o.radius;
@@ -269,23 +283,111 @@ class ShotBuilder::Impl {
     }
   }
 
-  // A mib_illum_phong material per OBJ/MTL material of each object.
+  // One mesh of a glTF file, or its whole scene flattened (`mesh` not given).
+  TriangleMesh loadGltfObject(const ObjectDesc& o,
+                              std::map<std::string, std::unique_ptr<GltfFile>>& files) {
+    const std::string path = resolvePath(*desc_, o.file);
+    std::unique_ptr<GltfFile>& file = files[path];
+    if (!file) file = std::make_unique<GltfFile>(path);
+    if (o.gltfMesh.empty()) return file->flattened();
+    const int mesh = file->findMesh(o.gltfMesh);
+    if (mesh < 0)
+      throw InputError(o.where, fmt::format("'{}' has no mesh named '{}' (it has: {})", o.file,
+                                            o.gltfMesh, fmt::join(file->meshNames(), ", ")));
+    return file->mesh(mesh);
+  }
+
+  // A material per OBJ/MTL or glTF material of each object (docs/scene-format.md).
   void buildObjectMaterials() {
-    auto mtlToWorking = color_->toWorking(kMtlColorSpace);
     objectMaterials_.clear();
     for (size_t k = 0; k < desc_->objects.size(); ++k) {
       std::vector<int> mats;
-      for (const ObjMaterial& om : scene_->object(static_cast<int>(k)).mesh.materials) {
-        std::string name = desc_->objects[k].name + "/" + om.name;
+      for (const MeshMaterial& mm : scene_->object(static_cast<int>(k)).mesh.materials) {
+        const ObjMaterial* obj = std::get_if<ObjMaterial>(&mm);
+        const std::string name =
+            desc_->objects[k].name + "/" + (obj ? obj->name : std::get<GltfMaterial>(mm).name);
         const Shader* surface =
-            makePhong(name, mtlToWorking->apply(om.ambient), mtlToWorking->apply(om.diffuse),
-                      mtlToWorking->apply(om.specular), om.exponent);
-        if (!om.emission.isBlack())
-          surface = makeEmitter(name + "/Ke", mtlToWorking->apply(om.emission), surface);
+            obj ? makeMtlSurface(name, *obj) : makeGltfSurface(name, std::get<GltfMaterial>(mm));
         mats.push_back(scene_->addMaterial(RenderMaterial{name, surface, nullptr}));
       }
       objectMaterials_.push_back(std::move(mats));
     }
+  }
+
+  // MTL: mib_illum_phong from Ka, Kd, Ks, Ns; Ke glows through passforge_emitter.
+  const Shader* makeMtlSurface(const std::string& name, const ObjMaterial& om) {
+    auto toWorking = color_->toWorking(kLinearRec709);
+    const Shader* surface =
+        makePhong(name, toWorking->apply(om.ambient), toWorking->apply(om.diffuse),
+                  toWorking->apply(om.specular), om.exponent);
+    if (!om.emission.isBlack())
+      surface = makeEmitter(name + "/Ke", toWorking->apply(om.emission), surface);
+    return surface;
+  }
+
+  // glTF pbrMetallicRoughness onto mib_illum_cooktorr, the rule in docs/scene-format.md:
+  // diffuse = base colour x (1 - metallic), through texture_lookup when textured;
+  // specular = specular colour blended to the base colour by metallic; Beckmann slope
+  // m = roughness^2 (GGX alpha); ior raised towards kMetalIor by metallic; emission glows.
+  const Shader* makeGltfSurface(const std::string& name, const GltfMaterial& g) {
+    auto toWorking = color_->toWorking(kLinearRec709);
+    const Color base = toWorking->apply(g.baseColor);
+    const float dielectric = 1.f - g.metallic;
+    const Color diffuse(base.r * dielectric, base.g * dielectric, base.b * dielectric, 1.f);
+    const Color spec = toWorking->apply(g.specularColor);
+    auto mix = [&](float a, float b) { return a + (b - a) * g.metallic; };
+    const Color specular(mix(spec.r, base.r), mix(spec.g, base.g), mix(spec.b, base.b), 1.f);
+    const float ior = mix(g.ior, kMetalIor);
+    const float slope = std::max(g.roughness * g.roughness, kMinBeckmannSlope);
+
+    const ShaderType* type = registry_.find("mib_illum_cooktorr");
+    if (!type) throw RuntimeError("built-in shader mib_illum_cooktorr is missing");
+    std::vector<Input> inputs = literalInputs(
+        type->params, {{"diffuse", ParamValue::ofColor(diffuse.r, diffuse.g, diffuse.b, 1.f)},
+                       {"specular", ParamValue::ofColor(specular.r, specular.g, specular.b, 1.f)},
+                       {"roughness", ParamValue::ofScalar(slope)},
+                       {"ior", ParamValue::ofColor(ior, ior, ior, 1.f)},
+                       {"mode", ParamValue::ofInteger(4)}});  // the instance's (or every) light
+    if (!g.baseColorTexture.empty()) {
+      const Shader* texture = makeBaseColorTexture(name + "/baseColor", g, diffuse);
+      for (size_t k = 0; k < type->params.size(); ++k)
+        if (type->params[k].name == "diffuse") inputs[k].link = texture;
+    }
+    auto shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
+    shader->setIdentity(name, shaderNodeIdOf(name));
+    const Shader* surface = scene_->addShader(std::move(shader));
+    if (!g.emission.isBlack())
+      surface = makeEmitter(name + "/emissive", toWorking->apply(g.emission), surface);
+    return surface;
+  }
+
+  // The base colour texture (sRGB) times the factor, as a texture_lookup node.
+  const Shader* makeBaseColorTexture(const std::string& name, const GltfMaterial& g,
+                                     const Color& gain) {
+    const ShaderType* type = registry_.find("texture_lookup");
+    if (!type) throw RuntimeError("built-in shader texture_lookup is missing");
+    const std::string file =
+        g.baseColorTexture.bytes
+            ? textures_->storeEmbedded(*g.baseColorTexture.bytes, g.baseColorTexture.extension)
+            : g.baseColorTexture.file;
+    auto text = [](const std::string& value, ParamType type = ParamType::String) {
+      ParamValue v;
+      v.type = type;
+      v.string = value;
+      return v;
+    };
+    std::vector<Input> inputs =
+        literalInputs(type->params, {{"file", text(file, ParamType::File)},
+                                     {"colorspace", text(kSrgbTexture)},
+                                     {"gain", ParamValue::ofColor(gain.r, gain.g, gain.b, 1.f)}});
+    std::unique_ptr<Shader> shader;
+    try {
+      shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("glTF material '{}': {}", name, e.what()));
+    }
+    shader->setIdentity(name, shaderNodeIdOf(name));
+    return scene_->addShader(std::move(shader));
   }
 
   void buildInstances(const FrameMotion& motion) {

@@ -1,5 +1,7 @@
-# scene: JSON and OBJ/MTL into SceneDesc, plain data checked against the parameter tables.
+# scene: JSON, OBJ/MTL and glTF into SceneDesc, plain data checked against the parameter tables.
 pf_add_room(scene ROOMS shading io core SOURCES
+  gltf_file.cpp
+  gltf_scene.cpp
   obj_loader.cpp
   primitives.cpp
   scene_animation.cpp
@@ -9,5 +11,5 @@ pf_add_room(scene ROOMS shading io core SOURCES
   shader_params_parser.cpp
 )
 # The parser tests read scenes against the built-in shader tables (passes links scene).
-pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp
+pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp gltf_file_test.cpp
   scene_animation_test.cpp)

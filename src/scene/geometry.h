@@ -1,7 +1,9 @@
 // Object geometry as plain data: triangle meshes and analytic spheres.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/color.h"
@@ -19,13 +21,41 @@ struct ObjMaterial {
   Color emission{0.f, 0.f, 0.f, 1.f};    // Ke: the surface glows (passforge_emitter)
 };
 
+// An image a glTF material uses: a file, or bytes embedded in the glTF (a GLB buffer view
+// or a data: URI), still encoded (PNG, JPEG).
+struct GltfImage {
+  std::string file;  // "" when embedded
+  std::shared_ptr<const std::string> bytes;
+  std::string extension;  // of the embedded bytes: ".png", ".jpg"
+  bool empty() const { return file.empty() && !bytes; }
+};
+
+// A glTF 2.0 pbrMetallicRoughness material (colors linear Rec.709, as glTF defines them),
+// with KHR_materials_specular, KHR_materials_ior and KHR_materials_emissive_strength
+// folded in. scene_builder maps it onto the base shaders (docs/scene-format.md, glTF).
+struct GltfMaterial {
+  std::string name;
+  Color baseColor{1.f, 1.f, 1.f, 1.f};
+  GltfImage baseColorTexture;  // sRGB; multiplies baseColor
+  float metallic = 1.f, roughness = 1.f;
+  Color specularColor{1.f, 1.f, 1.f, 1.f};  // KHR_materials_specular color x factor
+  float ior = 1.5f;                         // KHR_materials_ior
+  Color emission{0.f, 0.f, 0.f, 1.f};       // emissiveFactor x emissive_strength
+};
+
+// A mesh's material: from an OBJ's MTL file or from a glTF file.
+using MeshMaterial = std::variant<ObjMaterial, GltfMaterial>;
+
 struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<uint32_t> indices;    // 3 per triangle
   std::vector<Vec3> cornerNormals;  // 3 per triangle, or empty (use the face normal)
   std::vector<Vec2> cornerUvs;      // 3 per triangle, or empty (use barycentrics)
-  std::vector<int> materialSlots;   // per triangle, index into materials; -1 = none
-  std::vector<ObjMaterial> materials;
+  // 3 per triangle, or empty: the direction of increasing u (glTF TANGENT), which then
+  // replaces the dP/du derived from the uv layout.
+  std::vector<Vec3> cornerTangents;
+  std::vector<int> materialSlots;  // per triangle, index into materials; -1 = none
+  std::vector<MeshMaterial> materials;
 
   size_t triangleCount() const { return indices.size() / 3; }
 };

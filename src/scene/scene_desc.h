@@ -115,8 +115,9 @@ struct MaterialDesc {
 
 struct ObjectDesc {
   std::string name;
-  std::string type;             // mesh, sphere, quad, box
-  std::string file;             // mesh: OBJ path, resolved against the scene file's directory
+  std::string type;             // mesh, gltf, sphere, quad, box
+  std::string file;             // mesh, gltf: the file, resolved against the scene's directory
+  std::string gltfMesh;         // gltf: one mesh by name; "" = the file's scene, flattened
   float radius = 1.f;           // sphere
   Vec2 size{1.f, 1.f};          // quad: extent in X and Z, facing +Y
   Vec3 boxSize{1.f, 1.f, 1.f};  // box

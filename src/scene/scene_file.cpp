@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "core/hash.h"
+#include "scene/gltf_file.h"
+#include "scene/gltf_scene.h"
 #include "scene/scene_parse_internal.h"
 
 namespace pf {
@@ -52,6 +54,12 @@ SceneFile SceneFile::load(const std::string& path, const std::vector<std::string
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     throw InputError(SourceLocation{path, "", 0, 0}, "no such scene file");
+  if (isGltfPath(path)) {
+    // A glTF scene: its document is generated, then read like a scene file beside it.
+    const std::string document = gltfSceneDocument(GltfFile(path), path).dump(1);
+    return SceneFile(document, path, fs::path(path).parent_path().string(), overrides, shaders,
+                     lights);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in.is_open()) throw InputError(SourceLocation{path, "", 0, 0}, "cannot read the scene file");
   std::stringstream text;

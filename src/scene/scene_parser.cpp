@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/limits.h"
+#include "scene/gltf_file.h"
 #include "scene/scene_file.h"
 #include "scene/scene_parse_internal.h"
 
@@ -60,7 +61,11 @@ const std::vector<std::string> kSections = {"options", "camera",    "environment
                                             "objects", "instances", "outputs"};
 
 const std::vector<std::pair<std::string, std::vector<std::string>>> kObjectTypeKeys = {
-    {"mesh", {"file"}}, {"sphere", {"radius"}}, {"quad", {"size"}}, {"box", {"box_size"}}};
+    {"mesh", {"file"}},
+    {"gltf", {"file", "mesh"}},
+    {"sphere", {"radius"}},
+    {"quad", {"size"}},
+    {"box", {"box_size"}}};
 
 std::vector<std::string> typeNames(
     const std::vector<std::pair<std::string, std::vector<std::string>>>& table) {
@@ -390,6 +395,12 @@ class SceneParser {
       std::transform(ext.begin(), ext.end(), ext.begin(),
                      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
       if (ext != ".obj") file.fail("a mesh file must be a Wavefront OBJ (.obj): " + o.file);
+    }
+    if (o.type == "gltf") {
+      JsonNode file = n.require("file");
+      o.file = readExistingFile(file, refs_.directory);
+      if (!isGltfPath(o.file)) file.fail("a gltf file must be glTF 2.0 (.gltf or .glb): " + o.file);
+      if (n.has("mesh")) o.gltfMesh = n["mesh"].string();
     }
     readPositive(n, "radius", o.radius);
     if (n.has("size")) {
