@@ -126,6 +126,16 @@ add_test(NAME farm_on_slurm
 set_tests_properties(farm_on_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 500
                      RUN_SERIAL TRUE)
 
+# The HTML report of a failing diff in headless Chromium (docs/diff.md "HTML report"): no
+# console errors or failed loads, every thumbnail decodes, a screenshot in
+# test-out/html-report/report.png; damaged copies must fail. Skipped, with the reason,
+# without Chromium.
+add_test(NAME diff_html_report_in_chromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/html_report_browser.sh $<TARGET_FILE:passforge>
+          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/html-report)
+set_tests_properties(diff_html_report_in_chromium PROPERTIES LABELS browser
+                     SKIP_RETURN_CODE 77 TIMEOUT 240)
+
 # Sequences from the command line (docs/cli.md "Sequences").
 foreach(case frames_and_patterns several_frames_need_a_placeholder skip_existing
     scene_per_frame frame_error_names_the_frame blender_vector_recipe)
