@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every static library is position-independent, so the Python module (python/) can link them.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -12,6 +14,7 @@ endif()
 option(PASSFORGE_BUILD_TESTS "Build the test suite" ON)
 option(PASSFORGE_BUILD_BENCH "Build the benchmarks" ON)
 option(PASSFORGE_WERROR "Treat warnings as errors" OFF)
+option(PASSFORGE_BUILD_PYTHON "Build the Python module when pybind11 is found (docs/python.md)" ON)
 # Sanitizers for every target, e.g. -DPASSFORGE_SANITIZE=address,undefined (scripts/test-sanitized.sh,
 # docs/reliability.md). Undefined behaviour aborts instead of printing and going on, so it fails tests.
 set(PASSFORGE_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
@@ -72,6 +75,9 @@ if(PASSFORGE_BUILD_TESTS)
 endif()
 
 add_subdirectory(src/cmd)
+if(PASSFORGE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PASSFORGE_BUILD_TESTS)
   add_subdirectory(tests)

@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages passforge needs, only those that are missing.
 # Without arguments: what building and running passforge needs (the quickstart). --test adds
 # what the test suite and benchmarks need: GoogleTest, Google Benchmark, the OIIO/OCIO
-# command-line tools the tests compare against, and a local Slurm cluster.
+# command-line tools the tests compare against, a local Slurm cluster, and pybind11 with the
+# system Python's headers and numpy for the Python module (docs/python.md).
 set -euo pipefail
 
 packages=(
@@ -14,7 +15,7 @@ packages=(
 )
 if [ "${1:-}" = "--test" ]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev openimageio-tools opencolorio-tools time
-             slurm-wlm munge)
+             slurm-wlm munge pybind11-dev python3-dev python3-numpy)
 fi
 
 missing=()

@@ -5,9 +5,7 @@
 #include <string>
 
 #include "cmd/command.h"
-#include "core/error.h"
 #include "io/exr_describe.h"
-#include "io/exr_reader.h"
 
 namespace pf {
 
@@ -34,13 +32,7 @@ CommandAction setupInfoCommand(CLI::App& sub) {
       "Exit codes: 0 success, 2 missing, unreadable or non-EXR file.");
 
   return [options] {
-    std::unique_ptr<ExrFile> file;
-    try {
-      file = ExrFile::open(options->file);
-    } catch (const RuntimeError& e) {
-      throw InputError(e.what());  // for info, the file is the user's input
-    }
-    nlohmann::json description = describeExr(*file);
+    nlohmann::json description = describeExrFile(options->file);
     if (options->json)
       // Header strings of older tools may be Latin-1: invalid UTF-8 bytes print as U+FFFD.
       fmt::print("{}\n", description.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));

@@ -2,64 +2,17 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
-#include <charconv>
-#include <chrono>
-#include <filesystem>
 #include <optional>
-#include <string_view>
 
 #include "cmd/command.h"
 #include "cmd/render_run.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
-#include "core/input_file.h"
-#include "io/exr_complete.h"
-#include "io/exr_writer.h"
-#include "io/preview_writer.h"
-#include "render/pass_layout.h"
-#include "render/render_job.h"
-#include "render/render_outputs.h"
-#include "render/scene_builder.h"
-#include "render/tile_merge.h"
-#include "scene/frame_motion.h"
+#include "render/shot_render.h"
 #include "scene/scene_file.h"
 
 namespace pf {
 namespace {
-
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-// "WIDTHxHEIGHT", both whole numbers from 1 to 65536 and nothing else.
-void parseResolution(const std::string& text, int& width, int& height) {
-  const size_t x = text.find_first_of("xX");
-  auto whole = [](std::string_view digits, int& out) {
-    const char* end = digits.data() + digits.size();
-    auto [stop, ec] = std::from_chars(digits.data(), end, out);
-    return !digits.empty() && digits.front() != '-' && ec == std::errc() && stop == end &&
-           out >= 1 && out <= 65536;
-  };
-  if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), width) ||
-      !whole(std::string_view(text).substr(x + 1), height))
-    throw InputError("--resolution '" + text + "' is not WIDTHxHEIGHT with sizes from 1 to 65536");
-}
-
-void applyCommandLine(const RenderArgs& args, SceneDesc& desc) {
-  if (!args.output.empty()) desc.outputs.exr = args.output;
-  if (!args.preview.empty()) desc.outputs.preview = args.preview;
-}
-
-// Output folders are created like a render farm's would be, before rendering; a path
-// that cannot be a folder (e.g. under a file) is a runtime failure naming it.
-void createParentDirectory(const std::string& file) {
-  fs::path parent = fs::path(file).parent_path();
-  if (parent.empty()) return;
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec)
-    throw RuntimeError("cannot create the output folder '" + parent.string() +
-                       "': " + ec.message());
-}
 
 // The frames to render: --frame, --frames, else options.frames of the scene.
 std::vector<int> framesToRender(const RenderArgs& args, const OptionsDesc& options) {
@@ -71,124 +24,47 @@ std::vector<int> framesToRender(const RenderArgs& args, const OptionsDesc& optio
   return parseFrameRange(fmt::format("{}-{}x{}", f.start, f.end, f.step), "options.frames");
 }
 
-// One frame's files: the names with the frame put in. Several frames need a placeholder
-// in each name, or each would overwrite the last.
-RenderOutputs frameOutputs(const OutputDesc& outputs, const std::vector<std::string>& lightGroups,
-                           int frame, bool sequence) {
-  OutputDesc named = outputs;
-  if (sequence && !hasFramePattern(outputs.exr))
-    throw InputError("rendering several frames to one file '" + outputs.exr +
-                     "': put the frame in the name, e.g. -o shot.####.exr (also %04d or $F4)");
-  named.exr = expandFramePattern(outputs.exr, frame);
-  if (!outputs.preview.empty() && outputs.preview != "none") {
-    if (sequence && !hasFramePattern(outputs.preview))
-      throw InputError("rendering several frames to one preview '" + outputs.preview +
-                       "': put the frame in the name, e.g. --preview shot.####.png");
-    named.preview = expandFramePattern(outputs.preview, frame);
-  }
-  return checkRenderOutputs(named, lightGroups);
+ShotRenderSettings shotSettings(const RenderArgs& args) {
+  ShotRenderSettings settings;
+  settings.output = args.output;
+  settings.preview = args.preview;
+  settings.threads = args.threads;
+  if (!args.region.empty())
+    settings.region = Region{args.region[0], args.region[1], args.region[2], args.region[3]};
+  settings.tile = args.tile;
+  settings.skipExisting = args.skipExisting;
+  settings.progress = !args.quiet;
+  return settings;
 }
 
-// Whether a pass of the scene's outputs needs the scene a frame away (motion vectors).
-bool writesMotion(const SceneDesc& desc) {
-  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, lightGroupNames(desc)};
-  return PassLayout::resolve(request).needsMotion();
+// Renders `frame` of `file` and writes it, printing what `passforge render` prints.
+void renderFrame(ShotRender& shot, const RenderArgs& args, const SceneFile& file, int frame,
+                 bool sequence, bool fresh) {
+  RenderedFrame rendered = shot.render(file, frame, sequence, fresh);
+  if (rendered.skipped) {
+    if (!args.quiet) fmt::print("frame {}: {} is complete, skipped\n", frame, rendered.outputs.exr);
+    return;
+  }
+  const RenderJobResult& result = rendered.result;
+  for (const std::string& w : result.warnings)
+    fmt::print(stderr, "passforge: warning: {}{}\n",
+               sequence ? fmt::format("frame {}: ", frame) : "", w);
+  shot.write(rendered);
+  if (!args.quiet) {
+    if (sequence) fmt::print("frame {}\n", frame);
+    fmt::print("{}", result.stats.format());
+    if (!result.droppedBlackPasses.empty())
+      fmt::print(
+          "left out black passes (nothing reached them; name one in outputs.passes to "
+          "keep it): {}\n",
+          fmt::join(result.droppedBlackPasses, ", "));
+    fmt::print("wrote {}{}\n", rendered.outputs.exr,
+               rendered.outputs.preview.empty() ? "" : " and " + rendered.outputs.preview);
+  }
 }
-
-// The render of a sequence: one scene file, built once; each frame changes what moves.
-class ShotRender {
- public:
-  explicit ShotRender(const RenderArgs& args) : args_(args), builder_(builtinShaders()) {}
-
-  // Renders `frame` of `file` (the same file for every frame, unless `fresh`: a scene file
-  // per frame, built from scratch).
-  void frame(const SceneFile& file, int frame, bool sequence, bool fresh) {
-    auto t0 = Clock::now();
-    SceneDesc desc = file.at(frame);
-    applyCommandLine(args_, desc);
-    ExrWriteOptions exrOptions{desc.outputs.compression, desc.outputs.multipart};
-    validateExrWriteOptions(exrOptions);
-    // Before building and rendering: a bad output name must cost neither, nor touch old files.
-    const RenderOutputs outputs =
-        frameOutputs(desc.outputs, lightGroupNames(desc), frame, sequence);
-    if (args_.skipExisting && exrReadsBackComplete(outputs.exr)) {
-      if (!args_.quiet) fmt::print("frame {}: {} is complete, skipped\n", frame, outputs.exr);
-      return;
-    }
-    createParentDirectory(outputs.exr);
-    if (!outputs.preview.empty()) createParentDirectory(outputs.preview);
-    const FrameMotion motion = frameMotion(file, desc, writesMotion(desc));
-    double parseSeconds = seconds(t0);
-
-    auto t1 = Clock::now();
-    if (!built_ || fresh) {
-      built_ = builder_.build(desc, motion);
-    } else {
-      const SceneAnimation& a = file.animation();
-      builder_.update(*built_, desc, motion,
-                      a.animatesUnder("/shaders") || a.animatesUnder("/lights") ||
-                          a.animatesUnder("/environment"));
-    }
-    double buildSeconds = seconds(t1);
-
-    RenderJobOptions options;
-    options.threads = args_.threads;
-    options.progress = !args_.quiet;
-    // A shot keeps one channel layout on every frame (Nuke reads a sequence's layers from
-    // its first frame); a still leaves out black passes it did not name.
-    options.dropBlackPasses = !sequence && !desc.options.frames.endGiven;
-    if (!args_.region.empty())
-      options.region = Region{args_.region[0], args_.region[1], args_.region[2], args_.region[3]};
-    std::string tile;
-    if (!args_.tile.empty()) {
-      int index = 0, count = 0;
-      parseTileSpec(args_.tile, index, count);
-      const Box2i band = tileBand(index, count, desc.options.width, desc.options.height);
-      options.region = Region{band.minX, band.minY, band.maxX, band.maxY};
-      tile = fmt::format("{}/{}", index, count);
-    }
-    RenderJobResult result = renderBuiltScene(desc, *built_, options);
-    // What passforge merge checks the tiles of a frame by (with the scene hash and frame).
-    if (!tile.empty()) result.image.metadata.strings["passforge/tile"] = tile;
-    for (const std::string& w : result.warnings)
-      fmt::print(stderr, "passforge: warning: {}{}\n",
-                 sequence ? fmt::format("frame {}: ", frame) : "", w);
-
-    auto t2 = Clock::now();
-    writeExr(outputs.exr, result.image, exrOptions);
-    if (!outputs.preview.empty())
-      writePreview(outputs.preview, result.image, *built_->color, desc.options.color.display,
-                   desc.options.color.view);
-
-    RenderStats& stats = result.stats;
-    stats.phases.insert(stats.phases.begin(), {{"parse", parseSeconds}, {"build", buildSeconds}});
-    stats.phases.push_back({"write", seconds(t2)});
-    if (!args_.quiet) {
-      if (sequence) fmt::print("frame {}\n", frame);
-      fmt::print("{}", stats.format());
-      if (!result.droppedBlackPasses.empty())
-        fmt::print(
-            "left out black passes (nothing reached them; name one in outputs.passes to "
-            "keep it): {}\n",
-            fmt::join(result.droppedBlackPasses, ", "));
-      fmt::print("wrote {}{}\n", outputs.exr,
-                 outputs.preview.empty() ? "" : " and " + outputs.preview);
-    }
-  }
-
- private:
-  static double seconds(Clock::time_point since) {
-    return std::chrono::duration<double>(Clock::now() - since).count();
-  }
-
-  const RenderArgs& args_;
-  ShotBuilder builder_;
-  std::optional<BuiltScene> built_;
-};
 
 SceneFile loadScene(const std::string& path, const RenderArgs& args) {
-  checkInputFile(path, "scene file", Limit::SceneFile);  // not /dev/zero, not 40 GB
-  return SceneFile::load(path, renderOverrides(args), builtinShaders(), builtinLights());
+  return loadRenderScene(path, renderOverrides(args));
 }
 
 // The error of one frame of several, naming it.
@@ -199,24 +75,8 @@ template <typename Error>
 
 }  // namespace
 
-// --resolution becomes options.width/height overrides, so the scene's own limits (the
-// pixel count) judge it exactly as they judge the scene file.
 std::vector<std::string> renderOverrides(const RenderArgs& args) {
-  std::vector<std::string> overrides = args.overrides;
-  // As an override, --samples is part of the evaluated scene and so of its hash: tiles
-  // rendered with other samples do not merge.
-  if (args.samples != 0) {
-    if (args.samples < 0 || args.samples > 65536)
-      throw InputError(fmt::format("--samples {} is not in 1..65536", args.samples));
-    overrides.push_back(fmt::format("options.samples={}", args.samples));
-  }
-  if (!args.resolution.empty()) {
-    int width = 0, height = 0;
-    parseResolution(args.resolution, width, height);
-    overrides.push_back(fmt::format("options.width={}", width));
-    overrides.push_back(fmt::format("options.height={}", height));
-  }
-  return overrides;
+  return renderOptionOverrides(args.overrides, args.samples, args.resolution);
 }
 
 int runRender(const RenderArgs& args) {
@@ -234,13 +94,14 @@ int runRender(const RenderArgs& args) {
     frames = framesToRender(args, shared->options());
   }
   const bool sequence = frames.size() > 1;
-  ShotRender shot(args);
+  ShotRender shot(shotSettings(args));
   for (int frame : frames) {
     try {
       if (scenePerFrame)
-        shot.frame(loadScene(expandFramePattern(args.scene, frame), args), frame, sequence, true);
+        renderFrame(shot, args, loadScene(expandFramePattern(args.scene, frame), args), frame,
+                    sequence, true);
       else
-        shot.frame(*shared, frame, sequence, false);
+        renderFrame(shot, args, *shared, frame, sequence, false);
     } catch (const InputError& e) {
       if (!sequence) throw;
       rethrowForFrame(e, frame);

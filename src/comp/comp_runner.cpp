@@ -17,6 +17,7 @@
 #include "comp/chunk_rows.h"
 #include "comp/comp_output.h"
 #include "comp/comp_program.h"
+#include "comp/recipe_parse.h"
 #include "comp/recipe_source.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -338,7 +339,10 @@ CompReport runComp(const CompOptions& options) {
   std::vector<PassGain> gains;
   for (const std::string& g : options.gains) gains.push_back(parsePassGain(g));
   ExrCatalog catalog(options.input);
-  const ChosenRecipe recipe = chooseRecipe(catalog.file(""), options.recipeFile);
+  const ChosenRecipe recipe =
+      options.recipeText.empty()
+          ? chooseRecipe(catalog.file(""), options.recipeFile)
+          : ChosenRecipe{parseRecipe(options.recipeText, options.recipeName), options.recipeText};
   const CompProgram program = compileRecipe(recipe.recipe, catalog, gains);
   const std::vector<FileReader> readers = makeReaders(program, catalog);
   checkOutputIsNoInput(options, program, catalog);
@@ -346,6 +350,7 @@ CompReport runComp(const CompOptions& options) {
   std::unique_ptr<CompOutput> output = openOutput(options, bits, recipe, program, readers[0]);
   const int rows = stripRowsFor(options, program, readers, *output);
   ProgressReporter progress("comp", size_t(readers[0].window.height()), options.progress, "rows");
+  progress.setCallback(options.onProgress);
   const int strips = runStrips(program, readers, rows, options.threads, *output, progress);
   progress.finish();
   output->commit();

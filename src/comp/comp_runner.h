@@ -5,12 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace pf {
 
 struct CompOptions {
   std::string input;
   std::string output;
   std::string recipeFile;          // "" = the input's passforge/recipe, else the built-in default
+  // A recipe's JSON text instead of recipeFile (the Python module's dicts), named recipeName
+  // in messages; its relative plate files resolve against the working directory.
+  std::string recipeText, recipeName = "<recipe>";
   std::vector<std::string> gains;  // "PASS=STOPS" or "PASS=R,G,B", applied to layers as read
   std::string display, view;       // display outputs; "" = the config's defaults
   std::string colorConfig;         // OCIO config; "" = $OCIO, else the bundled one
@@ -19,6 +24,7 @@ struct CompOptions {
   int stripRows = 0;               // 0 = chosen from the width, channel count and compression
   bool force = false;              // allow the output to replace one of the inputs
   bool progress = false;           // rows written, on stderr (core/progress.h)
+  ProgressCallback onProgress = nullptr;  // also told the rows written
 };
 
 struct CompReport {

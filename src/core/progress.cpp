@@ -54,10 +54,11 @@ void ProgressReporter::beatLoop() {
 }
 
 void ProgressReporter::advance(size_t done) {
-  if (!enabled_) return;
+  if (!enabled_ && !callback_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   done_ += done;
-  if (!finished_) print(false, false);
+  if (callback_) callback_(done_, total_);
+  if (enabled_ && !finished_) print(false, false);
 }
 
 void ProgressReporter::finish() {

@@ -7,11 +7,17 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace pf {
+
+// Told the work done so far and the total after each unit of work, in increasing order
+// (calls never overlap); for callers that show progress themselves (the Python module).
+using ProgressCallback = std::function<void(size_t done, size_t total)>;
 
 class ProgressReporter {
  public:
@@ -23,6 +29,9 @@ class ProgressReporter {
   ~ProgressReporter();  // stops the heartbeat; prints nothing more
   ProgressReporter(const ProgressReporter&) = delete;
   ProgressReporter& operator=(const ProgressReporter&) = delete;
+
+  // Called on every advance, also when disabled; set it before the work starts.
+  void setCallback(ProgressCallback callback) { callback_ = std::move(callback); }
 
   void advance(size_t done = 1);
   void finish();
@@ -36,6 +45,7 @@ class ProgressReporter {
   size_t total_, done_ = 0;
   bool enabled_, tty_;
   std::FILE* out_;
+  ProgressCallback callback_;
   std::chrono::milliseconds heartbeat_;
   int lastDecile_ = -1;
   bool finished_ = false;

@@ -335,6 +335,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   tbb::enumerable_thread_specific<Scratch> scratch;
 
   ProgressReporter progress("diff", size_t(std::max(height, 0)), options.progress, "rows");
+  progress.setCallback(options.onProgress);
   auto processStrip = [&](int s) {
     const int y0 = s * stripRows, y1 = std::min(height, y0 + stripRows);
     struct Advance {  // however the strip ends

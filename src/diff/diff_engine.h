@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "diff/diff_result.h"
 #include "diff/thresholds.h"
 #include "diff/thumbnail.h"
@@ -21,6 +22,7 @@ struct DiffOptions {
   bool differenceImage = false;               // new - reference per layer, for --diff-exr
   int stripRows = 0;                          // rows read per strip; 0 = whole chunks, about 4 MiB
   bool progress = false;                      // rows compared, on stderr (core/progress.h)
+  ProgressCallback onProgress = nullptr;      // also told the rows compared
 };
 
 struct DiffOutputs {

@@ -7,8 +7,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <vector>
+
+#include "core/error.h"
 
 namespace pf {
 namespace {
@@ -116,6 +119,16 @@ void appendMetadata(std::string& text, const json& metadata, const json* referen
 }
 
 }  // namespace
+
+json describeExrFile(const std::string& path) {
+  std::unique_ptr<ExrFile> file;
+  try {
+    file = ExrFile::open(path);
+  } catch (const RuntimeError& e) {
+    throw InputError(e.what());  // for info, the file is the user's input
+  }
+  return describeExr(*file);
+}
 
 json describeExr(const ExrFile& file) {
   json parts = json::array();

@@ -18,6 +18,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   render_stats.cpp
   render_scene.cpp
   scene_builder.cpp
+  shot_render.cpp
   tile_merge.cpp
   tile_renderer.cpp
   uv_baker.cpp

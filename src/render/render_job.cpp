@@ -91,6 +91,7 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   TileRenderSettings tiles{options.threads, desc.options.tileSize, options.reverseTileOrder};
   const size_t pixelCount = size_t(region.width()) * size_t(region.height());
   ProgressReporter progress("render", pixelCount, options.progress, "pixels");
+  progress.setCallback(options.onProgress);
   // The scene counts rays over its lifetime; report only this render's.
   const RayCounts raysBefore = scene.rayCounts();
   auto start = Clock::now();

@@ -3,10 +3,11 @@
 
 #include <optional>
 
+#include "core/progress.h"
 #include "io/image_types.h"
 #include "render/render_stats.h"
-#include "render/tile_renderer.h"
 #include "render/scene_builder.h"
+#include "render/tile_renderer.h"
 #include "scene/scene_desc.h"
 
 namespace pf {
@@ -15,7 +16,8 @@ struct RenderJobOptions {
   std::optional<Region> region;  // full-frame pixels; default the whole frame
   int threads = 0;
   bool reverseTileOrder = false;
-  bool progress = false;
+  bool progress = false;                  // the progress bar on stderr
+  ProgressCallback onProgress = nullptr;  // also told the pixels done (core/progress.h)
   // A still render to a file: lighting passes asked for only through a group and black
   // everywhere are left out (render/black_passes.h). A --region or --tile render of part
   // of the frame cannot know; it names them in passforge/dropIfBlack for merge instead.
