@@ -2,8 +2,9 @@
 # Installs the Debian 12 packages passforge needs, only those that are missing.
 # Without arguments: what building and running passforge needs (the quickstart). --test adds
 # what the test suite and benchmarks need: GoogleTest, Google Benchmark, the OIIO/OCIO
-# command-line tools the tests compare against, a local Slurm cluster, and Chromium (the
-# HTML diff report is loaded in it headless).
+# command-line tools the tests compare against, a local Slurm cluster, Blender (glTF exports
+# from a real client), Chromium (the HTML diff report is loaded in it headless), and pybind11
+# with the system Python's headers and numpy for the Python module (docs/python.md).
 set -euo pipefail
 
 packages=(
@@ -16,7 +17,7 @@ packages=(
 if [ "${1:-}" = "--test" ]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev openimageio-tools opencolorio-tools time
              blender chromium
-             slurm-wlm munge)
+             slurm-wlm munge pybind11-dev python3-dev python3-numpy)
 fi
 
 missing=()
