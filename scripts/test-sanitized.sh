@@ -20,8 +20,10 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # The corpus replays alone (CI): -O0, which compiles the libraries in ~60% of the time;
 # the replays are a few seconds either way. Separate folders, so neither rebuilds the other.
 if [ "$mode" = corpus ]; then dir=build-asan-replay opt=-O0; else dir=build-asan opt=-O1; fi
+# No Python module: an ASan-built extension cannot load into the uninstrumented interpreter.
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DPASSFORGE_WERROR=ON \
-  -DPASSFORGE_SANITIZE=address,undefined -DPASSFORGE_BUILD_BENCH=OFF "${launcher[@]}" \
+  -DPASSFORGE_SANITIZE=address,undefined -DPASSFORGE_BUILD_BENCH=OFF -DPASSFORGE_BUILD_PYTHON=OFF \
+  "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS_RELEASE="$opt -DNDEBUG"
 
 # Reports name our files; leaks in third-party libraries are suppressed (each explained in
@@ -34,7 +36,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
 if [ "$mode" = corpus ]; then
-  targets=(fuzz_scene fuzz_obj fuzz_recipe fuzz_thresholds fuzz_exr)
+  targets=(fuzz_scene fuzz_obj fuzz_gltf fuzz_recipe fuzz_thresholds fuzz_exr)
   cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
   ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 1500 -L fuzz-replay
 else
