@@ -1,5 +1,6 @@
-add_executable(passforge
-  main.cpp
+# The commands, compiled once for the tool and for the bad-input harness
+# (tests/bad_input), which runs passforge's main in forked children.
+add_library(pf_commands OBJECT
   command.cpp
   render_command.cpp
   merge_command.cpp
@@ -12,7 +13,10 @@ add_executable(passforge
   reference_commands.cpp
   passes_command.cpp
 )
-target_link_libraries(passforge PRIVATE pf_passes pf_comp pf_diff pf_farm)
+target_include_directories(pf_commands PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(pf_commands PUBLIC pf_passes pf_comp pf_diff pf_farm)
+add_executable(passforge main.cpp)
+target_link_libraries(passforge PRIVATE pf_commands)
 
 if(PASSFORGE_BUILD_TESTS)
   # docs/shader-reference.md is generated from the parameter tables; it must be current
