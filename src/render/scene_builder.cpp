@@ -299,6 +299,7 @@ class ShotBuilder::Impl {
 
   // A material per OBJ/MTL or glTF material of each object (docs/scene-format.md).
   void buildObjectMaterials() {
+    const auto toWorking = color_->toWorking(kLinearRec709);  // MTL and glTF colours
     objectMaterials_.clear();
     for (size_t k = 0; k < desc_->objects.size(); ++k) {
       std::vector<int> mats;
@@ -306,8 +307,8 @@ class ShotBuilder::Impl {
         const ObjMaterial* obj = std::get_if<ObjMaterial>(&mm);
         const std::string name =
             desc_->objects[k].name + "/" + (obj ? obj->name : std::get<GltfMaterial>(mm).name);
-        const Shader* surface =
-            obj ? makeMtlSurface(name, *obj) : makeGltfSurface(name, std::get<GltfMaterial>(mm));
+        const Shader* surface = obj ? makeMtlSurface(name, *obj, *toWorking)
+                                    : makeGltfSurface(name, std::get<GltfMaterial>(mm), *toWorking);
         mats.push_back(scene_->addMaterial(RenderMaterial{name, surface, nullptr}));
       }
       objectMaterials_.push_back(std::move(mats));
@@ -315,13 +316,13 @@ class ShotBuilder::Impl {
   }
 
   // MTL: mib_illum_phong from Ka, Kd, Ks, Ns; Ke glows through passforge_emitter.
-  const Shader* makeMtlSurface(const std::string& name, const ObjMaterial& om) {
-    auto toWorking = color_->toWorking(kLinearRec709);
+  const Shader* makeMtlSurface(const std::string& name, const ObjMaterial& om,
+                               const ColorConversion& toWorking) {
     const Shader* surface =
-        makePhong(name, toWorking->apply(om.ambient), toWorking->apply(om.diffuse),
-                  toWorking->apply(om.specular), om.exponent);
+        makePhong(name, toWorking.apply(om.ambient), toWorking.apply(om.diffuse),
+                  toWorking.apply(om.specular), om.exponent);
     if (!om.emission.isBlack())
-      surface = makeEmitter(name + "/Ke", toWorking->apply(om.emission), surface);
+      surface = makeEmitter(name + "/Ke", toWorking.apply(om.emission), surface);
     return surface;
   }
 
@@ -329,12 +330,12 @@ class ShotBuilder::Impl {
   // diffuse = base colour x (1 - metallic), through texture_lookup when textured;
   // specular = specular colour blended to the base colour by metallic; Beckmann slope
   // m = roughness^2 (GGX alpha); ior raised towards kMetalIor by metallic; emission glows.
-  const Shader* makeGltfSurface(const std::string& name, const GltfMaterial& g) {
-    auto toWorking = color_->toWorking(kLinearRec709);
-    const Color base = toWorking->apply(g.baseColor);
+  const Shader* makeGltfSurface(const std::string& name, const GltfMaterial& g,
+                                const ColorConversion& toWorking) {
+    const Color base = toWorking.apply(g.baseColor);
     const float dielectric = 1.f - g.metallic;
     const Color diffuse(base.r * dielectric, base.g * dielectric, base.b * dielectric, 1.f);
-    const Color spec = toWorking->apply(g.specularColor);
+    const Color spec = toWorking.apply(g.specularColor);
     auto mix = [&](float a, float b) { return a + (b - a) * g.metallic; };
     const Color specular(mix(spec.r, base.r), mix(spec.g, base.g), mix(spec.b, base.b), 1.f);
     const float ior = mix(g.ior, kMetalIor);
@@ -357,7 +358,7 @@ class ShotBuilder::Impl {
     shader->setIdentity(name, shaderNodeIdOf(name));
     const Shader* surface = scene_->addShader(std::move(shader));
     if (!g.emission.isBlack())
-      surface = makeEmitter(name + "/emissive", toWorking->apply(g.emission), surface);
+      surface = makeEmitter(name + "/emissive", toWorking.apply(g.emission), surface);
     return surface;
   }
 

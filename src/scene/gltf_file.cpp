@@ -13,6 +13,7 @@
 #include <Imath/ImathQuat.h>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -172,6 +173,7 @@ struct GltfFile::Impl {
   std::vector<Mat4d> meshNodeWorld;  // meshNodes' transforms in double, for flattened()
   std::vector<GltfCamera> cameras;
   std::vector<GltfLight> lights;
+  std::set<std::string> lightNames;  // lights() names are unique
 
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(SourceLocation{path, "", 0, 0}, "invalid glTF: " + what);
@@ -436,7 +438,10 @@ struct GltfFile::Impl {
     GltfLight g;
     // The node's name is the one artists see (Blender's object); then the light's own.
     const std::string& node = model.nodes[index].name;
-    g.name = !node.empty() ? node : !l.name.empty() ? l.name : fmt::format("light{}", li);
+    g.name = uniqueName(!node.empty()     ? node
+                        : !l.name.empty() ? l.name
+                                          : fmt::format("light{}", li),
+                        lightNames);
     g.type = l.type;
     if (g.type != "point" && g.type != "spot" && g.type != "directional")
       fail(fmt::format("light {}: type '{}' is not point, spot or directional", li, l.type));
@@ -527,8 +532,10 @@ struct GltfFile::Impl {
       for (size_t v = 0; v < vertices; ++v) {
         Imath::V3d p(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]), w;
         toWorld.multVecMatrix(p, w);
-        out.positions.emplace_back(static_cast<float>(w.x), static_cast<float>(w.y),
-                                   static_cast<float>(w.z));
+        const Vec3 q(static_cast<float>(w.x), static_cast<float>(w.y), static_cast<float>(w.z));
+        if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+          fail(fmt::format("{}: vertex {} is not finite in world space", what, v));
+        out.positions.push_back(q);
       }
       int slot = -1;
       if (prim.material >= 0) {

@@ -24,7 +24,7 @@ struct GltfCamera {
 };
 
 struct GltfLight {
-  std::string name;
+  std::string name;  // unique among the file's lights
   std::string type;  // point, spot, directional
   Color color{1.f, 1.f, 1.f, 1.f};
   float intensity = 1.f;  // as glTF states it: candela (point, spot) or lux (directional)

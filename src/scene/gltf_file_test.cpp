@@ -262,6 +262,10 @@ TEST(GltfFile, RefusesHostileFilesNamingWhatIsWrong) {
               b.doc["nodes"][1]["rotation"] = {0, 0, 0, 0};
             }).find("rotation quaternion is zero"),
             std::string::npos);
+  EXPECT_NE(errorOf([](B& b, D&) {
+              b.doc["nodes"][1]["translation"] = {1e300, 0, 0};
+            }).find("vertex 0 is not finite in world space"),
+            std::string::npos);
   // A buffer that is a device is never read (it would never end).
   const std::string device = errorOf([](B&, D& dir) {
     std::filesystem::remove(dir.file("bad.bin"));

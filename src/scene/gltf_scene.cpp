@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 
 #include "scene/gltf_file.h"
 
@@ -29,13 +28,6 @@ json matrix(const Mat4& m) {
 
 json vec(const Vec3& v) {
   return json::array({v.x, v.y, v.z});
-}
-
-std::string uniqueName(const std::string& name, std::set<std::string>& used) {
-  std::string candidate = name;
-  for (int k = 2; used.count(candidate); ++k) candidate = fmt::format("{}.{}", name, k);
-  used.insert(candidate);
-  return candidate;
 }
 
 // The camera, and the image size its aspect ratio asks for.
@@ -73,9 +65,8 @@ json camera(const GltfFile& file, json& options, Vec3& forward) {
 
 json lights(const GltfFile& file, const Vec3& forward) {
   json out = json::array();
-  std::set<std::string> used;
   for (const GltfLight& l : file.lights()) {
-    json light{{"name", uniqueName(l.name, used)},
+    json light{{"name", l.name},
                {"type", l.type},
                {"color", json::array({l.color.r, l.color.g, l.color.b})},
                {"intensity", l.intensity / kLumensPerWatt}};
