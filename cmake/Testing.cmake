@@ -21,6 +21,9 @@ function(pf_add_test name)
   target_link_libraries(${name} PRIVATE ${arg_LINKS} passforge_test_support GTest::gtest
     GTest::gmock GTest::gtest_main)
   pf_sanitized_test_options(${name})
+  # Test code compiles at -O1 in Release: about a third less compile time than -O3 for the
+  # gtest-heavy sources, while the rooms they test keep the release optimization.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}"
