@@ -198,6 +198,18 @@ set_tests_properties(shaders_unknown_name_suggests_the_closest PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown shader type 'mib_illum_phon' \\(did you mean \"mib_illum_phong\"\\?\\)"
   FAIL_REGULAR_EXPRESSION "WRONG-EXIT")
 
+# Blender reads every pass (docs/exr-layout.md "What Blender and Nuke read"): each example,
+# single- and multi-part, loaded in Blender 3.4 and compared pass by pass with passforge's
+# reader. Skipped (exit 77) when blender is not installed.
+add_executable(blender_read_check blender/blender_read_check.cpp)
+target_link_libraries(blender_read_check PRIVATE pf_io)
+add_test(NAME blender_reads_every_pass
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_read_test.sh $<TARGET_FILE:passforge>
+          $<TARGET_FILE:blender_read_check> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test-out/blender-read)
+set_tests_properties(blender_reads_every_pass PROPERTIES LABELS blender SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
+
 # glTF from a real client (docs/scene-format.md "glTF"): Blender 3.4 exports, passforge
 # renders. Skipped (exit 77) when blender is not installed.
 add_executable(gltf_blender_check gltf/gltf_blender_check.cpp)

@@ -47,7 +47,7 @@ RenderImage sheetImage() {
   for (ImageLayer& l : image.layers)
     if (l.name == "depth")
       for (int p = 0; p < 64 * 32; ++p) l.pixels[p] = float(p % 64);
-  ImageLayer ids{"instance_id", {"id"}, PixelType::Float, PassClass::Data, {}};
+  ImageLayer ids{"instance_id", {"X"}, PixelType::Float, PassClass::Data, {}};
   for (int p = 0; p < 64 * 32; ++p) ids.pixels.push_back(p % 64 < 32 ? 1.f : 7.f);
   image.layers.push_back(ids);
   return image;

@@ -282,6 +282,25 @@ TEST_F(DiffEngine, ChannelMismatchAndSizeMismatchGiveExit3) {
   EXPECT_EQ(diffExitCode(s, false), kDiffLayoutMismatch);
 }
 
+// A reference from before the Blender-readable names (a lone `id` channel) matches a
+// render that writes the id as `X`, value for value, both ways round.
+TEST_F(DiffEngine, OldIdChannelMatchesTheNewXChannel) {
+  RenderImage renamed = image;
+  ImageLayer* ids = difftest::findLayer(renamed, "instance_id");
+  ASSERT_NE(ids, nullptr);
+  ASSERT_EQ(ids->channels, std::vector<std::string>{"id"});
+  ids->channels = {"X"};
+  const DiffResult r = diff(ref(), writeNew(renamed)).result;
+  EXPECT_TRUE(r.layout.channelMismatches.empty());
+  EXPECT_EQ(diffExitCode(r, true), kDiffPass);
+  write(dir.file("x-ref.exr"), renamed);
+  EXPECT_EQ(diffExitCode(diff(dir.file("x-ref.exr"), ref()).result, true), kDiffPass);
+
+  at(renamed, "instance_id", 7, 2, 0) = 42.f;  // still compared, not just matched
+  const DiffResult changed = diff(ref(), writeNew(renamed)).result;
+  EXPECT_EQ(diffExitCode(changed, true), kDiffFail);
+}
+
 TEST_F(DiffEngine, ThresholdsPerClass) {
   // Lighting: noise below the fail level passes, but warns (exit 1 only with --warn).
   RenderImage noisy = image;

@@ -18,9 +18,17 @@ std::string layerDisplayName(const LayerInfo& layer) {
 
 namespace {
 
+// The name a channel is matched by. passforge 0.1 first wrote its id passes as a lone
+// `id` channel, which Blender drops; they are now `X`, and an old reference still
+// matches a new render (docs/diff.md).
+std::string matchName(const LayerInfo& layer, const ChannelInfo& channel) {
+  if (layer.channels.size() == 1 && channel.shortName == "id") return "X";
+  return channel.shortName;
+}
+
 std::vector<std::string> sortedChannelNames(const LayerInfo& layer) {
   std::vector<std::string> names;
-  for (const ChannelInfo& c : layer.channels) names.push_back(c.shortName);
+  for (const ChannelInfo& c : layer.channels) names.push_back(matchName(layer, c));
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -54,8 +62,9 @@ LayerMatching matchLayers(const std::vector<LayerInfo>& reference,
     }
     LayerPair pair{name, &ref, &act, {}};
     for (const ChannelInfo& rc : ref.channels) {
-      auto ac = std::find_if(act.channels.begin(), act.channels.end(),
-                             [&](const ChannelInfo& c) { return c.shortName == rc.shortName; });
+      auto ac = std::find_if(act.channels.begin(), act.channels.end(), [&](const ChannelInfo& c) {
+        return matchName(act, c) == matchName(ref, rc);
+      });
       pair.channels.emplace_back(&rc, &*ac);
     }
     m.pairs.push_back(std::move(pair));

@@ -3,6 +3,7 @@ pf_add_room(io ROOMS core SOURCES
   image_types.cpp
   layer_class.cpp
   id_palette.cpp
+  chromaticities.cpp
   color_manager.cpp
   display_image.cpp
   preview_writer.cpp
@@ -25,6 +26,7 @@ set_source_files_properties(color_manager.cpp PROPERTIES
   COMPILE_DEFINITIONS PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 pf_add_test(io_test LINKS pf_io SOURCES
+  chromaticities_test.cpp
   color_test.cpp
   exr_writer_test.cpp
   exr_reader_test.cpp

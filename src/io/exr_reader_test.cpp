@@ -155,7 +155,7 @@ TEST(ExrReader, ReadsTheDataPartOfALossyFile) {
   EXPECT_EQ(file->parts()[1].compression, "zip");
   EXPECT_EQ(channel(*file, "depth", "Z").part, 1);
   std::vector<float> out;
-  file->readChannels({&channel(*file, "instance_id", "id")}, 0, 7, out);
+  file->readChannels({&channel(*file, "instance_id", "X")}, 0, 7, out);
   ASSERT_EQ(out.size(), 70u);
   for (int y = 0; y < 7; ++y)
     for (int x = 0; x < 10; ++x) EXPECT_EQ(out[size_t(y * 10 + x)], stored(image, 4, 0, x, y));
@@ -167,7 +167,7 @@ TEST(ExrReader, NotesWhereReadsLeaveTheFastPath) {
   writeExr(dir.file("lossy.exr"), image, {"dwab", false});
   auto file = ExrFile::open(dir.file("lossy.exr"));
   std::vector<float> out;
-  file->readChannels({&channel(*file, "instance_id", "id")}, 0, 7, out);  // zip data part
+  file->readChannels({&channel(*file, "instance_id", "X")}, 0, 7, out);  // zip data part
   EXPECT_TRUE(file->fallbackNotes().empty());
   file->readChannels({&channel(*file, "beauty", "R")}, 0, 7, out);  // dwab part 0
   file->readChannels({&channel(*file, "beauty", "G")}, 0, 7, out);  // same note, once

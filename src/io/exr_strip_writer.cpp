@@ -9,6 +9,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/attribute_value.h"
+#include "io/chromaticities.h"
 #include "io/exr_core/exr_core_strip_sink.h"
 #include "io/exr_core/fast_path.h"
 #include "io/oiio_windows.h"
@@ -82,8 +83,25 @@ void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
   }
 }
 
-ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& s)
+namespace {
+
+// The spec with the `chromaticities` its colorInteropID implies, unless it has its own (an
+// input's, carried by comp): readers older than colorInteropID learn the primaries.
+ExrStripSpec withChromaticities(const ExrStripSpec& spec) {
+  ExrStripSpec out = spec;
+  auto interop = spec.metadata.strings.find("colorInteropID");
+  if (interop == spec.metadata.strings.end() || out.otherAttributes.count("chromaticities"))
+    return out;
+  if (auto primaries = chromaticitiesForInteropId(interop->second))
+    out.otherAttributes["chromaticities"] = chromaticitiesAttribute(*primaries);
+  return out;
+}
+
+}  // namespace
+
+ExrStripWriter::ExrStripWriter(const std::string& path, const ExrStripSpec& spec)
     : impl_(std::make_unique<Impl>()) {
+  const ExrStripSpec s = withChromaticities(spec);
   if (s.dataWindow.empty() || s.displayWindow.empty())
     throw InputError(fmt::format("EXR '{}': empty data or display window", path));
   if (s.channelNames.empty() || s.channelNames.size() != s.channelTypes.size())

@@ -59,7 +59,7 @@ inline RenderImage makeTestImage() {
   image.layers.push_back(makeLayer(2, "depth", {"Z"}, PixelType::Float, PassClass::Data, n));
   image.layers.push_back(makeLayer(3, "N", {"X", "Y", "Z"}, PixelType::Float, PassClass::Data, n));
   // Asked for half on purpose: the writer keeps data passes float.
-  image.layers.push_back(makeLayer(4, "instance_id", {"id"}, PixelType::Half, PassClass::Data, n));
+  image.layers.push_back(makeLayer(4, "instance_id", {"X"}, PixelType::Half, PassClass::Data, n));
   image.metadata.strings["software"] = "passforge test";
   image.metadata.ints["passforge/nonFinite"] = 2;
   image.metadata.floats["passforge/exposure"] = 1.5f;

@@ -16,6 +16,7 @@
 
 #include "core/atomic_output.h"
 #include "core/error.h"
+#include "io/chromaticities.h"
 #include "io/exr_strip_writer.h"
 #include "io/exr_writer_internal.h"
 #include "io/oiio_windows.h"
@@ -197,6 +198,9 @@ OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
   // The writer's own attributes win over same-named caller metadata.
   spec.attribute("passforge/passes", passes);
   if (!part.colorInteropId.empty()) spec.attribute("colorInteropID", part.colorInteropId);
+  // The same primaries for readers that predate colorInteropID; none for data parts.
+  if (auto primaries = chromaticitiesForInteropId(part.colorInteropId))
+    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), primaries->data());
   if (!part.name.empty()) spec.attribute("name", part.name);
   spec.attribute("compression", part.compression);
   return spec;

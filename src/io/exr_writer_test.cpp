@@ -86,7 +86,7 @@ TEST(ExrWriter, SinglePartHasAllChannelsWithTheirTypesAndValues) {
   std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
   EXPECT_THAT(names, ::testing::UnorderedElementsAre("R", "G", "B", "A", "diffuse.R", "diffuse.G",
                                                      "diffuse.B", "depth.Z", "N.X", "N.Y", "N.Z",
-                                                     "instance_id.id"));
+                                                     "instance_id.X"));
   EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
   EXPECT_EQ(spec.get_string_attribute("colorInteropID"), "lin_ap1_scene");
   expectLayersStored(image, parts);
@@ -137,7 +137,7 @@ TEST(ExrWriter, WritesMetadataAndThePassesAttribute) {
   EXPECT_EQ(
       passes[4],
       nlohmann::json(
-          {{"name", "instance_id"}, {"class", "data"}, {"channels", {"id"}}, {"type", "float"}}));
+          {{"name", "instance_id"}, {"class", "data"}, {"channels", {"X"}}, {"type", "float"}}));
 }
 
 TEST(ExrWriter, MultipartWritesOnePartPerPassWithMetadataInEach) {
@@ -153,7 +153,7 @@ TEST(ExrWriter, MultipartWritesOnePartPerPassWithMetadataInEach) {
       {"diffuse.R", "diffuse.G", "diffuse.B"},
       {"depth.Z"},
       {"N.X", "N.Y", "N.Z"},
-      {"instance_id.id"}};
+      {"instance_id.X"}};
   for (size_t p = 0; p < parts.size(); ++p) {
     const OIIO::ImageSpec& spec = parts[p].spec;
     EXPECT_EQ(spec.get_string_attribute("name"), partNames[p]);
@@ -186,7 +186,7 @@ TEST(ExrWriter, LossyCompressionMovesDataPassesToALosslessDataPart) {
   std::vector<std::string> names(parts[1].spec.channelnames.begin(),
                                  parts[1].spec.channelnames.end());
   EXPECT_THAT(names,
-              ::testing::UnorderedElementsAre("depth.Z", "N.X", "N.Y", "N.Z", "instance_id.id"));
+              ::testing::UnorderedElementsAre("depth.Z", "N.X", "N.Y", "N.Z", "instance_id.X"));
   // Data passes are bit-exact; only the colour part went through dwab.
   RenderImage dataOnly = image;
   dataOnly.layers.erase(dataOnly.layers.begin(), dataOnly.layers.begin() + 2);

@@ -33,6 +33,7 @@ void putData(float* dst, DataField field, const DataSample& d) {
     case DataField::Uv:
       dst[0] = d.uv.x;
       dst[1] = d.uv.y;
+      dst[2] = d.hit ? 1.f : 0.f;  // Blender's UV.A: which pixels have a uv at all
       break;
     case DataField::InstanceId:
       dst[0] = static_cast<float>(d.instanceId);
@@ -43,10 +44,12 @@ void putData(float* dst, DataField field, const DataSample& d) {
     case DataField::Motion:
       dst[0] = d.motion.x;
       dst[1] = d.motion.y;
+      dst[2] = 0.f;  // screen-space motion has no Z; the channel keeps Blender reading X, Y
       break;
     case DataField::MotionBack:
       dst[0] = d.motionBack.x;
       dst[1] = d.motionBack.y;
+      dst[2] = 0.f;
       break;
   }
 }

@@ -122,6 +122,15 @@ TEST(RenderCore, DataPassesAtPixelCenters) {
   EXPECT_NEAR(n.pixels[center * 3 + 2], 1.f, 1e-3f);  // back wall faces the camera
   // ids are integers everywhere
   for (float v : inst.pixels) EXPECT_EQ(v, std::floor(v));
+  // uv.A is the pixel-center hit: 1 wherever an instance was hit, 0 where none.
+  const ImageLayer& uv = layer(r.image, "uv");
+  ASSERT_EQ(uv.channels, (std::vector<std::string>{"U", "V", "A"}));
+  int covered = 0;
+  for (size_t p = 0; p < inst.pixels.size(); ++p) {
+    EXPECT_EQ(uv.pixels[p * 3 + 2], inst.pixels[p] > 0.f ? 1.f : 0.f) << p;
+    covered += uv.pixels[p * 3 + 2] > 0.f;
+  }
+  EXPECT_GT(covered, 0);
 }
 
 TEST(RenderCore, RayStatisticsCountOneRenderAtATime) {

@@ -63,6 +63,9 @@ TEST(MotionVectors, ATranslatingQuadMovesByItsPixelsPerFrame) {
       EXPECT_NEAR(value(img, "motion", x, y, 1), hit ? 2.f : 0.f, 1e-4f) << x << "," << y;
       EXPECT_NEAR(value(img, "motion_back", x, y, 0), hit ? -4.f : 0.f, 1e-4f);
       EXPECT_NEAR(value(img, "motion_back", x, y, 1), hit ? -2.f : 0.f, 1e-4f);
+      // The third channel, there for Blender's reader, is always 0.
+      EXPECT_EQ(value(img, "motion", x, y, 2), 0.f);
+      EXPECT_EQ(value(img, "motion_back", x, y, 2), 0.f);
     }
   EXPECT_EQ(onCard, 16 * 16);  // the 2 x 2 card covers 16 x 16 pixels
   // After the last key it holds still: no motion forward.

@@ -120,7 +120,7 @@ void checkRender(const std::string& exr,
     return;
   }
   const OIIO::ImageSpec& spec = image.spec();
-  const int id = spec.channelindex("instance_id.id"), px = spec.channelindex("P.X");
+  const int id = spec.channelindex("instance_id.X"), px = spec.channelindex("P.X");
   check(id >= 0 && px >= 0, "the render has instance_id and P");
   if (id < 0 || px < 0) return;
   std::map<int, int> covered, outside;

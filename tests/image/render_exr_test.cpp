@@ -52,7 +52,7 @@ TEST(RenderExr, SinglePartLayersTypesAndMetadata) {
   std::map<std::string, OIIO::TypeDesc> channels;
   for (int c = 0; c < spec.nchannels; ++c) channels[spec.channelnames[c]] = spec.channelformat(c);
   for (const char* name : {"R", "G", "B", "A", "ambient.R", "specular.B", "background.G", "depth.Z",
-                           "N.X", "P.Z", "uv.U", "uv.V", "instance_id.id", "material_id.id"})
+                           "N.X", "P.Z", "uv.U", "uv.V", "uv.A", "instance_id.X", "material_id.X"})
     EXPECT_TRUE(channels.count(name)) << name;
   EXPECT_EQ(channels["diffuse.R"], OIIO::TypeDesc::HALF);
   EXPECT_EQ(channels["ambient.R"], OIIO::TypeDesc::FLOAT);
@@ -62,6 +62,7 @@ TEST(RenderExr, SinglePartLayersTypesAndMetadata) {
   ASSERT_TRUE(w2c);
   EXPECT_TRUE(spec.find_attribute("worldToNDC", OIIO::TypeMatrix44));
   EXPECT_EQ(spec.get_string_attribute("colorInteropID"), "lin_ap1_scene");
+  EXPECT_TRUE(spec.find_attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8)));
   EXPECT_EQ(spec.get_string_attribute("software"), "passforge " PASSFORGE_VERSION);
   auto recipe = nlohmann::json::parse(spec.get_string_attribute("passforge/recipe"));
   EXPECT_FALSE(recipe.empty());
