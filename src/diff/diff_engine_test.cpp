@@ -205,6 +205,9 @@ void writeReversedParts(const std::string& from, const std::string& to) {
   }
   std::reverse(specs.begin(), specs.end());
   std::reverse(pixels.begin(), pixels.end());
+  // OpenEXR refuses a later part's chromaticities when the first part has none (a shared
+  // attribute of multi-part files), and the data part that now comes first has none.
+  for (OIIO::ImageSpec& spec : specs) spec.erase_attribute("chromaticities");
   auto out = OIIO::ImageOutput::create(to);
   ASSERT_TRUE(out->open(to, int(specs.size()), specs.data()));
   for (size_t s = 0; s < specs.size(); ++s) {
@@ -296,7 +299,7 @@ TEST_F(DiffEngine, OldIdChannelMatchesTheNewXChannel) {
   write(dir.file("x-ref.exr"), renamed);
   EXPECT_EQ(diffExitCode(diff(dir.file("x-ref.exr"), ref()).result, true), kDiffPass);
 
-  at(renamed, "instance_id", 7, 2, 0) = 42.f;  // still compared, not just matched
+  at(renamed, "instance_id", 10, 8, 0) = 42.f;  // still compared, not just matched
   const DiffResult changed = diff(ref(), writeNew(renamed)).result;
   EXPECT_EQ(diffExitCode(changed, true), kDiffFail);
 }

@@ -7,6 +7,8 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "io/exr_strip_writer.h"
 #include "io/exr_test_support.h"
 #include "io/exr_writer.h"
@@ -107,6 +109,28 @@ TEST(Chromaticities, MultiPartColourPartsOnly) {
   // Lossy: the data passes move to a zip part "data", without primaries.
   writeExr(dir.file("lossy.exr"), makeTestImage(), {.compression = "dwaa"});
   expectAp1OnColourPartsOnly(dir.file("lossy.exr"), 2);
+}
+
+// OpenEXR refuses a multi-part file whose later part has chromaticities the first lacks:
+// with a data part first, the colour parts after it go without, and the write succeeds.
+TEST(Chromaticities, DataPartFirstMeansNoneInTheLaterParts) {
+  TempDir dir;
+  RenderImage image = makeTestImage();
+  std::stable_partition(image.layers.begin(), image.layers.end(),
+                        [](const ImageLayer& l) { return l.passClass == PassClass::Data; });
+  image.layers.erase(
+      std::remove_if(image.layers.begin(), image.layers.end(),
+                     [](const ImageLayer& l) { return l.passClass == PassClass::Beauty; }),
+      image.layers.end());
+  ASSERT_EQ(image.layers.front().passClass, PassClass::Data);
+  writeExr(dir.file("data-first.exr"), image, {.multipart = true});
+  const std::vector<PartChromaticities> parts = readBothWays(dir.file("data-first.exr"));
+  ASSERT_EQ(parts.size(), image.layers.size());
+  EXPECT_EQ(parts.back().interopId, "lin_ap1_scene");
+  for (const PartChromaticities& part : parts) {
+    EXPECT_FALSE(part.oiio) << part.interopId;
+    EXPECT_FALSE(part.imf) << part.interopId;
+  }
 }
 
 TEST(Chromaticities, UnknownSpaceAndDataOnlyFilesHaveNone) {

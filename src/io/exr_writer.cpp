@@ -11,6 +11,7 @@
 #include <charconv>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -166,7 +167,16 @@ std::string passesJson(const RenderImage& image) {
   return passes.dump();
 }
 
+// A part's primaries. OpenEXR takes chromaticities as shared by all parts of a multi-part
+// file: a later part may leave them out but not differ from, or add them to, the first part.
+std::optional<Chromaticities> partChromaticities(const std::vector<PartPlan>& plans, size_t p) {
+  auto own = chromaticitiesForInteropId(plans[p].colorInteropId);
+  if (p > 0 && own != chromaticitiesForInteropId(plans.front().colorInteropId)) return std::nullopt;
+  return own;
+}
+
 OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
+                         const std::optional<Chromaticities>& primaries,
                          const std::string& passes) {
   OIIO::ImageSpec spec;
   setOiioWindows(spec, image.dataWindow, image.displayWindow);
@@ -199,7 +209,7 @@ OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
   spec.attribute("passforge/passes", passes);
   if (!part.colorInteropId.empty()) spec.attribute("colorInteropID", part.colorInteropId);
   // The same primaries for readers that predate colorInteropID; none for data parts.
-  if (auto primaries = chromaticitiesForInteropId(part.colorInteropId))
+  if (primaries)
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), primaries->data());
   if (!part.name.empty()) spec.attribute("name", part.name);
   spec.attribute("compression", part.compression);
@@ -230,7 +240,8 @@ std::string writeParts(const std::string& tempPath, const RenderImage& image,
                        const detail::ExrPartWrittenHook& afterPart) {
   const std::string passes = passesJson(image);
   std::vector<OIIO::ImageSpec> specs;
-  for (const PartPlan& part : plans) specs.push_back(partSpec(image, part, passes));
+  for (size_t p = 0; p < plans.size(); ++p)
+    specs.push_back(partSpec(image, plans[p], partChromaticities(plans, p), passes));
 
   auto out = OIIO::ImageOutput::create("openexr");
   if (!out) return OIIO::geterror();
