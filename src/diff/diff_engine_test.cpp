@@ -205,6 +205,9 @@ void writeReversedParts(const std::string& from, const std::string& to) {
   }
   std::reverse(specs.begin(), specs.end());
   std::reverse(pixels.begin(), pixels.end());
+  // OpenEXR refuses a later part's chromaticities when the first part has none (a shared
+  // attribute of multi-part files), and the data part that now comes first has none.
+  for (OIIO::ImageSpec& spec : specs) spec.erase_attribute("chromaticities");
   auto out = OIIO::ImageOutput::create(to);
   ASSERT_TRUE(out->open(to, int(specs.size()), specs.data()));
   for (size_t s = 0; s < specs.size(); ++s) {
@@ -280,6 +283,25 @@ TEST_F(DiffEngine, ChannelMismatchAndSizeMismatchGiveExit3) {
       << s.layout.sizeMessage;
   EXPECT_TRUE(s.layers.empty());
   EXPECT_EQ(diffExitCode(s, false), kDiffLayoutMismatch);
+}
+
+// A reference from before the Blender-readable names (a lone `id` channel) matches a
+// render that writes the id as `X`, value for value, both ways round.
+TEST_F(DiffEngine, OldIdChannelMatchesTheNewXChannel) {
+  RenderImage renamed = image;
+  ImageLayer* ids = difftest::findLayer(renamed, "instance_id");
+  ASSERT_NE(ids, nullptr);
+  ASSERT_EQ(ids->channels, std::vector<std::string>{"id"});
+  ids->channels = {"X"};
+  const DiffResult r = diff(ref(), writeNew(renamed)).result;
+  EXPECT_TRUE(r.layout.channelMismatches.empty());
+  EXPECT_EQ(diffExitCode(r, true), kDiffPass);
+  write(dir.file("x-ref.exr"), renamed);
+  EXPECT_EQ(diffExitCode(diff(dir.file("x-ref.exr"), ref()).result, true), kDiffPass);
+
+  at(renamed, "instance_id", 10, 8, 0) = 42.f;  // still compared, not just matched
+  const DiffResult changed = diff(ref(), writeNew(renamed)).result;
+  EXPECT_EQ(diffExitCode(changed, true), kDiffFail);
 }
 
 TEST_F(DiffEngine, ThresholdsPerClass) {
