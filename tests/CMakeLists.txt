@@ -210,3 +210,23 @@ foreach(mode cornell scene)
   set_tests_properties(gltf_blender_${mode} PROPERTIES LABELS blender SKIP_RETURN_CODE 77
                        TIMEOUT 300)
 endforeach()
+
+# Cryptomatte: Blender 3.4's Cryptomatte node reads passforge's layers (matte == coverage
+# within 1/255), an independent Python decoder checks them against the specification, and
+# diff/sheet handle them by name; a tiled render merges bit-identically.
+add_test(NAME cryptomatte_blender
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte/blender_cryptomatte_test.sh
+          $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/test-out/cryptomatte-blender)
+set_tests_properties(cryptomatte_blender PROPERTIES LABELS blender SKIP_RETURN_CODE 77
+                     TIMEOUT 300)
+add_test(NAME cryptomatte_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte/crypto_cli_test.sh
+          $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/test-out/cryptomatte-cli)
+foreach(tiles 2 5)
+  add_test(NAME merge_identity_cryptomatte_${tiles}_tiles
+    COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge>
+            -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte/crypto-scene.json -DTILES=${tiles}
+            -DWORK=${CMAKE_BINARY_DIR}/merge-identity/cryptomatte-${tiles}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/merge_identity.cmake
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

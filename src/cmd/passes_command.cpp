@@ -12,6 +12,8 @@ namespace {
 std::string channelText(const PassDef& p) {
   if (p.source == PassDef::Source::Beauty)
     return fmt::format("`{}` (bare names)", fmt::join(p.channels, " "));
+  if (p.source == PassDef::Source::Crypto)  // the rank layers, two ranks each
+    return fmt::format("`{}NN.{}`", p.cryptoType, fmt::join(p.channels, "/"));
   return fmt::format("`{}.{}`", p.name, fmt::join(p.channels, "/"));
 }
 

@@ -29,7 +29,7 @@
 namespace pf {
 namespace {
 
-enum class TileKind { Color, Range, Ids };
+enum class TileKind { Color, Range, Ids, Crypto };
 
 TileKind tileKind(const LayerInfo& layer) {
   std::vector<std::string> channels;
@@ -39,6 +39,8 @@ TileKind tileKind(const LayerInfo& layer) {
       return TileKind::Color;
     case LayerContent::Id:
       return TileKind::Ids;
+    case LayerContent::Cryptomatte:
+      return TileKind::Crypto;
     case LayerContent::Utility:
     case LayerContent::Normal:
     case LayerContent::Uv:
@@ -189,6 +191,19 @@ void finishTile(LayerTile& tile, const ColorConversion& displayView) {
       detail = empty ? std::string("no finite values")
                      : fmt::format("ids {}..{}", number(lo), number(hi));
       break;
+    case TileKind::Crypto: {
+      // The colour of the layer's first-ranked id (R), darkened by its coverage (G): the
+      // 00 layer is the familiar Cryptomatte view, 01.. show the ids behind edges.
+      size_t named = 0;
+      for (size_t p = 0; p < n; ++p) {
+        const float coverage = std::clamp(values[p * nch + 1], 0.f, 1.f);
+        const std::array<float, 3> rgb = cryptomatteIdColor(values[p * nch]);
+        for (int k = 0; k < 3; ++k) tile.rgba[p * 4 + k] = rgb[k] * coverage;
+        named += values[p * nch] != 0.f;
+      }
+      detail = fmt::format("Cryptomatte ids, {} of {} pixels named", named, n);
+      break;
+    }
   }
   if (nonFinite > 0) detail += fmt::format(", {} NaN/Inf", nonFinite);
   tile.caption = fmt::format("{} | {}", toString(tile.layer->passClass), detail);
@@ -273,7 +288,7 @@ SheetReport runSheet(const SheetOptions& options) {
     }
     tile.thumbnail = std::make_unique<ThumbnailAccumulator>(
         part.dataWindow.width(), part.dataWindow.height(), w, h, int(layer.channels.size()),
-        tile.kind == TileKind::Ids);
+        tile.kind == TileKind::Ids || tile.kind == TileKind::Crypto);
     tiles.push_back(std::move(tile));
   }
 

@@ -8,6 +8,7 @@ pf_add_room(diff ROOMS io core SOURCES
   recombination.cpp
   thumbnail.cpp
   diff_engine.cpp
+  cryptomatte_diff.cpp
   atomic_text.cpp
   json_report.cpp
   text_report.cpp

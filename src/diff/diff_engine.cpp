@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "diff/cryptomatte_diff.h"
 #include "diff/layer_match.h"
 #include "diff/metadata_diff.h"
 #include "diff/metrics.h"
@@ -107,6 +108,13 @@ struct LayerJob {
   std::vector<size_t> refSlots, newSlots;
   int thumbnail = -1;   // index in DiffOutputs::thumbnails
   int difference = -1;  // layer index in DiffOutputs::difference
+};
+
+struct CryptomatteJob {
+  size_t result = 0;  // index in DiffResult::layers
+  size_t plan = 0;    // index in the Cryptomatte plans
+  LayerThreshold threshold;
+  std::vector<size_t> refSlots, newSlots;
 };
 
 struct RecombinationJob {
@@ -221,7 +229,15 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   // What to read and compare.
   ReadList refList, newList;
   std::vector<LayerJob> jobs;
+  // Cryptomatte rank layers are compared by name below, not value by value.
+  const std::vector<CryptomattePlan> cryptomattes = planCryptomatteComparisons(*ref, *act);
+  auto comparedByName = [&](const std::string& layerName) {
+    return std::any_of(cryptomattes.begin(), cryptomattes.end(), [&](const CryptomattePlan& c) {
+      return std::find(c.layers.begin(), c.layers.end(), layerName) != c.layers.end();
+    });
+  };
   for (const LayerPair& pair : matching.pairs) {
+    if (comparedByName(pair.reference->name)) continue;
     LayerResult layer;
     layer.name = pair.name;
     layer.passClass = pair.reference->passClass;
@@ -265,6 +281,39 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
       out.difference->layers.push_back(std::move(d));
     }
     jobs.push_back(std::move(job));
+    result.layers.push_back(std::move(layer));
+  }
+  std::vector<CryptomatteJob> cryptomatteJobs;
+  for (size_t k = 0; k < cryptomattes.size(); ++k) {
+    const CryptomattePlan& plan = cryptomattes[k];
+    LayerResult layer;
+    layer.name = plan.name;
+    layer.passClass = PassClass::Data;
+    layer.refType = layer.newType = "float";
+    layer.threshold = thresholds.forLayer(plan.name, PassClass::Data);
+    if (layer.threshold.mode == CompareMode::Angular) layer.threshold.mode = CompareMode::Tolerance;
+    layer.notes.push_back(fmt::format(
+        "Cryptomatte: coverage per name ({} ranks in the reference, {} in the new file)",
+        plan.referenceChannels.size() / 2, plan.actualChannels.size() / 2));
+    for (const CryptomatteType* t : {&plan.reference, &plan.actual})
+      if (!t->manifestError.empty())
+        layer.notes.push_back(
+            fmt::format("{} manifest of {}: {}; ids without a name are "
+                        "compared as [hex]",
+                        t == &plan.reference ? "reference" : "new", t->name, t->manifestError));
+    const size_t index = result.layers.size();
+    if (layer.threshold.skip) {
+      layer.status = DiffStatus::Skipped;
+      result.layers.push_back(std::move(layer));
+      continue;
+    }
+    CryptomatteJob job;
+    job.result = index;
+    job.plan = k;
+    job.threshold = layer.threshold;
+    for (const ChannelInfo* c : plan.referenceChannels) job.refSlots.push_back(refList.add(c));
+    for (const ChannelInfo* c : plan.actualChannels) job.newSlots.push_back(newList.add(c));
+    cryptomatteJobs.push_back(std::move(job));
     result.layers.push_back(std::move(layer));
   }
   // Both lists hold the same channels in the same order so far: whole strips can be
@@ -324,6 +373,8 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   const int stripCount = height > 0 ? (height + stripRows - 1) / stripRows : 0;
   std::vector<std::vector<LayerAccumulator>> layerStrips(static_cast<size_t>(stripCount));
   std::vector<std::vector<LayerAccumulator>> residualStrips(static_cast<size_t>(stripCount));
+  std::vector<std::vector<CryptomatteAccumulator>> cryptomatteStrips(
+      static_cast<size_t>(stripCount));
   const bool anythingToRead = !refList.channels.empty() || !newList.channels.empty();
 
   // Per-thread buffers, reused from strip to strip.
@@ -391,6 +442,14 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
       accumulators.push_back(std::move(acc));
     }
 
+    for (size_t j = 0; j < cryptomatteJobs.size(); ++j) {
+      const CryptomatteJob& job = cryptomatteJobs[j];
+      CryptomatteAccumulator acc(cryptomattes[job.plan], job.threshold);
+      acc.add(view(refBuffer, refList.channels.size(), job.refSlots),
+              view(newBuffer, newList.channels.size(), job.newSlots), g);
+      cryptomatteStrips[size_t(s)].push_back(std::move(acc));
+    }
+
     std::vector<float>& sum = local.sum;
     sum.resize(pixelCount * 3);
     std::vector<LayerAccumulator>& residuals = residualStrips[size_t(s)];
@@ -441,6 +500,14 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
           fmt::format("angular mode needs 3 channels, not {}; compared in "
                       "tolerance mode",
                       job.channelNames.size()));
+    evaluateLayer(layer);
+  }
+  for (size_t j = 0; j < cryptomatteJobs.size(); ++j) {
+    const CryptomatteJob& job = cryptomatteJobs[j];
+    CryptomatteAccumulator total(cryptomattes[job.plan], job.threshold);
+    for (const auto& strip : cryptomatteStrips) total.merge(strip[j]);
+    LayerResult& layer = result.layers[job.result];
+    total.finish(layer);
     evaluateLayer(layer);
   }
   for (size_t j = 0; j < recombinationJobs.size(); ++j) {

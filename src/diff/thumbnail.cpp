@@ -34,6 +34,8 @@ ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass,
       return ThumbnailStyle::Normal;
     case LayerContent::Id:
       return ThumbnailStyle::Id;
+    case LayerContent::Cryptomatte:
+      return ThumbnailStyle::CryptoId;
     case LayerContent::OtherData:
       break;
   }
@@ -58,7 +60,7 @@ void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const St
                          const StripChannels& actual, const float* pixelError, int row0, int rows,
                          int width) {
   const int f = g.factor;
-  const bool pointSample = t.style == ThumbnailStyle::Id;
+  const bool pointSample = t.style == ThumbnailStyle::Id || t.style == ThumbnailStyle::CryptoId;
   for (int ty = row0 / f; ty * f < row0 + rows; ++ty) {
     const int y0 = ty * f - row0, y1 = std::min(y0 + f, rows);
     for (int tx = 0; tx < g.width; ++tx) {
@@ -141,6 +143,12 @@ DisplayImage renderThumbnail(const LayerThumbnail& t, const ThumbnailGeometry& g
     case ThumbnailStyle::Id:
       for (size_t i = 0; i < n; ++i) {
         const std::array<float, 3> rgb = idColor(src[i * 4]);
+        std::copy(rgb.begin(), rgb.end(), &rgba[i * 4]);
+      }
+      break;
+    case ThumbnailStyle::CryptoId:
+      for (size_t i = 0; i < n; ++i) {
+        const std::array<float, 3> rgb = cryptomatteIdColor(src[i * 4]);
         std::copy(rgb.begin(), rgb.end(), &rgba[i * 4]);
       }
       break;

@@ -20,11 +20,12 @@ ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize);
 
 // How a layer's values are shown.
 enum class ThumbnailStyle {
-  Display,  // scene-linear colour through the OCIO display/view (lighting, beauty)
-  Unit,     // values clamped to [0, 1] (utility passes, uv)
-  Normal,   // [-1, 1] mapped to [0, 1] (N, Normal)
-  Range,    // the layer's finite min..max mapped to [0, 1] (depth, P, other data)
-  Id,       // idColor() per id value, point-sampled (instance_id, material_id, ObjectID)
+  Display,   // scene-linear colour through the OCIO display/view (lighting, beauty)
+  Unit,      // values clamped to [0, 1] (utility passes, uv)
+  Normal,    // [-1, 1] mapped to [0, 1] (N, Normal)
+  Range,     // the layer's finite min..max mapped to [0, 1] (depth, P, other data)
+  Id,        // idColor() per id value, point-sampled (instance_id, material_id, ObjectID)
+  CryptoId,  // cryptomatteIdColor() of the first-ranked id (R), point-sampled
 };
 // `channels`: the layer's short channel names (a lone "id" channel makes an id layer).
 ThumbnailStyle thumbnailStyle(const std::string& layer, PassClass passClass,

@@ -3,6 +3,7 @@ pf_add_room(io ROOMS core SOURCES
   image_types.cpp
   layer_class.cpp
   id_palette.cpp
+  cryptomatte.cpp
   color_manager.cpp
   display_image.cpp
   preview_writer.cpp
@@ -33,6 +34,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   exr_describe_test.cpp
   layer_class_test.cpp
   id_palette_test.cpp
+  cryptomatte_test.cpp
   exr_strip_writer_test.cpp
   exr_core/zip_bytes_test.cpp
   exr_core/exr_core_scanlines_test.cpp

@@ -10,4 +10,8 @@ namespace pf {
 // Display-referred: quantize as is, without a view transform.
 std::array<float, 3> idColor(float id);
 
+// A Cryptomatte id (a float whose bits are a name's hash): a colour from its bits, in the
+// same [0.25, 1] range; 0 (no name) is black.
+std::array<float, 3> cryptomatteIdColor(float id);
+
 }  // namespace pf

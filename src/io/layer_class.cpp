@@ -48,6 +48,13 @@ const std::set<std::string> kUvWords = {"uv"};
 
 }  // namespace
 
+bool isCryptomatteRankLayerName(const std::string& name) {
+  const size_t n = name.size();
+  return n > 8 && lowerCase(name.substr(0, 6)) == "crypto" &&
+         std::isdigit(static_cast<unsigned char>(name[n - 2])) &&
+         std::isdigit(static_cast<unsigned char>(name[n - 1]));
+}
+
 PassClass guessPassClass(const std::string& layerName) {
   const std::string last = lastComponent(layerName);
   const std::string lower = lowerCase(last);
@@ -77,7 +84,10 @@ LayerContent layerContent(const std::string& layerName, PassClass passClass,
     case PassClass::Data:
       break;
   }
-  const std::vector<std::string> words = nameWords(lastComponent(layerName));
+  const std::string last = lastComponent(layerName);
+  if (isCryptomatteRankLayerName(last) && channels == std::vector<std::string>{"R", "G", "B", "A"})
+    return LayerContent::Cryptomatte;
+  const std::vector<std::string> words = nameWords(last);
   const bool idChannel = channels.size() == 1 && lowerCase(channels[0]) == "id";
   if (idChannel || hasWord(words, kIdWords)) return LayerContent::Id;
   if (hasWord(words, kNormalWords)) return LayerContent::Normal;

@@ -15,14 +15,19 @@ namespace pf {
 // else lighting.
 PassClass guessPassClass(const std::string& layerName);
 
+// "CryptoObject00", "CryptoMaterial12": `crypto...` ending in two digits (the last
+// dot-component of a layer name), as Cryptomatte writers name the rank layers.
+bool isCryptomatteRankLayerName(const std::string& name);
+
 // What a layer holds, finer than its class where showing it depends on that.
 enum class LayerContent {
-  Color,      // beauty, lighting, light_group: scene-linear colour
-  Utility,    // occlusion, bent normals
-  Normal,     // data: unit vectors (N, Normal)
-  Uv,         // data: texture coordinates
-  Id,         // data: integer ids (instance_id, ObjectID, IndexOB, a lone `id` channel)
-  OtherData,  // data: depth, P, motion vectors...
+  Color,        // beauty, lighting, light_group: scene-linear colour
+  Utility,      // occlusion, bent normals
+  Normal,       // data: unit vectors (N, Normal)
+  Uv,           // data: texture coordinates
+  Id,           // data: integer ids (instance_id, ObjectID, IndexOB, a lone `id` channel)
+  Cryptomatte,  // data: a Cryptomatte rank layer (<Crypto...>NN with R,G,B,A: id, coverage x2)
+  OtherData,    // data: depth, P, motion vectors...
 };
 
 // `channels` are the layer's short channel names ("R", "Z", "id").

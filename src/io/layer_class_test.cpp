@@ -34,6 +34,14 @@ TEST(LayerClass, ColorAndUtilityFollowTheClass) {
 
 TEST(LayerClass, DataLayersAreIdsNormalsUvOrOtherData) {
   EXPECT_EQ(layerContent("instance_id", PassClass::Data, {"id"}), LayerContent::Id);
+  EXPECT_EQ(layerContent("CryptoObject00", PassClass::Data, {"R", "G", "B", "A"}),
+            LayerContent::Cryptomatte);
+  EXPECT_EQ(layerContent("ViewLayer.CryptoMaterial12", PassClass::Data, {"R", "G", "B", "A"}),
+            LayerContent::Cryptomatte);
+  // The preview layer (no rank digits) and odd channel sets are not rank layers.
+  EXPECT_NE(layerContent("CryptoObject", PassClass::Data, {"R", "G", "B"}),
+            LayerContent::Cryptomatte);
+  EXPECT_NE(layerContent("CryptoObject00", PassClass::Data, {"X"}), LayerContent::Cryptomatte);
   EXPECT_EQ(layerContent("material_id", PassClass::Data, {"id"}), LayerContent::Id);
   EXPECT_EQ(layerContent("ObjectID", PassClass::Data, {"X"}), LayerContent::Id);
   EXPECT_EQ(layerContent("ViewLayer.IndexOB", PassClass::Data, {"X"}), LayerContent::Id);

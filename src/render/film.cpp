@@ -51,6 +51,15 @@ void putData(float* dst, DataField field, const DataSample& d) {
   }
 }
 
+// Ranks 2*layer and 2*layer+1 as R, G (id, coverage) and B, A; missing ranks stay 0.
+void putCrypto(float* dst, const std::vector<std::pair<float, float>>& ranked, int layer) {
+  for (int r = 0; r < 2; ++r) {
+    const size_t rank = static_cast<size_t>(2 * layer + r);
+    dst[2 * r] = rank < ranked.size() ? ranked[rank].first : 0.f;
+    dst[2 * r + 1] = rank < ranked.size() ? ranked[rank].second : 0.f;
+  }
+}
+
 }  // namespace
 
 Film::Film(const PassLayout& layout, int x0, int y0, int width, int height)
@@ -64,7 +73,8 @@ Film::Film(const PassLayout& layout, int x0, int y0, int width, int height)
     buffers_.emplace_back(static_cast<size_t>(width) * height * p.channels.size(), 0.f);
 }
 
-void Film::store(int x, int y, const TermSink& terms, float alpha, const DataSample& data) {
+void Film::store(int x, int y, const TermSink& terms, float alpha, const DataSample& data,
+                 const CryptoPixel& crypto) {
   size_t pixel = static_cast<size_t>(y - y0_) * width_ + (x - x0_);
   for (int t = 0; t < kLightingTermCount; ++t)
     if (!terms.get(static_cast<Term>(t)).isBlack() && !nonzero_[t].load(std::memory_order_relaxed))
@@ -93,6 +103,9 @@ void Film::store(int x, int y, const TermSink& terms, float alpha, const DataSam
         break;
       case PassDef::Source::Data:
         putData(dst, p.field, data);
+        break;
+      case PassDef::Source::Crypto:
+        putCrypto(dst, crypto.ranked[static_cast<size_t>(p.crypto)], p.cryptoLayer);
         break;
     }
   }

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <atomic>
+#include <utility>
 #include <vector>
 
 #include "io/image_types.h"
@@ -23,12 +24,20 @@ struct DataSample {
   Vec2 motion{0.f, 0.f}, motionBack{0.f, 0.f};  // pixels, X right, Y up
 };
 
+// One pixel's Cryptomatte: per kind, (id, coverage) ranked by coverage, descending (ties
+// by id bits), at most the layout's depth. Coverages are the pixel filter's weights of the
+// samples that hit the name, normalised by all the pixel's weights: they sum to alpha.
+struct CryptoPixel {
+  std::array<std::vector<std::pair<float, float>>, kCryptoKindCount> ranked;
+};
+
 class Film {
  public:
   Film(const PassLayout& layout, int x0, int y0, int width, int height);
 
   // `terms` are already averaged over the pixel's samples; alpha is coverage.
-  void store(int x, int y, const TermSink& terms, float alpha, const DataSample& data);
+  void store(int x, int y, const TermSink& terms, float alpha, const DataSample& data,
+             const CryptoPixel& crypto);
 
   // Moves the buffers into image layers (the film is empty afterwards).
   std::vector<ImageLayer> takeLayers();

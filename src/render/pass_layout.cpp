@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <set>
 
+#include <fmt/core.h>
+
 #include "core/error.h"
 
 namespace pf {
@@ -38,7 +40,11 @@ PassLayout PassLayout::resolve(const PassLayoutRequest& request) {
     if (!wanted.count(name))
       throw InputError("pixel type given for pass '" + name + "', which is not written");
 
+  if (request.cryptoDepth < 1 || request.cryptoDepth > kMaxCryptoDepth)
+    throw InputError(fmt::format("Cryptomatte depth {} is not between 1 and {} ranks",
+                                 request.cryptoDepth, kMaxCryptoDepth));
   PassLayout layout;
+  layout.cryptoDepth_ = request.cryptoDepth;
   // Canonical order: the registry's, then light groups (beauty first).
   for (const PassDef& p : candidates) {
     if (!wanted.count(p.name)) continue;
@@ -53,9 +59,27 @@ PassLayout PassLayout::resolve(const PassLayoutRequest& request) {
     layout.needsMotion_ = layout.needsMotion_ ||
                           (def.source == PassDef::Source::Data &&
                            (def.field == DataField::Motion || def.field == DataField::MotionBack));
+    if (def.source == PassDef::Source::Crypto) {
+      // Two ranks per RGBA layer: <type>00 holds ranks 0 and 1 (id in R/B, coverage in G/A).
+      layout.needsCrypto_ = true;
+      for (int l = 0; 2 * l < request.cryptoDepth; ++l) {
+        PassDef rank = def;
+        rank.name = fmt::format("{}{:02d}", def.cryptoType, l);
+        rank.cryptoLayer = l;
+        layout.passes_.push_back(rank);
+      }
+      continue;
+    }
     layout.passes_.push_back(def);
   }
   return layout;
+}
+
+std::vector<CryptoKind> PassLayout::cryptoKinds() const {
+  std::vector<CryptoKind> kinds;
+  for (const PassDef& p : passes_)
+    if (p.source == PassDef::Source::Crypto && p.cryptoLayer == 0) kinds.push_back(p.crypto);
+  return kinds;
 }
 
 std::vector<std::string> PassLayout::lightingPassNames() const {

@@ -15,6 +15,7 @@ struct PassLayoutRequest {
       passes;  // names, or the groups "lighting", "utility", "data", "light_groups"
   std::map<std::string, PixelType> pixelTypes;
   std::vector<std::string> lightGroups;  // group names in index order
+  int cryptoDepth = kDefaultCryptoDepth;  // ranks per Cryptomatte pass (outputs.crypto_depth)
 };
 
 class PassLayout {
@@ -25,6 +26,10 @@ class PassLayout {
   const std::vector<PassDef>& passes() const { return passes_; }
   bool needsDataRay() const { return needsDataRay_; }
   bool needsMotion() const { return needsMotion_; }  // a motion pass is written
+  bool needsCrypto() const { return needsCrypto_; }  // a Cryptomatte pass is written
+  int cryptoDepth() const { return cryptoDepth_; }
+  // The Cryptomatte kinds written, in registry order.
+  std::vector<CryptoKind> cryptoKinds() const;
   // Names of the written lighting passes, in beauty's summation order.
   std::vector<std::string> lightingPassNames() const;
   // Lighting terms that contribute to beauty but are not written (a warning).
@@ -34,6 +39,8 @@ class PassLayout {
   std::vector<PassDef> passes_;
   bool needsDataRay_ = false;
   bool needsMotion_ = false;
+  bool needsCrypto_ = false;
+  int cryptoDepth_ = kDefaultCryptoDepth;
 };
 
 }  // namespace pf

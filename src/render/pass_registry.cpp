@@ -167,6 +167,43 @@ const std::vector<PassDef>& builtinPasses() {
        .field = DataField::MotionBack,
        .doc = "the same to the previous frame (Nuke's backward vectors). Not in \"data\": name it",
        .inClassGroup = false},
+      {.name = "crypto_object",
+       .channels = kRgba,
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Crypto,
+       .crypto = CryptoKind::Object,
+       .cryptoType = "CryptoObject",
+       .doc = "Cryptomatte of the instance's `name`: layers `CryptoObject00`, `CryptoObject01`, "
+              "... with two ranked (id, "
+              "coverage) pairs each (`outputs.crypto_depth` ranks, default 6). Not in \"data\": "
+              "name it",
+       .inClassGroup = false},
+      {.name = "crypto_material",
+       .channels = kRgba,
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Crypto,
+       .crypto = CryptoKind::Material,
+       .cryptoType = "CryptoMaterial",
+       .doc = "Cryptomatte of the material's name (scene `materials`, `<object>/<material>` of "
+              "OBJ/MTL and glTF, `passforge_default`): layers `CryptoMaterial00`, "
+              "`CryptoMaterial01`, ... with two ranked (id, "
+              "coverage) pairs each (`outputs.crypto_depth` ranks, default 6). Not in \"data\": "
+              "name it",
+       .inClassGroup = false},
+      {.name = "crypto_asset",
+       .channels = kRgba,
+       .passClass = PassClass::Data,
+       .defaultType = PixelType::Float,
+       .source = S::Crypto,
+       .crypto = CryptoKind::Asset,
+       .cryptoType = "CryptoAsset",
+       .doc = "Cryptomatte of the instance's `asset` (default: the object it instances): layers "
+              "`CryptoAsset00`, `CryptoAsset01`, ... with two ranked (id, "
+              "coverage) pairs each (`outputs.crypto_depth` ranks, default 6). Not in \"data\": "
+              "name it",
+       .inClassGroup = false},
   };
   return passes;
 }
@@ -175,6 +212,12 @@ const PassDef* findBuiltinPass(const std::string& name) {
   for (const PassDef& p : builtinPasses())
     if (p.name == name) return &p;
   return nullptr;
+}
+
+const std::string& cryptoTypeName(CryptoKind kind) {
+  for (const PassDef& p : builtinPasses())
+    if (p.source == PassDef::Source::Crypto && p.crypto == kind) return p.cryptoType;
+  throw std::logic_error("no Cryptomatte row for a kind");
 }
 
 std::vector<Term> lightingTermsInSumOrder() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "render/film.h"
 #include "render/render_scene.h"
@@ -13,6 +14,13 @@ struct PixelStats {
   uint64_t nonFiniteSamples = 0;  // NaN/Inf values replaced by 0
 };
 
+// What one camera sample saw: its coverage (0 or 1) and, on a hit, the instance and
+// material (indices into the scene; -1 = none).
+struct SampleHit {
+  float coverage = 0.f;
+  int instance = -1, material = -1;
+};
+
 class PixelRenderer {
  public:
   PixelRenderer(const RenderScene& scene, const PassLayout& layout, Film& film);
@@ -20,13 +28,17 @@ class PixelRenderer {
   void render(int x, int y, PixelStats& stats) const;
 
  private:
-  // Adds one camera sample's terms to `accum`; returns its coverage (0 or 1).
-  float renderSample(int x, int y, uint32_t s, TermSink& sample, PixelStats& stats) const;
+  // Adds one camera sample's terms to `sample`; returns what it hit.
+  SampleHit renderSample(int x, int y, uint32_t s, TermSink& sample, PixelStats& stats) const;
   DataSample dataSample(int x, int y) const;
+  // The ranked Cryptomatte ids of a pixel from its samples' hits, weighted by `weight`.
+  CryptoPixel cryptoPixel(const std::vector<SampleHit>& hits, float weight) const;
 
   const RenderScene& scene_;
   const PassLayout& layout_;
   Film& film_;
+  // Cryptomatte ids per instance (object, asset) and per material, hashed once.
+  std::vector<float> objectIds_, assetIds_, materialIds_;
 };
 
 }  // namespace pf

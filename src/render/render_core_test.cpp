@@ -160,6 +160,28 @@ TEST(PassLayout, GroupsExpandAndUnknownPassesAreErrors) {
   EXPECT_THROW(PassLayout::resolve({{"depth"}, {{"depth", PixelType::Half}}, {}}), InputError);
 }
 
+TEST(PassLayout, CryptomattePassesExpandToRankLayersOfTwoRanks) {
+  PassLayout six = PassLayout::resolve({{"beauty", "crypto_object", "crypto_asset"}, {}, {}});
+  std::vector<std::string> names;
+  for (const PassDef& p : six.passes()) names.push_back(p.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"beauty", "CryptoObject00", "CryptoObject01",
+                                             "CryptoObject02", "CryptoAsset00", "CryptoAsset01",
+                                             "CryptoAsset02"}));
+  EXPECT_TRUE(six.needsCrypto());
+  EXPECT_FALSE(six.needsDataRay());  // coverage comes from the camera samples
+  EXPECT_EQ(six.cryptoKinds(), (std::vector<CryptoKind>{CryptoKind::Object, CryptoKind::Asset}));
+  EXPECT_EQ(six.passes()[2].cryptoLayer, 1);
+  EXPECT_EQ(six.passes()[2].passClass, PassClass::Data);
+  EXPECT_EQ(PassLayout::resolve({{"crypto_material"}, {}, {}, 5}).passes().size(), 3u);
+  EXPECT_EQ(PassLayout::resolve({{"crypto_material"}, {}, {}, 2}).passes().size(), 1u);
+  EXPECT_THROW(PassLayout::resolve({{"crypto_material"}, {}, {}, 0}), InputError);
+  EXPECT_THROW(
+      PassLayout::resolve({{"crypto_material"}, {{"crypto_material", PixelType::Half}}, {}}),
+      InputError);
+  // Not in the data group: it would change every file that asks for "data".
+  EXPECT_FALSE(PassLayout::resolve({{"data"}, {}, {}}).needsCrypto());
+}
+
 TEST(GeneratedMaterials, PhongLiteralsMustNameDeclaredParameters) {
   // The builder fills generated mib_illum_phong nodes (OBJ materials, the
   // default material) by parameter name; building them must not throw.

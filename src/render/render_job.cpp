@@ -8,10 +8,11 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/progress.h"
+#include "io/cryptomatte.h"
 #include "render/black_passes.h"
 #include "render/default_recipe.h"
 #include "render/pass_layout.h"
-#include "core/progress.h"
 #include "render/render_memory.h"
 
 namespace pf {
@@ -73,6 +74,20 @@ void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& bu
   md.floats["passforge/renderSeconds"] = static_cast<float>(stats.renderSeconds());
 }
 
+// cryptomatte/<key>/... for each Cryptomatte pass written. The manifest lists every name
+// of the scene, seen or not, so tiles of one frame carry the same one (merge keeps it).
+void addCryptomatteTypes(RenderImage& image, const PassLayout& layout, const RenderScene& scene) {
+  for (CryptoKind kind : layout.cryptoKinds()) {
+    std::vector<std::string> names;
+    if (kind == CryptoKind::Material)
+      for (const RenderMaterial& m : scene.materials()) names.push_back(m.name);
+    else
+      for (const RenderInstance& i : scene.instances())
+        names.push_back(kind == CryptoKind::Object ? i.name : i.asset);
+    addCryptomatteMetadata(image.metadata, cryptoTypeName(kind), names);
+  }
+}
+
 }  // namespace
 
 RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
@@ -81,7 +96,8 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   const RenderScene& scene = *built.scene;
   Region region = validRegion(desc, options.region);
 
-  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, scene.lightGroups()};
+  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, scene.lightGroups(),
+                            desc.outputs.cryptoDepth};
   PassLayout layout = PassLayout::resolve(request);
   checkRenderMemory(estimateRenderMemory(layout, region.width(), region.height()), region.width(),
                     region.height());
@@ -138,6 +154,7 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   }
   image.colorInteropId = built.color->colorInteropId();
   addMetadata(image, desc, built, stats);
+  addCryptomatteTypes(image, layout, scene);
   return result;
 }
 

@@ -31,7 +31,8 @@ RenderOutputs checkRenderOutputs(const OutputDesc& outputs,
   if (out.preview.empty()) return out;
 
   checkDisplayImagePath(out.preview, 8);
-  const PassLayout layout = PassLayout::resolve({outputs.passes, outputs.pixelTypes, lightGroups});
+  const PassLayout layout =
+      PassLayout::resolve({outputs.passes, outputs.pixelTypes, lightGroups, outputs.cryptoDepth});
   if (std::none_of(layout.passes().begin(), layout.passes().end(),
                    [](const PassDef& p) { return p.passClass == PassClass::Beauty; }))
     throw InputError(fmt::format(

@@ -30,6 +30,7 @@ struct RenderMaterial {
 
 struct RenderInstance {
   std::string name;
+  std::string asset;  // the Cryptomatte asset name (scene `asset`, else the object's name)
   int object = -1;
   // At the shutter's middle: the time of the data rays (the frame without motion blur).
   Mat4 objectToWorld, worldToObject;

@@ -399,6 +399,7 @@ class ShotBuilder::Impl {
       InstanceFrame f = instanceFrame(motion, k);
       RenderInstance ri;
       ri.name = i.name;
+      ri.asset = i.asset.empty() ? i.object : i.asset;
       ri.object = obj->second;
       ri.objectToWorld = f.now;
       ri.shutter = std::move(f.shutter);

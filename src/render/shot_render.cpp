@@ -75,7 +75,8 @@ RenderOutputs frameOutputs(const OutputDesc& outputs, const std::vector<std::str
 
 // Whether a pass of the scene's outputs needs the scene a frame away (motion vectors).
 bool writesMotion(const SceneDesc& desc) {
-  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, lightGroupNames(desc)};
+  PassLayoutRequest request{desc.outputs.passes, desc.outputs.pixelTypes, lightGroupNames(desc),
+                            desc.outputs.cryptoDepth};
   return PassLayout::resolve(request).needsMotion();
 }
 

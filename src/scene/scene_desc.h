@@ -127,6 +127,7 @@ struct ObjectDesc {
 struct InstanceDesc {
   std::string name;
   std::string object;
+  std::string asset;     // Cryptomatte asset name; "" = the object's name
   Mat4 transform;        // object to world
   std::string material;  // "" = the object's own (OBJ/MTL) or the default
   int label = 0;
@@ -142,6 +143,7 @@ struct OutputDesc {
   std::string compression = "zip";
   bool multipart = false;
   std::vector<std::string> lightGroups;  // explicit; else every group named by a light
+  int cryptoDepth = 6;                   // ranks per Cryptomatte pass
   SourceLocation where;
 };
 

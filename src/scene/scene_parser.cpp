@@ -416,11 +416,13 @@ class SceneParser {
   }
 
   InstanceDesc instance(const JsonNode& n) const {
-    n.expectObject("an instance", {"name", "object", "transform", "material", "label", "lights"});
+    n.expectObject("an instance",
+                   {"name", "object", "asset", "transform", "material", "label", "lights"});
     InstanceDesc i;
     i.where = n.where();
     i.name = n["name"].name();
     i.object = readReference(n.require("object"), refs_.objects);
+    if (n.has("asset")) i.asset = n["asset"].name();
     if (n.has("transform")) i.transform = transform(n["transform"]);
     if (n.has("material")) i.material = readReference(n["material"], refs_.materials);
     n.read("label", i.label);
@@ -476,7 +478,7 @@ class SceneParser {
 
   OutputDesc outputs(const JsonNode& n, const std::vector<LightDesc>& lights) const {
     n.expectObject("outputs", {"exr", "preview", "passes", "pixel_types", "compression",
-                               "multipart", "light_groups"});
+                               "multipart", "light_groups", "crypto_depth"});
     OutputDesc o;
     o.where = n.where();
     if (n.has("exr")) o.exr = n["exr"].name();
@@ -501,6 +503,10 @@ class SceneParser {
     }
     if (n.has("compression")) o.compression = n["compression"].name();
     n.read("multipart", o.multipart);
+    n.read("crypto_depth", o.cryptoDepth);
+    if (o.cryptoDepth < 1 || o.cryptoDepth > 32)
+      n["crypto_depth"].fail(fmt::format(
+          "crypto_depth {} is not between 1 and 32 (ranks per Cryptomatte pass)", o.cryptoDepth));
     if (n.has("light_groups")) {
       // Lights without a group form the group "default" (docs/passes.md).
       std::vector<std::string> used;

@@ -1,0 +1,204 @@
+#!/usr/bin/python3
+# Decodes passforge's Cryptomatte layers from the specification alone (its own
+# MurmurHash3_x86_32, its own uint32_to_float32) and checks them; then checks Blender's
+# matte against a coverage rendered independently.
+# Channels are read bit-exact from uncompressed single-channel EXRs oiiotool writes.
+#   check_cryptomatte.py decode CRYPTO.exr DEPTH
+#   check_cryptomatte.py coverage CRYPTO.exr TYPE NAME MATTE_RENDER.exr  (decoded == matte R)
+#   check_cryptomatte.py blender BLENDER_MATTE.exr MATTE_RENDER.exr       (within 1/255)
+import json
+import os
+import re
+import struct
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+
+def murmur3_32(data, seed=0):
+    c1, c2 = 0xCC9E2D51, 0x1B873593
+    mask = 0xFFFFFFFF
+
+    def rotl(x, r):
+        return ((x << r) | (x >> (32 - r))) & mask
+
+    h = seed
+    blocks = len(data) // 4
+    for i in range(blocks):
+        k = int.from_bytes(data[4 * i:4 * i + 4], "little")
+        k = rotl((k * c1) & mask, 15) * c2 & mask
+        h = (rotl(h ^ k, 13) * 5 + 0xE6546B64) & mask
+    tail = data[4 * blocks:]
+    k = 0
+    for j, byte in enumerate(tail):
+        k |= byte << (8 * j)
+    if tail:
+        h ^= rotl((k * c1) & mask, 15) * c2 & mask
+    h ^= len(data)
+    h ^= h >> 16
+    h = (h * 0x85EBCA6B) & mask
+    h ^= h >> 13
+    h = (h * 0xC2B2AE35) & mask
+    return h ^ (h >> 16)
+
+
+def id_bits(name):
+    """The spec's uint32_to_float32, as the float's bits."""
+    h = murmur3_32(name.encode("utf-8"))
+    exponent = (h >> 23) & 0xFF
+    if exponent in (0, 255):
+        h ^= 1 << 23
+    return h
+
+
+def bits_to_float(bits):
+    return struct.unpack("<f", struct.pack("<I", bits))[0]
+
+
+def read_channel(exr, channel, tmp):
+    """One channel as float32, bit-exact: oiiotool copies it into an uncompressed
+    single-channel scanline EXR, whose few header fields and scanlines are read here."""
+    path = os.path.join(tmp, re.sub(r"[^A-Za-z0-9]", "_", channel) + ".exr")
+    subprocess.run(["oiiotool", exr, "--ch", channel, "-d", "float", "--compression", "none",
+                    "-o", path], check=True)
+    data = open(path, "rb").read()
+    if data[:4] != b"\x76\x2f\x31\x01":
+        raise SystemExit(f"{path}: not an EXR")
+    pos, attrs = 8, {}
+    while data[pos] != 0:
+        name_end = data.index(b"\0", pos)
+        type_end = data.index(b"\0", name_end + 1)
+        size = struct.unpack_from("<i", data, type_end + 1)[0]
+        attrs[data[pos:name_end].decode()] = data[type_end + 5:type_end + 5 + size]
+        pos = type_end + 5 + size
+    pos += 1
+    if attrs["compression"] != b"\0":
+        raise SystemExit(f"{path}: compressed")
+    x0, y0, x1, y1 = struct.unpack("<4i", attrs["dataWindow"])
+    width, height = x1 - x0 + 1, y1 - y0 + 1
+    offsets = struct.unpack_from(f"<{height}Q", data, pos)
+    rows = []
+    for offset in offsets:
+        y, size = struct.unpack_from("<ii", data, offset)
+        if size != 4 * width:
+            raise SystemExit(f"{path}: line {y} is {size} bytes, not {4 * width}")
+        rows.append((y, np.frombuffer(data, dtype="<f4", count=width, offset=offset + 8)))
+    rows.sort(key=lambda r: r[0])
+    return np.stack([r[1] for r in rows]).astype(np.float32)
+
+
+def metadata(exr):
+    text = subprocess.run(["oiiotool", "--info", "-v", exr], check=True, capture_output=True,
+                          text=True).stdout
+    out = {}
+    for line in text.splitlines():
+        m = re.match(r'\s*(cryptomatte/[0-9a-f]+/\w+): "(.*)"$', line)
+        if m:
+            out[m.group(1)] = m.group(2).replace('\\"', '"')
+    return out
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def decode(exr, depth, tmp):
+    md = metadata(exr)
+    if not md:
+        fail(f"{exr}: no cryptomatte/ metadata")
+    alpha = read_channel(exr, "A", tmp)
+    layers = (depth + 1) // 2
+    for type_name in ("CryptoObject", "CryptoMaterial", "CryptoAsset"):
+        key = f"{murmur3_32(type_name.encode()):08x}"[:7]
+        base = f"cryptomatte/{key}/"
+        if md.get(base + "name") != type_name:
+            fail(f"{base}name is {md.get(base + 'name')!r}, not {type_name}")
+        if md.get(base + "hash") != "MurmurHash3_32":
+            fail(f"{base}hash is {md.get(base + 'hash')!r}")
+        if md.get(base + "conversion") != "uint32_to_float32":
+            fail(f"{base}conversion is {md.get(base + 'conversion')!r}")
+        manifest = json.loads(md[base + "manifest"])
+        for name, hexid in manifest.items():
+            if hexid != f"{id_bits(name):08x}":
+                fail(f"{type_name} manifest: {name} -> {hexid}, the spec gives {id_bits(name):08x}")
+        known = {id_bits(n) for n in manifest}
+        ids, covs = [], []
+        for layer in range(layers):
+            for c in ("R", "G", "B", "A"):
+                v = read_channel(exr, f"{type_name}{layer:02d}.{c}", tmp)
+                (ids if c in "RB" else covs).append(v)
+        ids = np.stack(ids[:depth])
+        covs = np.stack(covs[:depth])
+        bits = ids.view(np.uint32)
+        named = covs > 0
+        unknown = set(np.unique(bits[named]).tolist()) - known
+        if unknown:
+            fail(f"{type_name}: ids not in the manifest: {sorted(hex(u) for u in unknown)}")
+        if np.any(bits[~named] != 0):
+            fail(f"{type_name}: an empty rank has a nonzero id")
+        if np.any(covs < 0) or np.any(np.diff(covs, axis=0) > 0):
+            fail(f"{type_name}: coverages are negative or not ranked descending")
+        total = covs.sum(axis=0, dtype=np.float64)
+        if np.any(total > 1 + 1e-6):
+            fail(f"{type_name}: coverages sum to {total.max()} > 1")
+        complete = covs[-1] == 0  # fewer ids than ranks: nothing was dropped
+        err = np.abs(total - alpha)[complete]
+        if err.size and err.max() > 1e-6:
+            fail(f"{type_name}: coverage sum differs from alpha by {err.max()} where the depth suffices")
+        fractional = np.count_nonzero((total > 0) & (total < 1))
+        ids_per_pixel = named.sum(axis=0)
+        print(f"{type_name}: {len(manifest)} names, {np.count_nonzero(named[0])} pixels named, "
+              f"{np.count_nonzero(ids_per_pixel > 1)} with 2+ ids, {fractional} partly covered, "
+              f"max |sum - alpha| {err.max() if err.size else 0:.3g} over {np.count_nonzero(complete)} px")
+
+
+def decoded_coverage(exr, type_name, name, tmp, depth=6):
+    target = id_bits(name)
+    cov = None
+    for layer in range((depth + 1) // 2):
+        for idc, cc in (("R", "G"), ("B", "A")):
+            i = read_channel(exr, f"{type_name}{layer:02d}.{idc}", tmp).view(np.uint32)
+            c = read_channel(exr, f"{type_name}{layer:02d}.{cc}", tmp)
+            part = np.where(i == target, c, 0).astype(np.float64)
+            cov = part if cov is None else cov + part
+    return cov
+
+
+def main():
+    mode = sys.argv[1]
+    with tempfile.TemporaryDirectory() as tmp:
+        if mode == "decode":
+            decode(sys.argv[2], int(sys.argv[3]), tmp)
+        elif mode == "coverage":
+            exr, type_name, name, matte = sys.argv[2:6]
+            ours = decoded_coverage(exr, type_name, name, tmp)
+            truth = read_channel(matte, "R", tmp).astype(np.float64)
+            err = np.abs(ours - truth).max()
+            print(f"{type_name} {name}: decoded coverage vs its own matte render: max error "
+                  f"{err:.3g}, {np.count_nonzero((truth > 0) & (truth < 1))} edge pixels, "
+                  f"sum {truth.sum():.4f} px")
+            if truth.sum() == 0:
+                fail(f"{name}: the matte render is empty")
+            if err > 1e-6:
+                fail(f"{name}: decoded coverage differs from the matte render by {err}")
+        elif mode == "blender":
+            blender, matte = sys.argv[2:4]
+            theirs = read_channel(blender, "R", tmp).astype(np.float64)
+            truth = read_channel(matte, "R", tmp).astype(np.float64)
+            err = np.abs(theirs - truth)
+            worst = np.unravel_index(np.argmax(err), err.shape)
+            print(f"Blender matte vs the matte render: max error {err.max():.3g} at row,col "
+                  f"{tuple(int(v) for v in worst)} (Blender {theirs[worst]:.6f}, render "
+                  f"{truth[worst]:.6f}); matte sum {theirs.sum():.4f}, render sum {truth.sum():.4f}")
+            if truth.sum() == 0:
+                fail("the matte render is empty")
+            if err.max() > 1 / 255:
+                fail(f"Blender's matte differs from the coverage by {err.max()} > 1/255")
+        else:
+            fail(f"unknown mode {mode}")
+
+
+main()
