@@ -49,12 +49,12 @@ for c in "${cases[@]}"; do
   /usr/bin/python3 "$check" coverage "$out/crypto.exr" "$type" "$name" "$matte"
   blended=$out/blender-$type-$name.exr
   if ! blender -b --factory-startup --python "$here/blender_cryptomatte.py" -- \
-      "$out/crypto.exr" "$type" "$name" "$blended" >"$out/blender-$type-$name.log" 2>&1; then
+      "$out/crypto.exr" "$type" "$name" 64x48 "$blended" >"$out/blender-$type-$name.log" 2>&1; then
     cat "$out/blender-$type-$name.log"
     echo "FAIL: blender failed for $type $name"
     exit 1
   fi
-  grep -E "cryptomatte layer|unknown channel|Error" "$out/blender-$type-$name.log" || true
+  grep -E "cryptomatte layer|unknown channel" "$out/blender-$type-$name.log" || true
   /usr/bin/python3 "$check" blender "$blended" "$matte"
 done
 echo "PASS"
