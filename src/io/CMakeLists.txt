@@ -8,6 +8,8 @@ pf_add_room(io ROOMS core SOURCES
   preview_writer.cpp
   exr_writer.cpp
   exr_reader.cpp
+  exr_window_read.cpp
+  exr_yc_file.cpp
   exr_complete.cpp
   exr_header_check.cpp
   exr_describe.cpp
@@ -28,6 +30,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   color_test.cpp
   exr_writer_test.cpp
   exr_reader_test.cpp
+  exr_foreign_read_test.cpp
   exr_reader_agreement_test.cpp
   exr_header_check_test.cpp
   exr_describe_test.cpp

@@ -74,6 +74,11 @@ std::string partLabel(const json& part) {
                       : fmt::format("part {} \"{}\"", part.at("index").get<int>(), name);
 }
 
+// "diffuse", or "diffuse (right)" for a layer of a view.
+std::string layerText(const json& layer) {
+  return layerLabel(layer.at("name").get<std::string>(), layer.value("view", std::string()));
+}
+
 std::string windowText(const json& w) {
   return fmt::format("({},{}) {}x{}", w.at("x").get<int>(), w.at("y").get<int>(),
                      w.at("width").get<int>(), w.at("height").get<int>());
@@ -150,6 +155,7 @@ json describeExr(const ExrFile& file) {
                      {"displayWindow", windowJson(part.displayWindow)},
                      {"channels", channelNames},
                      {"metadata", metadataJson(part)}});
+    if (!part.view.empty()) parts.back()["view"] = part.view;
   }
 
   json layers = json::array();
@@ -162,8 +168,11 @@ json describeExr(const ExrFile& file) {
                           {"part", channel.part}});
     layers.push_back(
         {{"name", layer.name}, {"class", toString(layer.passClass)}, {"channels", channels}});
+    if (!layer.view.empty()) layers.back()["view"] = layer.view;
   }
-  return {{"file", file.path()}, {"parts", parts}, {"layers", layers}};
+  json description = {{"file", file.path()}, {"parts", parts}, {"layers", layers}};
+  if (!file.views().empty()) description["views"] = file.views();  // the default view first
+  return description;
 }
 
 std::string formatExrDescription(const json& description) {
@@ -172,17 +181,23 @@ std::string formatExrDescription(const json& description) {
 
   text += fmt::format("parts: {}\n", parts.size());
   for (const json& part : parts)
-    text += fmt::format("  {}: {}, {}, data window {}, display window {}, {} channels\n",
-                        partLabel(part), part.at("compression").get<std::string>(),
-                        part.at("tiled").get<bool>() ? "tiled" : "scanline",
-                        windowText(part.at("dataWindow")), windowText(part.at("displayWindow")),
-                        part.at("channels").size());
+    text += fmt::format(
+        "  {}: {}{}, {}, data window {}, display window {}, {} channels\n", partLabel(part),
+        part.contains("view") ? "view " + part.at("view").get<std::string>() + ", " : "",
+        part.at("compression").get<std::string>(),
+        part.at("tiled").get<bool>() ? "tiled" : "scanline", windowText(part.at("dataWindow")),
+        windowText(part.at("displayWindow")), part.at("channels").size());
+  if (description.contains("views")) {
+    std::vector<std::string> views = description.at("views").get<std::vector<std::string>>();
+    views[0] += " (default)";
+    text += fmt::format("views: {}\n", fmt::join(views, ", "));
+  }
 
   const json& layers = description.at("layers");
   text += fmt::format("layers: {}\n", layers.size());
   size_t nameWidth = 5, classWidth = 5, partWidth = 4;
   for (const json& layer : layers) {
-    nameWidth = std::max(nameWidth, layer.at("name").get<std::string>().size());
+    nameWidth = std::max(nameWidth, layerText(layer).size());
     classWidth = std::max(classWidth, layer.at("class").get<std::string>().size());
     partWidth = std::max(partWidth, partsText(layer.at("channels")).size());
   }
@@ -190,8 +205,8 @@ std::string formatExrDescription(const json& description) {
                       classWidth, "PART", partWidth);
   for (const json& layer : layers)
     text +=
-        fmt::format("  {:<{}}  {:<{}}  {:<{}}  {}\n", layer.at("name").get<std::string>(),
-                    nameWidth, layer.at("class").get<std::string>(), classWidth,
+        fmt::format("  {:<{}}  {:<{}}  {:<{}}  {}\n", layerText(layer), nameWidth,
+                    layer.at("class").get<std::string>(), classWidth,
                     partsText(layer.at("channels")), partWidth, channelsText(layer.at("channels")));
 
   // Parts usually share their metadata: later parts list only what differs from part 0.

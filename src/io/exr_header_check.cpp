@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -85,6 +86,36 @@ class FileSource final : public ByteSource {
   uint64_t blockStart_ = 0;
 };
 
+struct SampledChannel {
+  std::string name;
+  int32_t xSampling = 1, ySampling = 1;
+};
+
+// The layout Imf::RgbaOutputFile writes with WRITE_YC/WRITE_YCA (optionally under one layer
+// prefix): Y and A at full resolution, RY and BY at half in x and y. Sets `prefix` to the
+// layer prefix with its dot ("" for bare channels).
+bool luminanceChromaPrefix(const std::vector<SampledChannel>& channels, std::string& prefix) {
+  std::map<std::string, std::pair<int32_t, int32_t>> byShortName;
+  bool first = true;
+  for (const SampledChannel& c : channels) {
+    const size_t dot = c.name.rfind('.');
+    const std::string layer = dot == std::string::npos ? "" : c.name.substr(0, dot + 1);
+    if (first) prefix = layer;
+    first = false;
+    if (layer != prefix) return false;
+    byShortName[c.name.substr(layer.size())] = {c.xSampling, c.ySampling};
+  }
+  const std::pair<int32_t, int32_t> full{1, 1}, half{2, 2};
+  auto has = [&](const char* n, std::pair<int32_t, int32_t> s) {
+    auto it = byShortName.find(n);
+    return it != byShortName.end() && it->second == s;
+  };
+  const size_t alpha = byShortName.count("A") ? 1 : 0;
+  if (alpha && !has("A", full)) return false;
+  if (has("Y", full) && has("RY", half) && has("BY", half)) return byShortName.size() == 3 + alpha;
+  return false;
+}
+
 struct Part {
   std::string name;
   std::string type;  // the "type" attribute; "" when absent
@@ -97,6 +128,7 @@ struct Part {
   uint64_t channels = 0;
   uint64_t bytesPerPixel = 0;  // as stored: 2 per half channel, 4 per float or uint
   std::string subsampled;      // the first channel with x/y sampling other than 1, described
+  std::vector<SampledChannel> sampledChannels;  // every channel with its sampling
   bool tiled = false;
   uint64_t chunks = 0;  // computed from the window and the compression or tiles
 };
@@ -158,6 +190,8 @@ class Checker {
   uint64_t pos_ = 0;
   size_t maxNameLength_ = 31;
   bool multipart_ = false;
+  bool luminanceChroma_ = false;
+  std::string luminanceChromaLayer_;
   std::vector<Part> parts_;
 };
 
@@ -235,6 +269,7 @@ void Checker::readAttribute(Part& part, const std::string& attribute, const std:
       if (pixelType < 0 || pixelType > 2)
         fail(fmt::format("channel '{}' has pixel type {} (0 uint, 1 half, 2 float)", channel,
                          pixelType));
+      part.sampledChannels.push_back({channel, xs, ys});
       if ((xs != 1 || ys != 1) && part.subsampled.empty())
         part.subsampled = fmt::format("channel '{}' is subsampled {}x{}", channel, xs, ys);
       ++part.channels;
@@ -321,9 +356,23 @@ void Checker::checkPart(size_t p) {
   if (!part.hasCompression) failPart(p, "the header has no compression");
   if (part.type == "deepscanline" || part.type == "deeptile")
     failPart(p, fmt::format("the part is deep ({}), which passforge does not read", part.type));
-  if (!part.subsampled.empty())
-    failPart(p, part.subsampled +
-                    " (a luminance/chroma image?); passforge reads only channels sampled 1x1");
+  if (!part.subsampled.empty()) {
+    std::string prefix;
+    if (!luminanceChromaPrefix(part.sampledChannels, prefix))
+      failPart(p, part.subsampled +
+                      " and the channels are not a luminance/chroma image (Y, RY, BY and "
+                      "optionally A); passforge reads other channels only sampled 1x1");
+    if (multipart_)
+      failPart(p,
+               "a luminance/chroma (Y, RY, BY) part in a multi-part file; passforge reads "
+               "luminance/chroma images only as single-part files");
+    if (part.tiled)
+      failPart(p,
+               "a tiled luminance/chroma (Y, RY, BY) image; passforge reads them only as "
+               "scanline files");
+    luminanceChroma_ = true;
+    luminanceChromaLayer_ = prefix;
+  }
   const int64_t width = int64_t(part.maxX) - part.minX + 1;
   const int64_t height = int64_t(part.maxY) - part.minY + 1;
   const std::string window =
@@ -519,6 +568,8 @@ ExrHeaderSummary Checker::run() {
                     int64_t(parts_[0].maxX) - parts_[0].minX + 1,
                     int64_t(parts_[0].maxY) - parts_[0].minY + 1, src_.size()));
   summary.chunks = chunks;
+  summary.luminanceChroma = luminanceChroma_;
+  summary.luminanceChromaLayer = luminanceChromaLayer_;
   uint64_t table = pos_;
   for (size_t p = 0; p < parts_.size(); ++p) {
     checkChunks(p, table);

@@ -18,6 +18,8 @@
 #include "io/exr_core/exr_core_scanlines.h"
 #include "io/exr_core/fast_path.h"
 #include "io/exr_header_check.h"
+#include "io/exr_window_read.h"
+#include "io/exr_yc_file.h"
 #include "io/layer_class.h"
 
 namespace pf {
@@ -142,9 +144,18 @@ class ExrFileImpl final : public ExrFile {
   const std::vector<LayerInfo>& layers() const override { return layers_; }
   const LayerInfo* findLayer(const std::string& name) const override {
     for (const LayerInfo& layer : layers_)
-      if (layer.name == name) return &layer;
+      if (layer.name == name && layer.view == defaultView_) return &layer;
+    for (const LayerInfo& layer : layers_)
+      if (layer.name == name && layer.view.empty()) return &layer;
     return nullptr;
   }
+  const LayerInfo* findLayer(const std::string& name, const std::string& view) const override {
+    if (view.empty()) return findLayer(name);
+    for (const LayerInfo& layer : layers_)
+      if (layer.name == name && layer.view == view) return &layer;
+    return nullptr;
+  }
+  const std::vector<std::string>& views() const override { return views_; }
 
   void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
                     std::vector<float>& out) const override;
@@ -174,6 +185,8 @@ class ExrFileImpl final : public ExrFile {
   std::vector<PartInfo> parts_;
   std::vector<PartLayout> layouts_;
   std::vector<LayerInfo> layers_;
+  std::vector<std::string> views_;
+  std::string defaultView_;
   mutable std::mutex inputsMutex_;
   mutable std::vector<std::unique_ptr<OIIO::ImageInput>> idleInputs_;
   mutable std::mutex notesMutex_;
@@ -192,6 +205,7 @@ void ExrFileImpl::readParts(OIIO::ImageInput& in) {
           fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, s));
     PartInfo part;
     part.name = spec.get_string_attribute("name");
+    part.view = spec.get_string_attribute("view");
     part.compression = spec.get_string_attribute("compression");
     part.dataWindow = Box2i::fromOriginSize(spec.x, spec.y, spec.width, spec.height);
     part.displayWindow =
@@ -212,37 +226,113 @@ void ExrFileImpl::readParts(OIIO::ImageInput& in) {
   }
 }
 
+// The `multiView` attribute of a part (a string array), or null.
+const std::vector<std::string>* multiViewOf(const PartInfo& part) {
+  auto it = part.otherAttributes.find("multiView");
+  if (it == part.otherAttributes.end() || !it->second.exact || it->second.exact->strings.empty())
+    return nullptr;
+  return &it->second.exact->strings;
+}
+
+// `name` without its dot-separated component equal to `view` ("rgba.left" -> "rgba").
+std::string withoutView(const std::string& name, const std::string& view) {
+  if (view.empty()) return name;
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (;;) {
+    const size_t dot = name.find('.', start);
+    parts.push_back(name.substr(start, dot == std::string::npos ? dot : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  std::string out;
+  for (const std::string& p : parts)
+    if (p != view) out += (out.empty() ? "" : ".") + p;
+  return out.empty() ? name : out;
+}
+
 void ExrFileImpl::buildLayers() {
-  std::map<std::string, size_t> byName;
+  // Views: the `multiView` list (its first entry is the default view), then any part `view`.
+  for (const PartInfo& part : parts_)
+    if (const std::vector<std::string>* mv = multiViewOf(part)) {
+      views_ = *mv;
+      break;
+    }
+  for (const PartInfo& part : parts_)
+    if (!part.view.empty() && std::find(views_.begin(), views_.end(), part.view) == views_.end())
+      views_.push_back(part.view);
+  defaultView_ = views_.empty() ? "" : views_.front();
+
+  std::map<std::pair<std::string, std::string>, size_t> byKey;  // (view, name) -> layer
+  std::map<std::string, size_t> firstPartOfView;
   for (size_t p = 0; p < layouts_.size(); ++p) {
     const PartLayout& layout = layouts_[p];
+    const PartInfo& part = parts_[p];
+    const std::vector<std::string>* multiView = multiViewOf(part);
     for (int c = 0; c < layout.nchannels(); ++c) {
       const std::string& fullName = layout.channelNames[c];
       const size_t dot = fullName.rfind('.');
+      std::string view = part.view;
+      std::string name = fullName;  // the channel name without its view component
+      if (dot != std::string::npos) {
+        // The view is the second-to-last component (ImfMultiView.h).
+        const size_t before = fullName.rfind('.', dot - 1);
+        const size_t from = before == std::string::npos || dot == 0 ? 0 : before + 1;
+        const std::string penultimate = fullName.substr(from, dot - from);
+        const bool named = multiView ? std::find(multiView->begin(), multiView->end(),
+                                                 penultimate) != multiView->end()
+                                     : !view.empty() && penultimate == view;
+        if (named) {
+          view = penultimate;
+          name = fullName.substr(0, from) + fullName.substr(dot + 1);
+        } else if (multiView) {
+          // OpenEXR counts "diffuse.R" in no view; Nuke writes the default view's layers so.
+          view = multiView->front();
+        }
+      } else if (multiView) {
+        view = multiView->front();  // bare channels belong to the default view
+      }
+      firstPartOfView.emplace(view, p);
+      const size_t nameDot = name.rfind('.');
+      const bool bare = nameDot == std::string::npos;
       std::string layerName;
-      if (dot != std::string::npos)
-        layerName = fullName.substr(0, dot);
-      else if (p == 0)
+      if (!bare)
+        layerName = name.substr(0, nameDot);
+      else if (firstPartOfView[view] == p)
         layerName = kBeautyLayerName;
       else
-        layerName = parts_[p].name.empty() ? fmt::format("part{}", p) : parts_[p].name;
+        layerName = part.name.empty() ? fmt::format("part{}", p) : withoutView(part.name, view);
 
-      auto [it, added] = byName.emplace(layerName, layers_.size());
+      auto [it, added] = byKey.emplace(std::pair{view, layerName}, layers_.size());
       if (added) {
         LayerInfo layer;
         layer.name = layerName;
+        layer.view = view;
         layer.passClass =
-            dot == std::string::npos && p == 0 ? PassClass::Beauty : guessPassClass(layerName);
+            bare && layerName == kBeautyLayerName ? PassClass::Beauty : guessPassClass(layerName);
         layers_.push_back(std::move(layer));
       }
       ChannelInfo channel;
       channel.fullName = fullName;
-      channel.shortName = dot == std::string::npos ? fullName : fullName.substr(dot + 1);
+      channel.shortName = bare ? name : name.substr(nameDot + 1);
       channel.type = layout.channelTypes[c];
       channel.part = int(p);
       channel.indexInPart = c;
-      layers_[it->second].channels.push_back(std::move(channel));
+      LayerInfo& layer = layers_[it->second];
+      layer.dataWindow = unite(layer.dataWindow, part.dataWindow);
+      layer.channels.push_back(std::move(channel));
     }
+  }
+
+  // A multi-view file lists its layers view by view, each view's beauty first (the channel
+  // list is sorted by name: "right.R" comes after "diffuse.right.R").
+  if (!views_.empty()) {
+    auto rank = [&](const LayerInfo& l) {
+      const size_t view = size_t(std::find(views_.begin(), views_.end(), l.view) - views_.begin());
+      return 2 * view + (l.name == kBeautyLayerName && l.passClass == PassClass::Beauty ? 0 : 1);
+    };
+    std::stable_sort(layers_.begin(), layers_.end(),
+                     [&](const LayerInfo& a, const LayerInfo& b) { return rank(a) < rank(b); });
   }
 
   // A passforge file says what each layer is and in which order it was written.
@@ -336,12 +426,13 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
                                      channel ? channel->fullName : "<null>"));
     const PartInfo& part = parts_[channel->part];
     if (!window) window = &part;
-    if (part.dataWindow.width() != window->dataWindow.width() ||
-        part.dataWindow.height() != window->dataWindow.height())
+    if (part.dataWindow != window->dataWindow)
       throw RuntimeError(fmt::format(
-          "EXR '{}': channel '{}' lies in a part with another data window ({}x{} vs {}x{})", path_,
-          channel->fullName, part.dataWindow.width(), part.dataWindow.height(),
-          window->dataWindow.width(), window->dataWindow.height()));
+          "EXR '{}': channel '{}' lies in a part with another data window ({}x{} at ({}, {}) vs "
+          "{}x{} at ({}, {}))",
+          path_, channel->fullName, part.dataWindow.width(), part.dataWindow.height(),
+          part.dataWindow.minX, part.dataWindow.minY, window->dataWindow.width(),
+          window->dataWindow.height(), window->dataWindow.minX, window->dataWindow.minY));
     slotsByPart[channel->part].push_back(i);
   }
   out.clear();
@@ -397,6 +488,14 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
 
 }  // namespace
 
+std::string layerLabel(const std::string& name, const std::string& view) {
+  return view.empty() ? name : fmt::format("{} ({})", name, view);
+}
+
+std::string layerLabel(const LayerInfo& layer) {
+  return layerLabel(layer.name, layer.view);
+}
+
 std::vector<std::string> describeReadFallbacks(const ExrFile& file) {
   std::vector<std::string> lines;
   for (const std::string& note : file.fallbackNotes())
@@ -412,7 +511,8 @@ std::unique_ptr<ExrFile> ExrFile::open(const std::string& path) {
   if (!fs::is_regular_file(path, ec))
     throw RuntimeError(fmt::format("cannot open EXR '{}': not a regular file", path));
   // Before OpenImageIO or OpenEXRCore allocate anything the header declares.
-  checkExrFile(path, maxImageMemoryBytes());
+  const ExrHeaderSummary summary = checkExrFile(path, maxImageMemoryBytes());
+  if (summary.luminanceChroma) return openLuminanceChromaExr(path, summary.luminanceChromaLayer);
   return std::make_unique<ExrFileImpl>(path, openInput(path));
 }
 

@@ -21,12 +21,22 @@ struct ChannelInfo {
 };
 
 struct LayerInfo {
-  // Everything before the last dot. Bare channels (R,G,B,A,Z...) form "beauty" in the
-  // first part and a layer named after the part in later parts of a multi-part file.
+  // Everything before the last dot (and before the view name, in a multi-view file). Bare
+  // channels (R,G,B,A,Z...) form "beauty" in the first part (of their view) and a layer
+  // named after the part in later parts of a multi-part file.
   std::string name;
+  // The view ("left", "right") in a multi-view file (a `multiView` attribute, or parts with
+  // a `view` attribute); "" in a single-view file and for channels in no view. Layers are
+  // keyed by (view, name).
+  std::string view;
   std::vector<ChannelInfo> channels;
   PassClass passClass = PassClass::Lighting;  // from passforge metadata, else guessed
+  Box2i dataWindow;  // its part's (the union, should its channels span parts)
 };
+
+// How a layer is shown and addressed: "diffuse", or "diffuse (right)" in a view.
+std::string layerLabel(const LayerInfo& layer);
+std::string layerLabel(const std::string& name, const std::string& view);
 
 // The exact value of an attribute, for writers: OIIO cannot parse back every form it
 // prints ("float2i", "rational2i", string arrays, timecodes lose their flags).
@@ -45,6 +55,7 @@ struct AttributeText {
 
 struct PartInfo {
   std::string name;  // the part's "name" attribute ("" when absent)
+  std::string view;  // the part's "view" attribute ("" when absent)
   std::string compression;
   Box2i dataWindow;
   Box2i displayWindow;
@@ -65,13 +76,18 @@ class ExrFile {
   virtual const std::string& path() const = 0;
   virtual const std::vector<PartInfo>& parts() const = 0;
   virtual const std::vector<LayerInfo>& layers() const = 0;
+  // The layer `name` of the default view (or of no view).
   virtual const LayerInfo* findLayer(const std::string& name) const = 0;
+  // The layer keyed (view, name); view "" finds as findLayer(name).
+  virtual const LayerInfo* findLayer(const std::string& name, const std::string& view) const = 0;
+  // The views of a multi-view file, the default view first; empty for a single-view file.
+  virtual const std::vector<std::string>& views() const = 0;
 
   // Reads scanlines [y0, y1) (data-window coordinates relative to dataWindow.minY) of the
   // given channels as float, interleaved in the given order. All channels must come from
-  // parts with the same data window. Safe to call from several threads at once (each call
-  // uses its own ImageInput). Throws RuntimeError naming the file on read errors
-  // (e.g. a truncated file).
+  // parts with the same data window (io/exr_window_read.h reads any mix). Safe to call from several
+  // threads at once (each call uses its own ImageInput). Throws RuntimeError naming the file on
+  // read errors (e.g. a truncated file).
   virtual void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
                             std::vector<float>& out) const = 0;
 
