@@ -39,10 +39,13 @@ py::dict read(const py::object& path, std::optional<std::vector<std::string>> on
     exr = openInput(file);
     if (only) {
       for (const std::string& name : *only) {
-        const LayerInfo* layer = exr->findLayer(name);
+        const LayerInfo* layer = exr->findLayer(name);  // a bare name: the default view
+        for (const LayerInfo& l : exr->layers())
+          if (!layer && !l.view.empty() && layerLabel(l) == name) layer = &l;  // "diffuse (right)"
         if (!layer) {
           std::string known;
-          for (const LayerInfo& l : exr->layers()) known += (known.empty() ? "" : ", ") + l.name;
+          for (const LayerInfo& l : exr->layers())
+            known += (known.empty() ? "" : ", ") + layerLabel(l);
           throw InputError("'" + file + "' has no layer '" + name + "' (it has " + known + ")");
         }
         layers.push_back(layer);
@@ -71,8 +74,9 @@ py::dict read(const py::object& path, std::optional<std::vector<std::string>> on
     const Box2i& window = exr->parts()[size_t(layer.channels.front().part)].dataWindow;
     py::dict entry = layerToPython(layer.name, layer.passClass, names, types);
     entry["part"] = layer.channels.front().part;
+    if (!layer.view.empty()) entry["view"] = layer.view;
     layerList.append(entry);
-    passes[py::str(layer.name)] =
+    passes[py::str(layerLabel(layer))] =
         pixelsToNumpy(std::move(pixels[i]), window.height(), window.width(), int(names.size()));
   }
   const PartInfo& first = exr->parts().front();

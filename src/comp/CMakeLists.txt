@@ -14,5 +14,6 @@ pf_add_test(comp_test LINKS pf_comp SOURCES
   comp_program_test.cpp
   comp_runner_test.cpp
   contact_sheet_test.cpp
+  comp_foreign_test.cpp
   thumbnail_test.cpp
 )

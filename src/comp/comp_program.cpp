@@ -11,6 +11,7 @@
 
 #include "comp/operations.h"
 #include "core/error.h"
+#include "io/exr_reader.h"
 
 namespace pf {
 namespace {
@@ -124,7 +125,7 @@ class Compiler {
       return img;
     }
     auto result = latest_.find(op.name);
-    if (op.file.empty() && result != latest_.end()) {
+    if (op.file.empty() && op.view.empty() && result != latest_.end()) {
       img.value.kind = Kind::Result;
       img.value.index = result->second;
       img.names = program_.resultChannels[result->second];
@@ -135,14 +136,15 @@ class Compiler {
       auto mapped = recipe_.layerNames.find(op.name);
       bool isMapped = op.file.empty() && mapped != recipe_.layerNames.end();
       if (isMapped) layer = mapped->second;
+      if (!op.view.empty()) layer = layerLabel(layer, op.view);  // the catalog's key
       const std::vector<std::string>* channels = catalog_.findLayer(op.file, layer);
       if (!channels) {
-        std::string what =
-            isMapped
-                ? fmt::format("\"{}\" maps to layer \"{}\", which {} does not have", op.name, layer,
-                              catalog_.displayName(op.file))
-                : fmt::format("no layer{} named \"{}\" in {}", op.file.empty() ? " or result" : "",
-                              op.name, catalog_.displayName(op.file));
+        std::string what = isMapped
+                               ? fmt::format("\"{}\" maps to layer \"{}\", which {} does not have",
+                                             op.name, layer, catalog_.displayName(op.file))
+                               : fmt::format("no layer{} named \"{}\" in {}",
+                                             op.file.empty() && op.view.empty() ? " or result" : "",
+                                             layer, catalog_.displayName(op.file));
         what +=
             fmt::format("; the file has: {}", fmt::join(catalog_.describeLayers(op.file), ", "));
         if (op.file.empty() && !program_.resultNames.empty())

@@ -23,6 +23,7 @@
 #include "core/progress.h"
 #include "io/color_manager.h"
 #include "io/exr_reader.h"
+#include "io/exr_window_read.h"
 
 namespace pf {
 namespace {
@@ -39,7 +40,15 @@ std::unique_ptr<ExrFile> openInputExr(const std::string& path) {
 std::string describeLayer(const LayerInfo& layer) {
   std::vector<std::string> channels;
   for (const ChannelInfo& c : layer.channels) channels.push_back(c.shortName);
-  return fmt::format("{} ({})", layer.name, fmt::join(channels, ","));
+  return fmt::format("{} ({})", layerLabel(layer), fmt::join(channels, ","));
+}
+
+// The layer a recipe names: by label ("diffuse (right)", io/exr_reader.h), or by name in the
+// default view.
+const LayerInfo* layerByKey(const ExrFile& file, const std::string& key) {
+  for (const LayerInfo& layer : file.layers())
+    if (!layer.view.empty() && layerLabel(layer) == key) return &layer;
+  return file.findLayer(key);
 }
 
 // The layers of the input and of any plate files the recipe names, opened on first use.
@@ -86,8 +95,14 @@ class ExrCatalog final : public LayerCatalog {
   static Entry open(const std::string& path) {
     Entry entry;
     entry.file = openInputExr(path);
+    for (const LayerInfo& layer : entry.file->layers()) {
+      std::vector<std::string>& names = entry.channels[layerLabel(layer)];
+      for (const ChannelInfo& c : layer.channels) names.push_back(c.shortName);
+    }
+    // A multi-view file's default view answers to the bare layer names too.
     for (const LayerInfo& layer : entry.file->layers())
-      for (const ChannelInfo& c : layer.channels) entry.channels[layer.name].push_back(c.shortName);
+      if (!layer.view.empty() && entry.file->findLayer(layer.name) == &layer)
+        entry.channels.emplace(layer.name, entry.channels[layerLabel(layer)]);
     return entry;
   }
 
@@ -100,40 +115,24 @@ class ExrCatalog final : public LayerCatalog {
 };
 
 const ChannelInfo* channelInfo(const ExrFile& file, const ChannelRef& ref) {
-  const LayerInfo* layer = file.findLayer(ref.layer);
+  const LayerInfo* layer = layerByKey(file, ref.layer);
+  if (!layer) return nullptr;
   for (const ChannelInfo& c : layer->channels)
     if (c.shortName == ref.channel) return &c;
   return nullptr;  // compileRecipe only names channels the catalog listed
 }
 
-// What to read from one file for every strip, and where its pixels sit against the input.
+// What to read from one file for every strip, placed in the output's frame.
 struct FileReader {
   const ExrFile* file = nullptr;
   std::vector<const ChannelInfo*> channels;
-  Box2i window;
-  bool sameWindow = true;  // as the input's: read rows straight into the strip
+  Box2i window;  // the union of the data windows of `channels`' parts
 
-  // Rows [y0, y1) of the input's data window into `out` (zero where this file has no pixels).
-  void read(const Box2i& input, int y0, int y1, std::vector<float>& scratch,
-            std::vector<float>& out) const {
-    const size_t n = channels.size();
+  // Rows [y0, y1) of `frame` into `out`: each channel in its own part's data window, 0
+  // where it has no pixels.
+  void read(const Box2i& frame, int y0, int y1, std::vector<float>& out) const {
     try {
-      if (sameWindow) {
-        file->readChannels(channels, y0, y1, out);
-        return;
-      }
-      out.assign(size_t(input.width()) * size_t(y1 - y0) * n, 0.f);
-      const Box2i rows{input.minX, input.minY + y0, input.maxX, input.minY + y1};
-      const Box2i overlap = intersect(rows, window);
-      if (overlap.empty()) return;
-      file->readChannels(channels, overlap.minY - window.minY, overlap.maxY - window.minY, scratch);
-      for (int y = overlap.minY; y < overlap.maxY; ++y)
-        for (int x = overlap.minX; x < overlap.maxX; ++x) {
-          const float* src =
-              &scratch[(size_t(y - overlap.minY) * window.width() + (x - window.minX)) * n];
-          float* dst = &out[(size_t(y - input.minY - y0) * input.width() + (x - input.minX)) * n];
-          std::copy(src, src + n, dst);
-        }
+      readChannelsInWindow(*file, channels, frame, y0, y1, out);
     } catch (const RuntimeError& e) {
       throw InputError(e.what());  // a truncated or damaged input
     }
@@ -190,32 +189,28 @@ void describeOutput(const CompOptions& options, const ChosenRecipe& recipe,
 
 struct Strip {
   int y0 = 0, y1 = 0;
-  std::vector<std::vector<float>> fileData;  // per file: its channels for rows [y0, y1)
-  std::vector<float> scratch;
+  std::vector<std::vector<float>> fileData;   // per file: its channels for rows [y0, y1)
   std::unique_ptr<StripEvaluator> evaluator;  // per strip, so strips compute in parallel
   const float* result = nullptr;
 };
 
-// One reader per file of the program; the input's data window is the output's.
+// One reader per file of the program. The output's data window is the union of the
+// windows of the input's layers the recipe reads (Nuke's bbox union); plates are placed in it.
 std::vector<FileReader> makeReaders(const CompProgram& program, const ExrCatalog& catalog) {
   std::vector<FileReader> readers(program.files.size());
   for (size_t f = 0; f < program.files.size(); ++f) {
     FileReader& r = readers[f];
     r.file = &catalog.file(program.files[f]);
-    for (const ChannelRef& ref : program.fileChannels[f])
-      r.channels.push_back(channelInfo(*r.file, ref));
-    const int part = r.channels.empty() ? 0 : r.channels.front()->part;
-    r.window = r.file->parts()[part].dataWindow;
-    for (const ChannelInfo* c : r.channels) {
-      if (r.file->parts()[c->part].dataWindow != r.window)
-        throw InputError(
-            fmt::format("'{}': channel '{}' lies in a part with another data window "
-                        "than '{}'",
-                        r.file->path(), c->fullName, r.channels.front()->fullName));
+    for (const ChannelRef& ref : program.fileChannels[f]) {
+      const ChannelInfo* c = channelInfo(*r.file, ref);
+      if (!c)
+        throw InputError(fmt::format("'{}' has no channel '{}' in layer '{}'", r.file->path(),
+                                     ref.channel, ref.layer));
+      r.channels.push_back(c);
     }
+    r.window =
+        r.channels.empty() ? r.file->parts()[0].dataWindow : unionOfWindows(*r.file, r.channels);
   }
-  const Box2i& input = readers[0].window;
-  for (size_t f = 1; f < readers.size(); ++f) readers[f].sameWindow = readers[f].window == input;
   return readers;
 }
 
@@ -310,7 +305,7 @@ int runStrips(const CompProgram& program, const std::vector<FileReader>& readers
   };
   auto readAndCompute = [&](Strip* s) {
     for (size_t f = 0; f < readers.size(); ++f)
-      readers[f].read(window, s->y0, s->y1, s->scratch, s->fileData[f]);
+      readers[f].read(window, s->y0, s->y1, s->fileData[f]);
     std::vector<float*> pointers;
     for (std::vector<float>& data : s->fileData) pointers.push_back(data.data());
     s->result = s->evaluator->run(pointers, size_t(window.width()) * size_t(s->y1 - s->y0));

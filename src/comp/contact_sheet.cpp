@@ -23,6 +23,7 @@
 #include "io/color_manager.h"
 #include "io/display_image.h"
 #include "io/exr_reader.h"
+#include "io/exr_window_read.h"
 #include "io/id_palette.h"
 #include "io/layer_class.h"
 
@@ -112,7 +113,7 @@ void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTil
     s->y0 = next;
     s->y1 = next = std::min(next + rows, group.window.height());
     try {
-      file.readChannels(group.channels, s->y0, s->y1, s->data);
+      readChannelsInWindow(file, group.channels, group.window, s->y0, s->y1, s->data);
     } catch (const RuntimeError& e) {
       throw InputError(e.what());  // a truncated or damaged input
     }
@@ -252,28 +253,27 @@ SheetReport runSheet(const SheetOptions& options) {
   std::vector<ReadGroup> groups;
   for (const LayerInfo& layer : file->layers()) {
     const PartInfo& part = file->parts()[layer.channels[0].part];
+    const Box2i& window = layer.dataWindow;  // its part's; the union should it span parts
     int g = 0;
     for (; g < int(groups.size()); ++g)
-      if (groups[g].window == part.dataWindow) break;
-    if (g == int(groups.size())) groups.push_back({part.dataWindow, part.compression, {}});
+      if (groups[g].window == window) break;
+    if (g == int(groups.size())) groups.push_back({window, part.compression, {}});
     LayerTile tile;
     tile.layer = &layer;
     tile.kind = tileKind(layer);
     tile.group = g;
     tile.stripOffset = groups[g].channels.size();
     for (const ChannelInfo& c : layer.channels) groups[g].channels.push_back(&c);
-    int w = std::min(options.tileWidth, part.dataWindow.width());
-    int h = std::max(
-        1, int(std::lround(double(w) * part.dataWindow.height() / part.dataWindow.width())));
+    int w = std::min(options.tileWidth, window.width());
+    int h = std::max(1, int(std::lround(double(w) * window.height() / window.width())));
     const int maxHeight = options.tileWidth * 3 / 2;
     if (h > maxHeight) {
       h = maxHeight;
-      w = std::max(
-          1, int(std::lround(double(h) * part.dataWindow.width() / part.dataWindow.height())));
+      w = std::max(1, int(std::lround(double(h) * window.width() / window.height())));
     }
-    tile.thumbnail = std::make_unique<ThumbnailAccumulator>(
-        part.dataWindow.width(), part.dataWindow.height(), w, h, int(layer.channels.size()),
-        tile.kind == TileKind::Ids);
+    tile.thumbnail = std::make_unique<ThumbnailAccumulator>(window.width(), window.height(), w, h,
+                                                            int(layer.channels.size()),
+                                                            tile.kind == TileKind::Ids);
     tiles.push_back(std::move(tile));
   }
 
@@ -336,7 +336,7 @@ SheetReport runSheet(const SheetOptions& options) {
   for (int i = 0; labeled && i < count; ++i) {
     const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
     const int y0 = kHeader + (i / columns) * (cellHeight + kGap) + tiles[i].thumbnail->height();
-    labeled = labeler.draw(buf, x0, y0 + 17, tiles[i].layer->name, kNameSize, cellWidth,
+    labeled = labeler.draw(buf, x0, y0 + 17, layerLabel(*tiles[i].layer), kNameSize, cellWidth,
                            {1.f, 1.f, 1.f, 1.f}) &&
               labeler.draw(buf, x0, y0 + 33, tiles[i].caption, kTextSize, cellWidth,
                            {0.7f, 0.7f, 0.7f, 1.f});
@@ -349,7 +349,7 @@ SheetReport runSheet(const SheetOptions& options) {
                     makeDisplayImage(canvas.data(), width, height, NoColorConversion(), quantize));
   SheetReport report{width, height, count, labeled, {}, describeReadFallbacks(*file)};
   for (int i = 0; i < count; ++i)
-    report.tiles.push_back({tiles[i].layer->name, tiles[i].caption,
+    report.tiles.push_back({layerLabel(*tiles[i].layer), tiles[i].caption,
                             kMargin + (i % columns) * (cellWidth + kGap),
                             kHeader + (i / columns) * (cellHeight + kGap),
                             tiles[i].thumbnail->width(), tiles[i].thumbnail->height()});

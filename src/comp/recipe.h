@@ -15,6 +15,7 @@ namespace pf {
 struct Operand {
   std::string name;                   // a layer of the file or an earlier result; "" = constant
   std::string file;                   // another EXR to read `name` from ("" = the input file)
+  std::string view;                   // the view of a multi-view file ("" = the default view)
   std::vector<std::string> channels;  // pick these channels by short name; empty = all
   std::vector<float> constant;        // for constants: one value (broadcast) or one per channel
   std::string jsonPath;               // where it was written, for error messages

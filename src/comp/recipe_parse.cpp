@@ -136,7 +136,7 @@ class Parser {
     return (std::filesystem::path(baseDir_) / file).lexically_normal().string();
   }
 
-  // The "name" and optional "file" of an object operand (its keys already checked).
+  // The "name" and optional "file" and "view" of an object operand (its keys already checked).
   Operand namedOperand(const JsonNode& v) const {
     Operand op;
     op.jsonPath = v.path();
@@ -144,6 +144,10 @@ class Parser {
     op.name = string(v["name"]);
     if (op.name.empty()) fail(v["name"], "empty name");
     if (v.has("file")) op.file = resolveFile(string(v["file"]));
+    if (v.has("view")) {
+      op.view = string(v["view"]);
+      if (op.view.empty()) fail(v["view"], "empty view");
+    }
     return op;
   }
 
@@ -157,7 +161,7 @@ class Parser {
     } else if (j.is_number() || j.is_array()) {
       op.constant = numbers(v);
     } else if (j.is_object()) {
-      checkKeys(v, {"name", "file", "channels"});
+      checkKeys(v, {"name", "file", "view", "channels"});
       op = namedOperand(v);
       if (v.has("channels")) {
         const JsonNode ch = v["channels"];
@@ -199,7 +203,7 @@ class Parser {
       sc.source.channels = {j.get<std::string>()};
       sc.source.jsonPath = v.path();
     } else if (j.is_object()) {
-      checkKeys(v, {"name", "file", "channel"});
+      checkKeys(v, {"name", "file", "view", "channel"});
       if (!v.has("channel")) fail(v, "missing \"channel\"");
       if (!v.has("name")) {
         if (!op.has("in")) fail(v, "missing \"name\" (and the operation has no \"in\")");

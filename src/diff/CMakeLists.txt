@@ -27,6 +27,7 @@ pf_add_test(diff_test LINKS pf_diff SOURCES
   metrics_test.cpp
   thresholds_test.cpp
   diff_engine_test.cpp
+  diff_foreign_test.cpp
   diff_cli_test.cpp
   ${pf_diff_idiff_test}
 )

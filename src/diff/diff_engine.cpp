@@ -18,6 +18,7 @@
 #include "diff/recombination.h"
 #include "diff/verdict.h"
 #include "io/exr_reader.h"
+#include "io/exr_window_read.h"
 
 namespace pf {
 
@@ -29,29 +30,40 @@ FileSummary summarize(const ExrFile& f) {
   s.parts = int(f.parts().size());
   s.layers = int(f.layers().size());
   if (!f.parts().empty()) {
-    const PartInfo& p = f.parts()[0];
-    s.displayWindow = p.displayWindow;
-    s.dataWindow = p.dataWindow;
+    s.displayWindow = f.parts()[0].displayWindow;
+    s.dataWindow = unionOfDataWindows(f);  // part 0's in a file of one data window
   }
   return s;
 }
 
-std::string windowText(const PartInfo& p) {
-  return fmt::format("data window {}x{} at ({}, {}) in a {}x{} display window",
-                     p.dataWindow.width(), p.dataWindow.height(), p.dataWindow.minX,
-                     p.dataWindow.minY, p.displayWindow.width(), p.displayWindow.height());
+// The frame a file is compared in: the union of its parts' data windows (each layer is 0
+// outside its own), in part 0's display window.
+struct Frame {
+  Box2i dataWindow, displayWindow;
+  bool operator==(const Frame&) const = default;
+};
+
+Frame frameOf(const ExrFile& f) {
+  return {unionOfDataWindows(f), f.parts()[0].displayWindow};
 }
 
-bool sameWindows(const PartInfo& a, const PartInfo& b) {
-  return a.dataWindow == b.dataWindow && a.displayWindow == b.displayWindow;
+std::string boxText(const Box2i& b) {
+  return fmt::format("{}x{} at ({}, {})", b.width(), b.height(), b.minX, b.minY);
 }
 
-// "" when every part has the first part's windows.
+std::string windowText(const Frame& f) {
+  return fmt::format("data window {} in a {}x{} display window", boxText(f.dataWindow),
+                     f.displayWindow.width(), f.displayWindow.height());
+}
+
+// "" when every part has the first part's display window.
 std::string partWindowProblem(const ExrFile& f) {
   for (size_t p = 1; p < f.parts().size(); ++p)
-    if (!sameWindows(f.parts()[p], f.parts()[0]))
-      return fmt::format("{}: part {} ('{}') has a {}, part 0 a {}", f.path(), p, f.parts()[p].name,
-                         windowText(f.parts()[p]), windowText(f.parts()[0]));
+    if (f.parts()[p].displayWindow != f.parts()[0].displayWindow)
+      return fmt::format("{}: part {} ('{}') has a {}x{} display window, part 0 a {}x{}", f.path(),
+                         p, f.parts()[p].name, f.parts()[p].displayWindow.width(),
+                         f.parts()[p].displayWindow.height(), f.parts()[0].displayWindow.width(),
+                         f.parts()[0].displayWindow.height());
   return "";
 }
 
@@ -105,6 +117,8 @@ struct LayerJob {
   LayerThreshold threshold;
   std::vector<std::string> channelNames;
   std::vector<size_t> refSlots, newSlots;
+  Box2i region;            // where either file's layer has pixels (its windows' union)
+  bool wholeFrame = true;  // region is the frame: whole strips go to the metrics
   int thumbnail = -1;   // index in DiffOutputs::thumbnails
   int difference = -1;  // layer index in DiffOutputs::difference
 };
@@ -144,6 +158,26 @@ int autoStripRows(const ExrFile& ref, const ExrFile& act, int width, size_t chan
   return std::max(chunk, fit / chunk * chunk);
 }
 
+// The metrics of a layer over the rows of one strip that cross its region, row by row: the
+// pixels outside the region (0 in both files) count for nothing.
+void addRegionRows(LayerAccumulator& acc, const StripChannels& ref, const StripChannels& actual,
+                   const StripGeometry& strip, const Box2i& region, float* pixelError) {
+  if (pixelError) std::fill_n(pixelError, size_t(strip.width) * size_t(strip.rows), 0.f);
+  const int y0 = std::max(strip.y0, region.minY), y1 = std::min(strip.y0 + strip.rows, region.maxY);
+  if (region.empty() || y0 >= y1) return;
+  for (int y = y0; y < y1; ++y) {
+    const size_t first =
+        size_t(y - strip.y0) * size_t(strip.width) + size_t(region.minX - strip.x0);
+    StripChannels r = ref, a = actual;
+    for (size_t c = 0; c < r.channel.size(); ++c) {
+      r.channel[c] += first * r.stride[c];
+      a.channel[c] += first * a.stride[c];
+    }
+    acc.add(r, a, StripGeometry{region.minX, y, region.width(), 1},
+            pixelError ? pixelError + first : nullptr);
+  }
+}
+
 DiffStatus worse(DiffStatus a, DiffStatus b) {
   auto rank = [](DiffStatus s) {
     return s == DiffStatus::Fail ? 2 : s == DiffStatus::Warn ? 1 : 0;
@@ -177,14 +211,14 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     result.error = fmt::format("{} has no parts", ref->parts().empty() ? ref->path() : act->path());
     return out;
   }
-  const PartInfo& window = ref->parts()[0];
+  const Frame window = frameOf(*ref);
 
   // Layout: windows, then layers by name.
   LayoutReport& layout = result.layout;
-  if (!sameWindows(window, act->parts()[0])) {
+  if (!(window == frameOf(*act))) {
     layout.sizeMatch = false;
-    layout.sizeMessage = fmt::format("reference has a {}, new a {}", windowText(window),
-                                     windowText(act->parts()[0]));
+    layout.sizeMessage =
+        fmt::format("reference has a {}, new a {}", windowText(window), windowText(frameOf(*act)));
   } else if (std::string p = partWindowProblem(*ref); !p.empty()) {
     layout.sizeMatch = false;
     layout.sizeMessage = p;
@@ -227,7 +261,12 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     layer.passClass = pair.reference->passClass;
     layer.refType = typeName(*pair.reference);
     layer.newType = typeName(*pair.actual);
-    layer.threshold = thresholds.forLayer(pair.name, layer.passClass);
+    layer.threshold = thresholds.forLayer(pair.configName, layer.passClass);
+    if (pair.reference->dataWindow != pair.actual->dataWindow)
+      layer.notes.push_back(fmt::format(
+          "data window {} in the reference, {} in the new file: compared over both, 0 outside "
+          "each",
+          boxText(pair.reference->dataWindow), boxText(pair.actual->dataWindow)));
     if (layer.refType != layer.newType)
       layer.notes.push_back(fmt::format("stored as {} in the reference, {} in the new file",
                                         layer.refType, layer.newType));
@@ -244,6 +283,9 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     LayerJob job;
     job.result = index;
     job.threshold = layer.threshold;
+    job.region =
+        intersect(unite(pair.reference->dataWindow, pair.actual->dataWindow), window.dataWindow);
+    job.wholeFrame = job.region == window.dataWindow;
     for (auto [rc, ac] : pair.channels) {
       job.channelNames.push_back(rc->shortName);
       job.refSlots.push_back(refList.add(rc));
@@ -348,8 +390,8 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     Scratch& local = scratch.local();
     std::vector<float>& refBuffer = local.ref;
     std::vector<float>& newBuffer = local.actual;
-    ref->readChannels(refList.channels, y0, y1, refBuffer);
-    act->readChannels(newList.channels, y0, y1, newBuffer);
+    readChannelsInWindow(*ref, refList.channels, window.dataWindow, y0, y1, refBuffer);
+    readChannelsInWindow(*act, newList.channels, window.dataWindow, y0, y1, newBuffer);
     // One pass finds the channels that are bit-identical in this strip (the usual case
     // in a regression run): their layers skip the metrics.
     const bool scanned = wholeStripShortcut && refBuffer.size() == newBuffer.size();
@@ -370,7 +412,9 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
       const bool layerIdentical =
           scanned && std::all_of(job.refSlots.begin(), job.refSlots.end(),
                                  [&](size_t slot) { return local.same[slot] != 0; });
-      if (layerIdentical) {
+      if (!job.wholeFrame) {
+        addRegionRows(acc, r, a, g, job.region, errorOut);
+      } else if (layerIdentical) {
         std::vector<const IdenticalStats*> stats;
         for (size_t slot : job.refSlots) stats.push_back(&local.stats[slot]);
         acc.addIdentical(stats, g, errorOut);

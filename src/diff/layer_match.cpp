@@ -6,7 +6,7 @@
 
 namespace pf {
 
-std::string layerDisplayName(const LayerInfo& layer) {
+std::string layerConfigName(const LayerInfo& layer) {
   // Bare R,G,B,A form "beauty" in the first part but are named after their part
   // ("rgba") elsewhere: a reordered multi-part file must still match.
   const bool bare = std::all_of(layer.channels.begin(), layer.channels.end(), [](const auto& c) {
@@ -14,6 +14,10 @@ std::string layerDisplayName(const LayerInfo& layer) {
   });
   if (layer.name.empty() || (layer.passClass == PassClass::Beauty && bare)) return "beauty";
   return layer.name;
+}
+
+std::string layerDisplayName(const LayerInfo& layer) {
+  return layerLabel(layerConfigName(layer), layer.view);
 }
 
 namespace {
@@ -52,7 +56,7 @@ LayerMatching matchLayers(const std::vector<LayerInfo>& reference,
       m.channelMismatches.push_back({name, channelNames(ref), channelNames(act)});
       continue;
     }
-    LayerPair pair{name, &ref, &act, {}};
+    LayerPair pair{name, layerConfigName(ref), &ref, &act, {}};
     for (const ChannelInfo& rc : ref.channels) {
       auto ac = std::find_if(act.channels.begin(), act.channels.end(),
                              [&](const ChannelInfo& c) { return c.shortName == rc.shortName; });

@@ -10,12 +10,17 @@
 
 namespace pf {
 
-// The name a layer is reported and configured under: "beauty" for the bare R,G,B,A
-// beauty layer wherever its part is.
+// The name a layer is configured under (thresholds): "beauty" for the bare R,G,B,A
+// beauty layer wherever its part is; the same in every view.
+std::string layerConfigName(const LayerInfo& layer);
+
+// The name a layer is matched and reported under: its config name, with the view in a
+// multi-view file ("diffuse (right)"), so views are compared view against view.
 std::string layerDisplayName(const LayerInfo& layer);
 
 struct LayerPair {
-  std::string name;  // display name
+  std::string name;        // display name
+  std::string configName;  // for thresholds
   const LayerInfo* reference = nullptr;
   const LayerInfo* actual = nullptr;
   // Matched by short channel name, in the reference's channel order.
