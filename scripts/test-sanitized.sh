@@ -16,14 +16,28 @@ esac
 bash scripts/install-deps.sh
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-# The whole suite: -O1, as ASan recommends (compiles faster than -O3, runs fast enough).
-# The corpus replays alone (CI): -O0, which compiles the libraries in ~60% of the time;
-# the replays are a few seconds either way. Separate folders, so neither rebuilds the other.
-if [ "$mode" = corpus ]; then dir=build-asan-replay opt=-O0; else dir=build-asan opt=-O1; fi
+# The whole suite: GCC at -O1, as ASan recommends (compiles faster than -O3, runs fast enough).
+# The corpus replays alone (CI): -O0, which compiles the libraries in ~60% of the time, and
+# with clang when it is installed (scripts/install-deps.sh --test), whose front end compiles
+# them in about half of GCC's time; the replays are a few seconds either way. GNU ld links
+# there: gold warns about every ASan check symbol of clang's runtime. Separate folders, so
+# neither rebuilds the other.
+compiler=()
+if [ "$mode" = corpus ]; then
+  dir=build-asan-replay opt=-O0
+  if command -v clang++-14 >/dev/null; then
+    dir=build-asan-replay-clang
+    compiler=(-DCMAKE_CXX_COMPILER=clang++-14 -DPASSFORGE_GOLD_LINKER=OFF)
+  else
+    echo "test-sanitized: clang++-14 not found, the replays build with GCC (slower)"
+  fi
+else
+  dir=build-asan opt=-O1
+fi
 # No Python module: an ASan-built extension cannot load into the uninstrumented interpreter.
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DPASSFORGE_WERROR=ON \
   -DPASSFORGE_SANITIZE=address,undefined -DPASSFORGE_BUILD_BENCH=OFF -DPASSFORGE_BUILD_PYTHON=OFF \
-  "${launcher[@]}" \
+  "${launcher[@]}" "${compiler[@]}" \
   -DCMAKE_CXX_FLAGS_RELEASE="$opt -DNDEBUG"
 
 # Reports name our files; leaks in third-party libraries are suppressed (each explained in
