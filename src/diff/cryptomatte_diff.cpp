@@ -130,9 +130,12 @@ void CryptomatteAccumulator::add(const StripChannels& reference, const StripChan
         overWarn = overWarn || w;
       };
       for (const auto& [name, c] : a) compare(name);
-      for (const auto& [name, c] : b)
+      for (const auto& entry : b) {
+        // Not a structured binding: clang 14 (the sanitized replays) cannot capture one.
+        const auto& name = entry.first;
         if (std::none_of(a.begin(), a.end(), [&](const auto& e) { return e.first == name; }))
           compare(name);
+      }
       failPixels_ += overFail;
       warnPixels_ += overWarn;
     }
