@@ -6,7 +6,11 @@
 add_executable(json_locate_bench json_locate_bench.cpp)
 target_link_libraries(json_locate_bench PRIVATE pf_core)
 
-add_library(passforge_bench_scenes STATIC bench_scenes.cpp)
+# The 2D sampler in ns per point: the textbook form against the fast one (bit-identical).
+add_executable(sampler_bench sampler_bench.cpp)
+target_link_libraries(sampler_bench PRIVATE pf_core)
+
+add_library(passforge_bench_scenes STATIC bench_scenes.cpp ray_replay.cpp)
 target_link_libraries(passforge_bench_scenes PUBLIC pf_passes)
 
 # A render bench: links the shared bench scenes and reads ../shared.
@@ -21,6 +25,24 @@ pf_add_render_bench(primary_rays_bench)
 pf_add_render_bench(shading_bench)
 pf_add_render_bench(glossy_bench)
 pf_add_render_bench(occlusion_bench)
+# A 1M-triangle OBJ to a traceable scene (time, bytes per triangle) against embree_limit's
+# load+build; the ball instanced 10x (docs/performance.md).
+pf_add_render_bench(scene_build_bench)
+# The independent bare-Embree loop in ../shared/tools/embree_limit, the speed of light the
+# occlusion bench reports against; built with its own flags (it is not our code).
+set(PASSFORGE_EMBREE_LIMIT_SOURCE "${PASSFORGE_SHARED_DIR}/tools/embree_limit/main.cpp")
+if(EXISTS "${PASSFORGE_EMBREE_LIMIT_SOURCE}")
+  add_executable(embree_limit "${PASSFORGE_EMBREE_LIMIT_SOURCE}")
+  target_link_libraries(embree_limit PRIVATE embree TBB::tbb)
+  target_compile_options(embree_limit PRIVATE -O3 -march=native -w)
+  foreach(bench occlusion_bench scene_build_bench)
+    add_dependencies(${bench} embree_limit)
+    target_compile_definitions(${bench} PRIVATE PASSFORGE_EMBREE_LIMIT="$<TARGET_FILE:embree_limit>")
+  endforeach()
+else()
+  target_compile_definitions(occlusion_bench PRIVATE PASSFORGE_EMBREE_LIMIT="")
+  target_compile_definitions(scene_build_bench PRIVATE PASSFORGE_EMBREE_LIMIT="")
+endif()
 # A 48-frame turntable as a sequence against 48 single-frame renders (docs/cli.md, Sequences).
 pf_add_render_bench(sequence_bench)
 target_compile_definitions(sequence_bench PRIVATE PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,49 +1,16 @@
 // Primary rays + data passes on the Cornell box with the bunny, beside a bare
-// Embree loop tracing the same rays (same camera, same jitter) in the same run.
+// Embree loop replaying the same rays in the same run: the renderer's jittered
+// camera rays and pixel-centre data rays, recorded untimed (ray_replay.h) and
+// traced again with plain rtcIntersect1.
 #include <fmt/core.h>
 #include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
-#include <chrono>
-#include <cstdlib>
+#include <algorithm>
 
 #include "bench_scenes.h"
-#include "core/sampler.h"
+#include "ray_replay.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// Traces exactly the renderer's camera rays (jittered, `samples` per pixel)
-// and its pixel-center data rays with plain rtcIntersect1 calls.
-double bareEmbreeSeconds(const pf::RenderScene& scene, int width, int height, int samples,
-                         int threads) {
-  const pf::Camera& cam = scene.camera();
-  const pf::EmbreeScene& embree = scene.embree();
-  auto start = Clock::now();
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(0, height, [&](int y) {
-      pf::RayHitRecord rec;
-      for (int x = 0; x < width; ++x) {
-        pf::SampleKey key = pf::SampleKey::forPixel(x, y).with(pf::SamplePurpose::PixelFilter);
-        for (int s = 0; s < samples; ++s) {
-          pf::Vec2 j = pf::sample2D(key, static_cast<uint32_t>(s));
-          pf::CameraRay r = cam.generate(static_cast<float>(x) + j.x, static_cast<float>(y) + j.y);
-          embree.intersect(r.origin, r.direction, 0.f, 0.f, 0.5f, rec);
-        }
-        pf::CameraRay c = cam.generate(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-        embree.intersect(c.origin, c.direction, 0.f, 0.f, 0.5f, rec);
-      }
-    });
-  });
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string shared = argc > 1 ? argv[1] : PASSFORGE_SHARED_DIR;
@@ -55,13 +22,23 @@ int main(int argc, char** argv) {
   desc.outputs.passes = {"beauty", "data"};
   pf::BuiltScene built = pf::buildScene(desc, pf::builtinShaders());
 
+  const pf::bench::RayBatches rays = pf::bench::recordFrame(*built.scene, samples, true);
+  const uint64_t perFrame = pf::bench::rayCount(rays);
   double bestRender = 1e30, bestBare = 1e30;
   for (int i = 0; i < repeats; ++i) {
+    const pf::RayCounts before = built.scene->rayCounts();
     pf::RenderJobResult r = pf::renderBuiltScene(desc, built, pf::RenderJobOptions{});
     bestRender = std::min(bestRender, r.stats.renderSeconds());
-    bestBare = std::min(bestBare, bareEmbreeSeconds(*built.scene, width, height, samples, threads));
+    uint64_t traced = 0;
+    const pf::RayCounts after = built.scene->rayCounts();
+    for (size_t k = 0; k < after.size(); ++k) traced += after[k] - before[k];
+    if (traced != perFrame) {
+      fmt::print(stderr, "ray counts differ: render {} recorded {}\n", traced, perFrame);
+      return 1;
+    }
+    bestBare =
+        std::min(bestBare, pf::bench::replayRays(built.scene->embree().handle(), rays, threads));
   }
-  uint64_t perFrame = static_cast<uint64_t>(width) * height * (samples + 1);
   double renderMrays = static_cast<double>(perFrame) / bestRender / 1e6;
   double bareMrays = static_cast<double>(perFrame) / bestBare / 1e6;
   fmt::print(
@@ -70,7 +47,7 @@ int main(int argc, char** argv) {
       width, height, samples, threads, repeats);
   fmt::print("  rays per frame        {}\n", perFrame);
   fmt::print("  passforge render      {:.3f} s  {:.2f} Mrays/s\n", bestRender, renderMrays);
-  fmt::print("  bare Embree loop      {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
+  fmt::print("  bare Embree replay    {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
   fmt::print("  ratio passforge/bare  {:.2f}\n", renderMrays / bareMrays);
   return 0;
 }

@@ -123,8 +123,9 @@ class MibAmbOcclusion final : public Shader {
     Vec3 t, b;
     orthonormalBasis(hit.N, t, b);
     Probes p;
+    const ShaderPattern2D pattern = ctx.pattern2D(nodeId(), SamplePurpose::Occlusion, n);
     for (uint32_t i = 0; i < n; ++i) {
-      const Vec2 u = ctx.sample2D(nodeId(), SamplePurpose::Occlusion, i, n);
+      const Vec2 u = pattern.at(i);
       Vec3 d = toWorld(cosineHemisphere(u), t, b, hit.N);
       d = normalize(hit.N * (1.f - spread) + d * spread);
       if (reflective_) d = reflect(hit.I, d);

@@ -37,15 +37,110 @@ struct SampleKey {
   SampleKey with(SamplePurpose p) const { return with(static_cast<uint64_t>(p) << 32); }
 };
 
-// The `index`-th point of the 2D pattern named by `key`, in [0,1)^2. Indices
-// 0..N-1 of one key are stratified for any N (a (0,2)-sequence, scrambled).
-Vec2 sample2D(SampleKey key, uint32_t index);
+// Building blocks, exposed for tests.
+inline uint32_t reverseBits32(uint32_t v) {
+  v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+  v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+  v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+  return __builtin_bswap32(v);  // the byte order, in one instruction
+}
+
+// Laine-Karras style permutation as improved by Burley: flips each bit
+// depending only on the bits below it (an Owen scramble of the reversed value).
+inline uint32_t laineKarrasPermutation(uint32_t x, uint32_t seed) {
+  x ^= x * 0x3d20adeau;
+  x += seed;
+  x *= (seed >> 16) | 1u;
+  x ^= x * 0x05526c56u;
+  x ^= x * 0x53a22864u;
+  return x;
+}
+
+inline uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) {
+  return reverseBits32(laineKarrasPermutation(reverseBits32(x), seed));
+}
+
+// The second Sobol dimension (generator matrix of the primitive polynomial x + 1: direction
+// numbers v_0 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1), XORed over the set bits of the index).
+uint32_t sobolDimension1(uint32_t index);
+
+namespace detail {
+
+// sample2D needs the second dimension of the *reversed* shuffled index, reversed again:
+// reverse(sobol1(reverse(w))). That map is linear over GF(2), so it is the XOR of one table
+// entry per byte of w: four lookups instead of a loop over 32 bits.
+struct ReversedSobol1Tables {
+  uint32_t byByte[4][256];
+};
+
+constexpr ReversedSobol1Tables makeReversedSobol1Tables() {
+  uint32_t v[32] = {};
+  v[0] = 1u << 31;
+  for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
+  ReversedSobol1Tables t{};
+  for (int b = 0; b < 4; ++b)
+    for (uint32_t byte = 0; byte < 256; ++byte) {
+      uint32_t x = 0;
+      for (int i = 0; i < 8; ++i)
+        if (byte & (1u << i)) {
+          // Bit j of w is bit 31 - j of reverse(w), which selects v_{31-j}.
+          const int j = 8 * b + i;
+          uint32_t r = v[31 - j], rev = 0;
+          for (int k = 0; k < 32; ++k) rev |= ((r >> k) & 1u) << (31 - k);
+          x ^= rev;
+        }
+      t.byByte[b][byte] = x;
+    }
+  return t;
+}
+
+inline constexpr ReversedSobol1Tables kReversedSobol1 = makeReversedSobol1Tables();
+
+inline uint32_t reversedSobol1OfReversed(uint32_t w) {
+  const auto& t = kReversedSobol1.byByte;
+  return t[0][w & 0xffu] ^ t[1][(w >> 8) & 0xffu] ^ t[2][(w >> 16) & 0xffu] ^ t[3][w >> 24];
+}
+
+inline float toUnitFloat(uint32_t bits) {
+  constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
+  const float f = static_cast<float>(bits) * 0x1p-32f;
+  return f < kOneMinusEpsilon ? f : kOneMinusEpsilon;
+}
+
+}  // namespace detail
+
+// One 2D pattern: its three scramble seeds derived once from the key, so a
+// shader's loop over n points pays the key hashing once.
+class SamplePattern2D {
+ public:
+  explicit SamplePattern2D(SampleKey key) {
+    const uint64_t h = mixBits(key.value);
+    shuffleSeed_ = static_cast<uint32_t>(h);
+    xSeed_ = static_cast<uint32_t>(h >> 32);
+    ySeed_ = static_cast<uint32_t>(mixBits(h + 1));
+  }
+
+  // The `index`-th point, in [0,1)^2. Indices 0..N-1 are stratified for any N
+  // (a (0,2)-sequence, scrambled). Bit for bit the textbook form
+  // (core/sampler_reference.h), with the reversals that cancel removed:
+  // shuffled = reverse(w), x = reverse(LK(w')), y = reverse(LK(G(w))).
+  Vec2 point(uint32_t index) const {
+    const uint32_t w = laineKarrasPermutation(reverseBits32(index), shuffleSeed_);
+    const uint32_t x = reverseBits32(laineKarrasPermutation(reverseBits32(w), xSeed_));
+    const uint32_t y =
+        reverseBits32(laineKarrasPermutation(detail::reversedSobol1OfReversed(w), ySeed_));
+    return Vec2(detail::toUnitFloat(x), detail::toUnitFloat(y));
+  }
+
+ private:
+  uint32_t shuffleSeed_, xSeed_, ySeed_;
+};
+
+// The `index`-th point of the 2D pattern named by `key`, in [0,1)^2.
+inline Vec2 sample2D(SampleKey key, uint32_t index) {
+  return SamplePattern2D(key).point(index);
+}
 // A 1D stratified value (the first Sobol dimension, scrambled).
 float sample1D(SampleKey key, uint32_t index);
-
-// Building blocks, exposed for tests.
-uint32_t reverseBits32(uint32_t v);
-uint32_t sobolDimension1(uint32_t index);
-uint32_t nestedUniformScramble(uint32_t x, uint32_t seed);
 
 }  // namespace pf

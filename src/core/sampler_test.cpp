@@ -1,5 +1,6 @@
 // Tests of the sampler: determinism, stratification and QMC error.
 #include "core/sampler.h"
+#include "core/sampler_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,48 @@ TEST(Sampler, MeanConvergesToHalf) {
   // Stratified: error well below the 1/sqrt(12 n) ~ 0.009 of random sampling.
   EXPECT_NEAR(sx / n, 0.5, 2e-3);
   EXPECT_NEAR(sy / n, 0.5, 2e-3);
+}
+
+// The fast form (reversals that cancel removed, the second dimension by byte tables) is the
+// textbook form bit for bit: every image and reference depends on these bits.
+TEST(Sampler, FastFormEqualsTextbookFormBitForBit) {
+  uint64_t mismatches2D = 0, mismatches1D = 0, checked = 0;
+  for (uint32_t k = 0; k < 512; ++k) {
+    const SampleKey key = SampleKey::forPixel(static_cast<int>(k * 7919u % 1920u),
+                                              static_cast<int>(k * 104729u % 1080u))
+                              .with(static_cast<SamplePurpose>(1 + k % 9))
+                              .with(k);
+    // Small indices (every shader's first points), then spread over all 32 bits.
+    for (uint32_t i = 0; i < 2048; ++i) {
+      const uint32_t index = i < 1024 ? i : i * 2654435761u;
+      const Vec2 fast = sample2D(key, index);
+      const Vec2 ref = reference::sample2D(key.value, index);
+      mismatches2D += fast.x != ref.x || fast.y != ref.y;
+      mismatches1D += sample1D(key, index) != reference::sample1D(key.value, index);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 512u * 2048u);
+  EXPECT_EQ(mismatches2D, 0u);
+  EXPECT_EQ(mismatches1D, 0u);
+}
+
+TEST(Sampler, BuildingBlocksEqualTextbookForms) {
+  for (uint32_t i = 0; i < 100000; ++i) {
+    const uint32_t v = i * 2246822519u + 3266489917u;
+    ASSERT_EQ(reverseBits32(v), reference::reverseBits32(v)) << v;
+    ASSERT_EQ(sobolDimension1(v), reference::sobolDimension1(v)) << v;
+    ASSERT_EQ(nestedUniformScramble(v, i), reference::nestedUniformScramble(v, i)) << v;
+  }
+}
+
+TEST(Sampler, PatternObjectEqualsPerCallForm) {
+  const SampleKey key = SampleKey::forPixel(640, 360).with(SamplePurpose::Glossy).with(12);
+  const SamplePattern2D pattern(key);
+  for (uint32_t i = 0; i < 256; ++i) {
+    EXPECT_EQ(pattern.point(i).x, sample2D(key, i).x);
+    EXPECT_EQ(pattern.point(i).y, sample2D(key, i).y);
+  }
 }
 
 }  // namespace

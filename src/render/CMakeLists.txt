@@ -36,6 +36,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
 )
 # The render tests use the built-in shaders, so they link passes (which links render).
 pf_add_test(render_test LINKS pf_passes SOURCES
+  embree_scene_test.cpp
   shot_render_test.cpp
   black_passes_test.cpp
   render_core_test.cpp

@@ -1,8 +1,10 @@
-// Embree 3: one BVH per object, instanced into a top-level scene.
+// Embree 3: flattened single-use static meshes plus instanced object BVHs in one
+// top-level scene.
 #include "render/embree_scene.h"
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "core/error.h"
@@ -16,6 +18,10 @@ void reportEmbreeError(void*, RTCError code, const char* message) {
              message ? message : "");
 }
 
+bool isIdentity(const Mat4& m) {
+  return m == Mat4();
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene() {
@@ -26,72 +32,117 @@ EmbreeScene::EmbreeScene() {
 }
 
 EmbreeScene::~EmbreeScene() {
-  for (RTCScene s : objects_) rtcReleaseScene(s);
   if (top_) rtcReleaseScene(top_);
+  for (const Object& o : objects_)
+    if (o.scene) rtcReleaseScene(o.scene);
   if (device_) rtcReleaseDevice(device_);
 }
 
 int EmbreeScene::addObject(const Geometry& geometry) {
+  objects_.push_back(Object{&geometry, nullptr, 0});
+  return static_cast<int>(objects_.size() - 1);
+}
+
+int EmbreeScene::addInstance(int object, const std::vector<Mat4>& objectToWorld, bool mayMove) {
+  objects_.at(static_cast<size_t>(object)).users++;
+  instances_.push_back(Instance{object, objectToWorld, mayMove, false, true, false});
+  return static_cast<int>(instances_.size() - 1);
+}
+
+void EmbreeScene::setInstanceTransforms(int instance, const std::vector<Mat4>& objectToWorld) {
+  Instance& inst = instances_.at(static_cast<size_t>(instance));
+  if (inst.objectToWorld == objectToWorld) return;
+  inst.objectToWorld = objectToWorld;
+  inst.dirty = true;
+}
+
+bool EmbreeScene::shouldFlatten(const Instance& instance) const {
+  const Object& o = objects_[static_cast<size_t>(instance.object)];
+  return o.geometry->kind == Geometry::Kind::Mesh && o.users == 1 && !instance.mayMove &&
+         instance.objectToWorld.size() == 1;
+}
+
+// The mesh's indices (and, in object space, its positions) are Embree's buffers in place;
+// a flattened mesh with a transform gets a world-space copy of its positions.
+RTCGeometry EmbreeScene::newMeshGeometry(const TriangleMesh& m, const Mat4* toWorld) const {
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (toWorld && !isIdentity(*toWorld)) {
+    // rtcSetNewGeometryBuffer pads the buffer for Embree's 16-byte vertex loads.
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      const Vec3 p = transformPoint(*toWorld, m.positions[i]);
+      v[3 * i] = p.x;
+      v[3 * i + 1] = p.y;
+      v[3 * i + 2] = p.z;
+    }
+  } else {
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               m.positions.data(), 0, sizeof(Vec3), m.positions.size());
+  }
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0,
+                             3 * sizeof(uint32_t), m.triangleCount());
+  rtcCommitGeometry(geom);
+  return geom;
+}
+
+RTCScene EmbreeScene::objectScene(int object) {
+  Object& o = objects_[static_cast<size_t>(object)];
+  if (o.scene) return o.scene;
   RTCScene scene = rtcNewScene(device_);
   RTCGeometry geom;
-  if (geometry.kind == Geometry::Kind::Sphere) {
+  if (o.geometry->kind == Geometry::Kind::Sphere) {
     geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
                                                           RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
     p[0] = p[1] = p[2] = 0.f;
-    p[3] = geometry.radius;
+    p[3] = o.geometry->radius;
+    rtcCommitGeometry(geom);
   } else {
-    const TriangleMesh& m = geometry.mesh;
-    geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Embree may read 16 bytes past the last vertex: pad the copy.
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
-    for (size_t i = 0; i < m.positions.size(); ++i) {
-      v[3 * i] = m.positions[i].x;
-      v[3 * i + 1] = m.positions[i].y;
-      v[3 * i + 2] = m.positions[i].z;
-    }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangleCount()));
-    std::copy(m.indices.begin(), m.indices.end(), idx);
+    geom = newMeshGeometry(o.geometry->mesh, nullptr);
   }
-  rtcCommitGeometry(geom);
   rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(scene);
-  objects_.push_back(scene);
-  return static_cast<int>(objects_.size() - 1);
+  o.scene = scene;
+  return scene;
 }
 
-namespace {
-
-void setTransforms(RTCGeometry inst, const std::vector<Mat4>& objectToWorld) {
-  rtcSetGeometryTimeStepCount(inst, static_cast<unsigned>(objectToWorld.size()));
+RTCGeometry EmbreeScene::newInstanceGeometry(const Instance& instance) {
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(geom, objectScene(instance.object));
+  rtcSetGeometryTimeStepCount(geom, static_cast<unsigned>(instance.objectToWorld.size()));
   // Imath's row-vector matrix laid out row by row is Embree's column-major
   // 4x4 for column vectors: the same numbers.
-  for (size_t step = 0; step < objectToWorld.size(); ++step)
-    rtcSetGeometryTransform(inst, static_cast<unsigned>(step), RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
-                            objectToWorld[step].getValue());
-  rtcCommitGeometry(inst);
-}
-
-}  // namespace
-
-int EmbreeScene::addInstance(int object, const std::vector<Mat4>& objectToWorld) {
-  RTCGeometry inst = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(inst, objects_.at(object));
-  setTransforms(inst, objectToWorld);
-  unsigned id = rtcAttachGeometry(top_, inst);
-  rtcReleaseGeometry(inst);
-  return static_cast<int>(id);
-}
-
-void EmbreeScene::setInstanceTransforms(int instance, const std::vector<Mat4>& objectToWorld) {
-  setTransforms(rtcGetGeometry(top_, static_cast<unsigned>(instance)), objectToWorld);
+  for (size_t step = 0; step < instance.objectToWorld.size(); ++step)
+    rtcSetGeometryTransform(geom, static_cast<unsigned>(step), RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
+                            instance.objectToWorld[step].getValue());
+  rtcCommitGeometry(geom);
+  return geom;
 }
 
 void EmbreeScene::commit() {
+  for (size_t i = 0; i < instances_.size(); ++i) {
+    Instance& inst = instances_[i];
+    if (!inst.dirty) continue;
+    const unsigned id = static_cast<unsigned>(i);
+    if (inst.attached) rtcDetachGeometry(top_, id);
+    inst.flattened = shouldFlatten(inst);
+    RTCGeometry geom =
+        inst.flattened ? newMeshGeometry(objects_[static_cast<size_t>(inst.object)].geometry->mesh,
+                                         &inst.objectToWorld.front())
+                       : newInstanceGeometry(inst);
+    rtcAttachGeometryByID(top_, geom, id);
+    rtcReleaseGeometry(geom);
+    inst.attached = true;
+    inst.dirty = false;
+  }
   rtcCommitScene(top_);
+}
+
+int EmbreeScene::flattenedInstances() const {
+  return static_cast<int>(std::count_if(instances_.begin(), instances_.end(),
+                                        [](const Instance& i) { return i.flattened; }));
 }
 
 bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
@@ -116,11 +167,20 @@ bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   rtcIntersect1(top_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   out.t = rh.ray.tfar;
-  out.instance = static_cast<int>(rh.hit.instID[0]);
   out.prim = rh.hit.primID;
   out.u = rh.hit.u;
   out.v = rh.hit.v;
-  out.NgObject = Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  const Vec3 Ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
+    out.instance = static_cast<int>(rh.hit.instID[0]);
+    out.NgObject = Ng;
+  } else {
+    // A flattened mesh: Embree's normal is in world space; back to object space by the
+    // inverse transpose of worldToObject, which is objectToWorld.
+    out.instance = static_cast<int>(rh.hit.geomID);
+    out.NgObject =
+        transformNormal(instances_[static_cast<size_t>(out.instance)].objectToWorld.front(), Ng);
+  }
   return true;
 }
 

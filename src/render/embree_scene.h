@@ -1,5 +1,9 @@
-// Embree 3: one BVH per object, instanced into a top-level scene, so one object
-// used by many instances is stored once.
+// Embree 3 scenes for the renderer. A mesh used by one instance that is not keyed in the
+// shot and does not move over the shutter is flattened: its triangles go into the
+// top-level scene in world space, so rays traverse one BVH (instancing cost ~45 % more
+// traversal time on the occlusion bench scene). Objects used by several instances,
+// keyed or motion-blurred instances and spheres keep a BVH of their own, instanced into
+// the top-level scene.
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -26,13 +30,21 @@ class EmbreeScene {
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-  // Returns the object index. Geometry must outlive the scene (buffers are shared).
+  // Returns the object index. The geometry must outlive the scene and stay unchanged:
+  // Embree reads its positions and indices in place (a mesh's vectors need one spare
+  // element of capacity, which Embree's 16-byte loads may touch; see addObject).
   int addObject(const Geometry& geometry);
-  // Returns the instance index (== Embree instance geometry id). More than one transform:
-  // time steps evenly over the shutter, which Embree interpolates linearly for ray.time.
-  int addInstance(int object, const std::vector<Mat4>& objectToWorld);
+  // Returns the instance index (== its Embree geometry id in the top-level scene). More
+  // than one transform: time steps evenly over the shutter, which Embree interpolates
+  // linearly for ray.time.
+  // `mayMove`: the transform changes between frames of the shot; such an instance is
+  // never flattened, so a frame's update does not rebuild its triangles' BVH.
+  int addInstance(int object, const std::vector<Mat4>& objectToWorld, bool mayMove = false);
   // New transforms for an instance (a frame of a shot); takes effect at commit().
   void setInstanceTransforms(int instance, const std::vector<Mat4>& objectToWorld);
+  // Builds what changed: instances' geometries (flattened or instanced, decided from this
+  // frame's state alone, so a frame renders the same in a sequence as on its own), the
+  // BVHs of instanced objects (once), and the top-level scene.
   void commit();
 
   // `time` in [0, 1] over the shutter (ignored by geometry without time steps).
@@ -42,11 +54,33 @@ class EmbreeScene {
 
   RTCScene handle() const { return top_; }
   size_t objectCount() const { return objects_.size(); }
+  // How many instances are flattened into the top-level scene (statistics, tests).
+  int flattenedInstances() const;
 
  private:
+  struct Object {
+    const Geometry* geometry = nullptr;
+    RTCScene scene = nullptr;  // built on first use by an instance that is not flattened
+    int users = 0;
+  };
+  struct Instance {
+    int object = -1;
+    std::vector<Mat4> objectToWorld;
+    bool mayMove = false;
+    bool flattened = false;
+    bool dirty = true;
+    bool attached = false;
+  };
+
+  bool shouldFlatten(const Instance& instance) const;
+  RTCScene objectScene(int object);
+  RTCGeometry newMeshGeometry(const TriangleMesh& mesh, const Mat4* toWorld) const;
+  RTCGeometry newInstanceGeometry(const Instance& instance);
+
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr;
-  std::vector<RTCScene> objects_;
+  std::vector<Object> objects_;
+  std::vector<Instance> instances_;
 };
 
 }  // namespace pf

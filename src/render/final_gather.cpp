@@ -28,8 +28,9 @@ FinalGatherResult gatherFinal(const RenderScene& scene, const ShadingContext& ct
 
   Color sum(0.f, 0.f, 0.f, 0.f);
   uint32_t counted = 0, open = 0;
+  const ShaderPattern2D pattern = ctx.pattern2D(kGatherPatternId, SamplePurpose::FinalGather, n);
   for (uint32_t i = 0; i < n; ++i) {
-    const Vec2 u = ctx.sample2D(kGatherPatternId, SamplePurpose::FinalGather, i, n);
+    const Vec2 u = pattern.at(i);
     const Vec3 d = normalize(toWorld(cosineHemisphere(u), t, b, hit.N));
     // Below the geometric surface (a bumped normal): not a direction of this side.
     if (dot(d, hit.Ng) <= 0.f) continue;

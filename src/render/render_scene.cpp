@@ -83,6 +83,11 @@ RenderScene::RenderScene(OptionsDesc options, Camera camera)
 RenderScene::~RenderScene() = default;
 
 int RenderScene::addObject(std::unique_ptr<Geometry> geometry) {
+  // Embree reads positions and indices in place, with 16-byte loads that may reach 4 bytes
+  // past the last vertex: keep a spare element of capacity behind each.
+  TriangleMesh& mesh = geometry->mesh;
+  mesh.positions.reserve(mesh.positions.size() + 1);
+  mesh.indices.reserve(mesh.indices.size() + 3);
   int id = embree_.addObject(*geometry);
   objects_.push_back(std::move(geometry));
   return id;
@@ -90,9 +95,10 @@ int RenderScene::addObject(std::unique_ptr<Geometry> geometry) {
 
 int RenderScene::addInstance(RenderInstance instance) {
   instance.worldToObject = instance.objectToWorld.inverse();
-  embree_.addInstance(instance.object, instance.shutter.size() > 1
-                                           ? instance.shutter
-                                           : std::vector<Mat4>{instance.objectToWorld});
+  embree_.addInstance(
+      instance.object,
+      instance.shutter.size() > 1 ? instance.shutter : std::vector<Mat4>{instance.objectToWorld},
+      instance.keyed);
   if (instance.shutter.size() > 1) ++movingInstances_;
   instances_.push_back(std::move(instance));
   return static_cast<int>(instances_.size() - 1);

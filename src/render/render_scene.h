@@ -45,6 +45,7 @@ struct RenderInstance {
   int defaultMaterial = -1;        // for triangles without a slot
   int label = 0;
   std::vector<int> lights;  // empty = every light
+  bool keyed = false;       // its transform is keyed in the shot (FrameMotion::keyedInstances)
 };
 
 using RayCounts = std::array<uint64_t, static_cast<size_t>(RayKind::Count)>;
@@ -144,7 +145,11 @@ class RenderScene : public SceneServices {
   std::vector<std::string> lightGroups_;
   const Shader* cameraEnvironment_ = nullptr;
   std::shared_ptr<TextureCache> textures_;
-  mutable tbb::enumerable_thread_specific<RayCounts> rayCounters_;
+  // One counter set per thread, found through a native thread-local key: the default
+  // (a hash table keyed by thread id) cost 1.6 % of an occlusion render in lookups.
+  mutable tbb::enumerable_thread_specific<RayCounts, tbb::cache_aligned_allocator<RayCounts>,
+                                          tbb::ets_key_per_instance>
+      rayCounters_;
 };
 
 }  // namespace pf

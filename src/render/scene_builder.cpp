@@ -406,6 +406,7 @@ class ShotBuilder::Impl {
       ri.next = f.next;
       ri.previous = f.previous;
       ri.label = i.label;
+      ri.keyed = k < motion.keyedInstances.size() && motion.keyedInstances[k];
       if (!i.material.empty()) {
         auto m = materialIndex_.find(i.material);
         if (m == materialIndex_.end())

@@ -1,6 +1,8 @@
 // The moving parts of a shot around one frame.
 #include "scene/frame_motion.h"
 
+#include <string>
+
 namespace pf {
 
 MotionSample motionSampleOf(const SceneDesc& desc) {
@@ -22,6 +24,9 @@ FrameMotion frameMotion(const SceneFile& file, const SceneDesc& atFrame, bool wi
   const MotionBlurDesc& blur = atFrame.options.motionBlur;
   const double frame = atFrame.frame;
   FrameMotion m;
+  for (size_t i = 0; i < atFrame.instances.size(); ++i)
+    m.keyedInstances.push_back(
+        file.animation().animatesUnder("/instances/" + std::to_string(i) + "/transform"));
   const double dataTime =
       blur.enabled ? frame + 0.5 * (double(blur.shutterOpen) + double(blur.shutterClose)) : frame;
   m.now = dataTime == frame ? motionSampleOf(atFrame) : motionSampleOf(file.at(dataTime));

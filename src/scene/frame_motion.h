@@ -25,6 +25,10 @@ struct FrameMotion {
   std::vector<MotionSample> shutter;
   // One frame after and before `now` (the motion passes); unset for a still scene.
   std::optional<MotionSample> next, previous;
+  // Per instance: its transform is keyed somewhere in the shot. Such instances keep an
+  // instanced BVH (a new frame re-commits only the top level); the others may be
+  // flattened into it (render/embree_scene.h). Empty: none is keyed.
+  std::vector<bool> keyedInstances;
 };
 
 MotionSample motionSampleOf(const SceneDesc& desc);

@@ -108,6 +108,14 @@ TriangleMesh loadObj(const std::string& path) {
       allUvs = allUvs && idx.texcoord_index >= 0;
     }
 
+  // Sized up front: growing by doubling would leave up to half of each array unused.
+  size_t corners = 0;
+  for (const auto& shape : shapes) corners += shape.mesh.indices.size();
+  mesh.indices.reserve(corners);
+  mesh.materialSlots.reserve(corners / 3);
+  if (allNormals) mesh.cornerNormals.reserve(corners);
+  if (allUvs) mesh.cornerUvs.reserve(corners);
+
   const size_t normalCount = attrib.normals.size() / 3, uvCount = attrib.texcoords.size() / 2;
   size_t face = 0;  // counted over all shapes, as the file numbers them
   // An index outside what the file declares: tinyobjloader passes it on unchecked.

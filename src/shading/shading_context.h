@@ -112,6 +112,14 @@ class SceneServices {
   virtual FinalGatherResult finalGather(const ShadingContext& /*ctx*/) const { return {}; }
 };
 
+// The n points of one shader's 2D pattern at a shading point, for a loop over i: the
+// pattern's key is hashed once (ShadingContext::sample2D hashes it per call).
+struct ShaderPattern2D {
+  SamplePattern2D pattern;
+  uint32_t first;  // pixelSample * n
+  Vec2 at(uint32_t i) const { return pattern.point(first + i); }
+};
+
 class ShadingContext {
  public:
   ShadingContext(const SceneServices& scene, SampleKey pathKey, uint32_t pixelSample)
@@ -136,6 +144,10 @@ class ShadingContext {
   // pixelSample * n + i), so shader samples stay stratified across the pixel.
   Vec2 sample2D(uint64_t nodeId, SamplePurpose purpose, uint32_t i, uint32_t n) const {
     return pf::sample2D(pathKey_.with(nodeId).with(purpose), pixelSample_ * n + i);
+  }
+  // The same points as sample2D(nodeId, purpose, i, n) for i = 0..n-1.
+  ShaderPattern2D pattern2D(uint64_t nodeId, SamplePurpose purpose, uint32_t n) const {
+    return ShaderPattern2D{SamplePattern2D(pathKey_.with(nodeId).with(purpose)), pixelSample_ * n};
   }
   float sample1D(uint64_t nodeId, SamplePurpose purpose, uint32_t i, uint32_t n) const {
     return pf::sample1D(pathKey_.with(nodeId).with(purpose), pixelSample_ * n + i);

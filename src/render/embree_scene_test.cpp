@@ -1,0 +1,125 @@
+// EmbreeScene: which instances are flattened, and that a flattened mesh is hit exactly as
+// the same mesh instanced (instance index, distance, barycentrics, object-space normal).
+#include "render/embree_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "scene/primitives.h"
+
+namespace pf {
+namespace {
+
+std::unique_ptr<Geometry> quadGeometry() {
+  auto g = std::make_unique<Geometry>();
+  g->mesh = makeQuad(2.f, 2.f);
+  g->mesh.positions.reserve(g->mesh.positions.size() + 1);
+  g->mesh.indices.reserve(g->mesh.indices.size() + 3);
+  return g;
+}
+
+// Scale 2, rotate 30 degrees about X, lift to y = 1: the normal and the distance change.
+Mat4 placement() {
+  Mat4 s, r, t;
+  s.setScale(2.f);
+  r.setAxisAngle(Vec3(1.f, 0.f, 0.f), 30.f * kPi / 180.f);
+  t.setTranslation(Vec3(0.f, 1.f, 0.f));
+  return s * r * t;
+}
+
+TEST(EmbreeScene, FlattensASingleUseStaticMeshAndHitsItAsTheInstancedOne) {
+  const auto quad = quadGeometry();
+  const Vec3 origin(0.3f, 5.f, 0.2f), dir(0.f, -1.f, 0.f);
+
+  EmbreeScene flat;
+  flat.addObject(*quad);
+  flat.addInstance(0, {placement()});
+  flat.commit();
+  EXPECT_EQ(flat.flattenedInstances(), 1);
+
+  // The same mesh used twice stays instanced; the second copy is far away.
+  EmbreeScene instanced;
+  instanced.addObject(*quad);
+  instanced.addInstance(0, {placement()});
+  Mat4 away;
+  away.setTranslation(Vec3(100.f, 0.f, 0.f));
+  instanced.addInstance(0, {away});
+  instanced.commit();
+  EXPECT_EQ(instanced.flattenedInstances(), 0);
+
+  RayHitRecord a, b;
+  ASSERT_TRUE(flat.intersect(origin, dir, 0.f, 0.f, 0.5f, a));
+  ASSERT_TRUE(instanced.intersect(origin, dir, 0.f, 0.f, 0.5f, b));
+  EXPECT_EQ(a.instance, 0);
+  EXPECT_EQ(b.instance, 0);
+  EXPECT_EQ(a.prim, b.prim);
+  EXPECT_NEAR(a.t, b.t, 1e-5f);
+  EXPECT_NEAR(a.u, b.u, 1e-5f);
+  EXPECT_NEAR(a.v, b.v, 1e-5f);
+  // Object space: the quad's own +Y, whatever the placement.
+  const Vec3 na = normalize(a.NgObject), nb = normalize(b.NgObject);
+  EXPECT_NEAR(na.x, 0.f, 1e-5f);
+  EXPECT_NEAR(na.y, 1.f, 1e-5f);
+  EXPECT_NEAR(na.z, 0.f, 1e-5f);
+  EXPECT_NEAR(dot(na, nb), 1.f, 1e-6f);
+  EXPECT_TRUE(flat.occluded(origin, dir, 0.f, 0.f, 0.5f));
+  EXPECT_FALSE(flat.occluded(origin, -dir, 0.f, 0.f, 0.5f));
+}
+
+TEST(EmbreeScene, KeyedMovingAndSphereInstancesStayInstanced) {
+  const auto quad = quadGeometry();
+  auto sphere = std::make_unique<Geometry>();
+  sphere->kind = Geometry::Kind::Sphere;
+  sphere->radius = 0.5f;
+  const auto quad2 = quadGeometry();
+  const auto quad3 = quadGeometry();
+  EmbreeScene scene;
+  scene.addObject(*quad);
+  scene.addObject(*sphere);
+  scene.addObject(*quad2);
+  scene.addObject(*quad3);
+  scene.addInstance(0, {Mat4()}, /*mayMove=*/true);  // keyed in the shot
+  scene.addInstance(1, {Mat4()});                    // a sphere
+  Mat4 later;
+  later.setTranslation(Vec3(0.f, 0.1f, 0.f));
+  scene.addInstance(2, {Mat4(), later});  // moves over the shutter
+  scene.addInstance(3, {later});          // static, single use: flattened
+  scene.commit();
+  EXPECT_EQ(scene.flattenedInstances(), 1);
+}
+
+TEST(EmbreeScene, AFlattenedInstanceFollowsNewTransforms) {
+  const auto quad = quadGeometry();
+  EmbreeScene scene;
+  scene.addObject(*quad);
+  scene.addInstance(0, {Mat4()});
+  scene.commit();
+  const Vec3 origin(0.f, 5.f, 0.f), down(0.f, -1.f, 0.f);
+  RayHitRecord hit;
+  ASSERT_TRUE(scene.intersect(origin, down, 0.f, 0.f, 0.5f, hit));
+  EXPECT_NEAR(hit.t, 5.f, 1e-5f);
+
+  Mat4 up;
+  up.setTranslation(Vec3(0.f, 2.f, 0.f));
+  scene.setInstanceTransforms(0, {up});
+  scene.commit();
+  EXPECT_EQ(scene.flattenedInstances(), 1);
+  ASSERT_TRUE(scene.intersect(origin, down, 0.f, 0.f, 0.5f, hit));
+  EXPECT_NEAR(hit.t, 3.f, 1e-5f);
+  EXPECT_EQ(hit.instance, 0);
+
+  // Motion over the shutter on a later frame: instanced from then on, hit at time 0 and 1.
+  Mat4 higher;
+  higher.setTranslation(Vec3(0.f, 4.f, 0.f));
+  scene.setInstanceTransforms(0, {up, higher});
+  scene.commit();
+  EXPECT_EQ(scene.flattenedInstances(), 0);
+  ASSERT_TRUE(scene.intersect(origin, down, 0.f, 0.f, 0.f, hit));
+  EXPECT_NEAR(hit.t, 3.f, 1e-4f);
+  ASSERT_TRUE(scene.intersect(origin, down, 0.f, 0.f, 1.f, hit));
+  EXPECT_NEAR(hit.t, 1.f, 1e-4f);
+}
+
+}  // namespace
+}  // namespace pf
