@@ -2,8 +2,9 @@
 // 12 layers (beauty, seven lighting passes, depth, N, P, uv); beauty is the float sum of
 // the lighting passes in order. Scenario "regression": in NEW, diffuse and specular carry
 // fresh low-amplitude noise and a few fireflies (beauty follows), the other nine layers are
-// unchanged. Scenario "all": every layer of NEW differs slightly from REF.
-// Usage: diff_bench_input REF.exr NEW.exr [regression|all] [WIDTH HEIGHT]
+// unchanged. Scenario "all": every layer of NEW differs slightly from REF. Scenario "same":
+// NEW is REF rendered again unchanged (byte-identical pixels). "multipart": one part per layer.
+// Usage: diff_bench_input REF.exr NEW.exr [regression|all|same] [WIDTH HEIGHT] [multipart]
 #include <fmt/core.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "io/exr_writer.h"
 
@@ -103,21 +105,32 @@ pf::RenderImage makeFrame(int width, int height, uint32_t seed, bool perturbAll)
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 && argc != 4 && argc != 6) {
-    fmt::print(stderr, "usage: {} REF.exr NEW.exr [regression|all] [WIDTH HEIGHT]\n", argv[0]);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  const bool multipart = !args.empty() && args.back() == "multipart";
+  if (multipart) args.pop_back();
+  if (args.size() != 2 && args.size() != 3 && args.size() != 5) {
+    fmt::print(stderr,
+               "usage: {} REF.exr NEW.exr [regression|all|same] [WIDTH HEIGHT] [multipart]\n",
+               argv[0]);
     return 2;
   }
-  const std::string scenario = argc >= 4 ? argv[3] : "regression";
-  if (scenario != "regression" && scenario != "all") {
-    fmt::print(stderr, "unknown scenario '{}' (regression or all)\n", scenario);
+  const std::string scenario = args.size() >= 3 ? args[2] : "regression";
+  if (scenario != "regression" && scenario != "all" && scenario != "same") {
+    fmt::print(stderr, "unknown scenario '{}' (regression, all or same)\n", scenario);
     return 2;
   }
-  const int width = argc == 6 ? std::atoi(argv[4]) : 1920;
-  const int height = argc == 6 ? std::atoi(argv[5]) : 1080;
+  const int width = args.size() == 5 ? std::atoi(args[3].c_str()) : 1920;
+  const int height = args.size() == 5 ? std::atoi(args[4].c_str()) : 1080;
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
+    fmt::print(stderr, "bad size {}x{}\n", width, height);
+    return 2;
+  }
   const bool all = scenario == "all";
+  pf::ExrWriteOptions options;
+  options.multipart = multipart;  // one part per layer, as Nuke writes them
   try {
-    pf::writeExr(argv[1], makeFrame(width, height, 1, all), {});
-    pf::writeExr(argv[2], makeFrame(width, height, 2, all), {});
+    pf::writeExr(args[0], makeFrame(width, height, 1, all), options);
+    pf::writeExr(args[1], makeFrame(width, height, scenario == "same" ? 1 : 2, all), options);
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 1;

@@ -7,6 +7,7 @@ pf_add_room(diff ROOMS io core SOURCES
   metadata_diff.cpp
   recombination.cpp
   thumbnail.cpp
+  strip_pair_reader.cpp
   diff_engine.cpp
   cryptomatte_diff.cpp
   atomic_text.cpp
@@ -28,6 +29,7 @@ pf_add_test(diff_test LINKS pf_diff SOURCES
   metrics_test.cpp
   thresholds_test.cpp
   diff_engine_test.cpp
+  strip_pair_reader_test.cpp
   diff_foreign_test.cpp
   diff_cli_test.cpp
   ${pf_diff_idiff_test}

@@ -17,6 +17,7 @@
 #include "diff/metadata_diff.h"
 #include "diff/metrics.h"
 #include "diff/recombination.h"
+#include "diff/strip_pair_reader.h"
 #include "diff/verdict.h"
 #include "io/exr_reader.h"
 #include "io/exr_window_read.h"
@@ -427,6 +428,9 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
 
+  const StripPairReader reader(*ref, *act, refList.channels, newList.channels, window.dataWindow,
+                               options.compareStoredChunks);
+
   ProgressReporter progress("diff", size_t(std::max(height, 0)), options.progress, "rows");
   progress.setCallback(options.onProgress);
   auto processStrip = [&](int s) {
@@ -441,8 +445,7 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
     Scratch& local = scratch.local();
     std::vector<float>& refBuffer = local.ref;
     std::vector<float>& newBuffer = local.actual;
-    readChannelsInWindow(*ref, refList.channels, window.dataWindow, y0, y1, refBuffer);
-    readChannelsInWindow(*act, newList.channels, window.dataWindow, y0, y1, newBuffer);
+    reader.read(y0, y1, refBuffer, newBuffer);
     // One pass finds the channels that are bit-identical in this strip (the usual case
     // in a regression run): their layers skip the metrics.
     const bool scanned = wholeStripShortcut && refBuffer.size() == newBuffer.size();
@@ -566,6 +569,11 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   for (const LayerResult& l : result.layers) result.status = worse(result.status, l.status);
   for (const RecombinationResult& r : result.recombination)
     if (r.checked) result.status = worse(result.status, r.residual.status);
+  out.storedChunks = reader.counts();
+  if (out.storedChunks.compared > 0)
+    result.storedChunkNote =
+        fmt::format("{} of {} part strips stored byte-identically in both files: decoded once",
+                    out.storedChunks.identical, out.storedChunks.compared);
   for (const ExrFile* file : {ref.get(), act.get()})
     for (std::string& note : describeReadFallbacks(*file))
       result.fastPathNotes.push_back(std::move(note));

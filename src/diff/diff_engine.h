@@ -8,6 +8,7 @@
 
 #include "core/progress.h"
 #include "diff/diff_result.h"
+#include "diff/strip_pair_reader.h"
 #include "diff/thresholds.h"
 #include "diff/thumbnail.h"
 #include "io/image_types.h"
@@ -23,6 +24,9 @@ struct DiffOptions {
   int stripRows = 0;                          // rows read per strip; 0 = whole chunks, about 4 MiB
   bool progress = false;                      // rows compared, on stderr (core/progress.h)
   ProgressCallback onProgress = nullptr;      // also told the rows compared
+  // Compare stored chunks and decode the new file's byte-identical ones only once
+  // (diff/strip_pair_reader.h). Off only to check that it changes no figure.
+  bool compareStoredChunks = true;
 };
 
 struct DiffOutputs {
@@ -30,6 +34,7 @@ struct DiffOutputs {
   ThumbnailGeometry thumbnailGeometry;
   std::vector<LayerThumbnail> thumbnails;  // one per compared layer, in result.layers order
   std::optional<RenderImage> difference;   // float layers: new - reference
+  StoredChunkCounts storedChunks;          // how often compareStoredChunks paid off
 };
 
 // Never throws for unreadable inputs: result.readable is false and result.error says

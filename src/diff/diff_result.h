@@ -127,6 +127,7 @@ struct DiffResult {
   DiffStatus status = DiffStatus::Pass;  // of the layers, recombination and metadata
   bool allowAddedLayers = false;
   std::vector<std::string> fastPathNotes;  // reads that left the EXR fast path (--verbose)
+  std::string storedChunkNote;  // how many strips were stored alike in both files (--verbose)
 };
 
 // 4 unreadable > 3 layout > 2 failure > 1 warnings (only when warnIsError) > 0.

@@ -98,8 +98,10 @@ std::string diffTextReport(const DiffResult& r, bool warnIsError, bool verbose) 
       }
     }
   }
-  if (verbose)
+  if (verbose) {
     for (const std::string& note : r.fastPathNotes) s += fmt::format("  note: {}\n", note);
+    if (!r.storedChunkNote.empty()) s += fmt::format("  note: {}\n", r.storedChunkNote);
+  }
   s += fmt::format("result: {} (exit {})\n", overallStatus(r), diffExitCode(r, warnIsError));
   return s;
 }

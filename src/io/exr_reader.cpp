@@ -160,6 +160,15 @@ class ExrFileImpl final : public ExrFile {
   void readChannels(const std::vector<const ChannelInfo*>& channels, int y0, int y1,
                     std::vector<float>& out) const override;
 
+  std::string storageLayout(int part) const override {
+    return core_ ? core_->storageLayout(part) : "";
+  }
+  bool storedChunks(int part, int y0, int y1, std::vector<uint64_t>& sizes,
+                    std::vector<uint8_t>* bytes) const override {
+    std::string why;  // a chunk that cannot be read is decoded, and reported, by readChannels
+    return core_ && core_->storedChunks(part, y0, y1, sizes, bytes, why);
+  }
+
   std::vector<std::string> fallbackNotes() const override {
     std::lock_guard<std::mutex> lock(notesMutex_);
     return std::vector<std::string>(notes_.begin(), notes_.end());

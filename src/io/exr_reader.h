@@ -1,6 +1,7 @@
 // Reads multilayer EXRs (single- or multi-part, any writer) by layer name.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -94,6 +95,20 @@ class ExrFile {
   // Where reads so far left the OpenEXRCore fast path for OIIO, and why: one line per part
   // and reason, for commands' --verbose. Empty when every read took the fast path.
   virtual std::vector<std::string> fallbackNotes() const = 0;
+
+  // For comparing two files without decoding them (`passforge diff`, docs/exr-layout.md
+  // "Comparing stored chunks"). How `part` stores its rows, as text: two parts with the same
+  // non-empty text decode equal chunk bytes to equal values. "" when this reader cannot
+  // compare the part's chunks (the default, tiled parts, compressions other than none, zips,
+  // zip).
+  virtual std::string storageLayout(int /*part*/) const { return ""; }
+  // The packed sizes of the chunks holding rows [y0, y1) (relative to the part's data
+  // window top) of `part`, and unless `bytes` is null their stored bytes one after another.
+  // False when they cannot be read: the caller decodes instead, which reports the error.
+  virtual bool storedChunks(int /*part*/, int /*y0*/, int /*y1*/, std::vector<uint64_t>& /*sizes*/,
+                            std::vector<uint8_t>* /*bytes*/) const {
+    return false;
+  }
 };
 
 // "read F part 2 through OpenImageIO: why" lines for every note of `file`.

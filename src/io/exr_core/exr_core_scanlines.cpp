@@ -35,7 +35,7 @@ struct PartChannel {
 struct PartLayout {
   bool scanline = false;
   exr_compression_t compression = EXR_COMPRESSION_NONE;
-  int dataY = 0, width = 0, linesPerChunk = 1;
+  int dataX = 0, dataY = 0, width = 0, height = 0, linesPerChunk = 1;
   std::vector<PartChannel> channels;  // in file (alphabetical) order, as Core numbers them
 };
 
@@ -92,14 +92,9 @@ class CoreScanlines final : public ExrCoreScanlines {
       why = "the part is tiled (the fast path reads scanline parts)";
       return false;
     }
-    switch (layout.compression) {
-      case EXR_COMPRESSION_NONE:
-      case EXR_COMPRESSION_ZIPS:
-      case EXR_COMPRESSION_ZIP:
-        break;
-      default:
-        why = "its compression is not none, zips or zip";
-        return false;
+    if (!decodable(layout.compression)) {
+      why = "its compression is not none, zips or zip";
+      return false;
     }
     for (const ChannelTarget& target : channels) {
       const int c = channelIndex(layout, target.name);
@@ -114,7 +109,30 @@ class CoreScanlines final : public ExrCoreScanlines {
   bool readRows(int part, int y0, int y1, const std::vector<ChannelTarget>& channels, size_t stride,
                 float* out, std::string& error) const override;
 
+  std::string storageLayout(int part) const override {
+    if (part < 0 || part >= int(parts_.size())) return "";
+    const PartLayout& layout = parts_[size_t(part)];
+    if (!layout.scanline || !decodable(layout.compression)) return "";
+    std::string text = fmt::format("scanline compression {} window {} {} {}x{} lines {} channels",
+                                   int(layout.compression), layout.dataX, layout.dataY,
+                                   layout.width, layout.height, layout.linesPerChunk);
+    for (const PartChannel& c : layout.channels) {
+      if (c.subsampled) return "";
+      text += fmt::format(" {}:{}:{}", c.name.size(), c.name, int(c.type));  // unambiguous
+    }
+    return text;
+  }
+
+  bool storedChunks(int part, int y0, int y1, std::vector<uint64_t>& sizes,
+                    std::vector<uint8_t>* bytes, std::string& error) const override;
+
  private:
+  // The compressions readRows inflates itself.
+  static bool decodable(exr_compression_t compression) {
+    return compression == EXR_COMPRESSION_NONE || compression == EXR_COMPRESSION_ZIPS ||
+           compression == EXR_COMPRESSION_ZIP;
+  }
+
   static int channelIndex(const PartLayout& layout, const std::string& name) {
     for (size_t c = 0; c < layout.channels.size(); ++c)
       if (layout.channels[c].name == name) return int(c);
@@ -197,6 +215,45 @@ bool CoreScanlines::readRows(int part, int y0, int y1, const std::vector<Channel
   return true;
 }
 
+bool CoreScanlines::storedChunks(int part, int y0, int y1, std::vector<uint64_t>& sizes,
+                                 std::vector<uint8_t>* bytes, std::string& error) const {
+  sizes.clear();
+  if (bytes) bytes->clear();
+  if (part < 0 || part >= int(parts_.size()) || !parts_[size_t(part)].scanline) {
+    error = "not a scanline part OpenEXRCore read";
+    return false;
+  }
+  const PartLayout& layout = parts_[size_t(part)];
+  if (y0 < 0 || y1 > layout.height || y0 > y1) {
+    error = fmt::format("rows {}-{} are outside the data window (0-{})", y0, y1, layout.height);
+    return false;
+  }
+  lastExrCoreError().clear();
+  const int firstChunk = y0 / layout.linesPerChunk * layout.linesPerChunk;
+  for (int chunkY = firstChunk; chunkY < y1; chunkY += layout.linesPerChunk) {
+    // Core checks the offset (past the chunk table, inside the file), the leader (part number,
+    // first row) and the packed size (at most the part's unpacked chunk size, inside the
+    // file), so `packed_size` bounds what is allocated and read here.
+    exr_chunk_info_t chunk;
+    if (exr_read_scanline_chunk_info(context_, part, layout.dataY + chunkY, &chunk) !=
+        EXR_ERR_SUCCESS) {
+      error = fmt::format("rows {}-{}: {}", chunkY, chunkY + layout.linesPerChunk,
+                          lastExrCoreError().empty() ? "no chunk" : lastExrCoreError());
+      return false;
+    }
+    sizes.push_back(chunk.packed_size);
+    if (!bytes) continue;
+    const size_t at = bytes->size();
+    bytes->resize(at + chunk.packed_size);
+    if (exr_read_chunk(context_, part, &chunk, bytes->data() + at) != EXR_ERR_SUCCESS) {
+      error = fmt::format("rows {}-{}: {}", chunkY, chunkY + layout.linesPerChunk,
+                          lastExrCoreError().empty() ? "cannot read chunk" : lastExrCoreError());
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path) {
@@ -227,8 +284,10 @@ std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path
       layout.scanline = true;
       layout.linesPerChunk = lines;
     }
+    layout.dataX = window.min.x;
     layout.dataY = window.min.y;
     layout.width = window.max.x - window.min.x + 1;
+    layout.height = window.max.y - window.min.y + 1;
     for (int c = 0; c < list->num_channels; ++c) {
       const exr_attr_chlist_entry_t& entry = list->entries[c];
       layout.channels.push_back({std::string(entry.name.str, size_t(entry.name.length)),

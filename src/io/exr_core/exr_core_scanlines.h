@@ -6,6 +6,7 @@
 // Unpacking assumes a little-endian host, as OpenEXR's byte order is.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,20 @@ class ExrCoreScanlines {
   // cannot be read or decoded (a truncated or corrupt file).
   virtual bool readRows(int part, int y0, int y1, const std::vector<ChannelTarget>& channels,
                         size_t stride, float* out, std::string& error) const = 0;
+
+  // How `part` stores its rows, as text: two parts (of any files) with the same text decode
+  // equal chunk bytes to equal values (scanline storage, compression, data window, lines per
+  // chunk, channel names and types). "" for a part handles() would refuse whatever the
+  // channels: those are never compared by their bytes.
+  virtual std::string storageLayout(int part) const = 0;
+
+  // The stored chunks holding rows [y0, y1) (relative to the data window's top) of `part`, in
+  // order: their packed sizes, and their packed bytes one after another into `bytes` unless
+  // it is null. OpenEXRCore has checked each chunk's offset and size against the file and the
+  // part's chunk size before anything is read. Returns false with `error` set when a chunk
+  // cannot be found or read.
+  virtual bool storedChunks(int part, int y0, int y1, std::vector<uint64_t>& sizes,
+                            std::vector<uint8_t>* bytes, std::string& error) const = 0;
 };
 
 }  // namespace pf
