@@ -42,3 +42,18 @@ pf_add_tool_bench(bench_comp comp_bench_input pf_comp comp_vs_oiiotool.sh
                   "passforge comp vs oiiotool (1920x1080, 7 float passes)")
 pf_add_tool_bench(bench_diff diff_bench_input pf_diff diff_vs_idiff.sh
                   "passforge diff vs idiff -a (1920x1080, 12 float layers)")
+
+# The equal-noise race against Blender 3.4 Cycles (issue 14): the occlusion scene at 640x360,
+# Cycles 64 spp (CPU, 2 threads, AO pass) against the cheapest passforge setting that
+# reaches its noise, wall time from process start to file written. Not a test: about 2
+# minutes of Blender plus a cached converged passforge render; exits 77 without Blender.
+# `cmake --build . --target bench_ao_cycles`; set PASSFORGE_BENCH_BUMPY_OBJ to reuse a generated ball.
+set(PASSFORGE_BENCH_BUMPY_OBJ "" CACHE FILEPATH
+    "gen_bumpy.py 1000 500 OBJ for bench_ao_cycles (empty: generated into its work dir)")
+add_custom_target(bench_ao_cycles
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ao_vs_cycles.sh $<TARGET_FILE:passforge>
+          ${PASSFORGE_SHARED_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ao_vs_cycles-data
+          ${PASSFORGE_BENCH_BUMPY_OBJ}
+  DEPENDS passforge
+  USES_TERMINAL
+  COMMENT "passforge occlusion vs Blender Cycles AO pass at equal noise (640x360)")
