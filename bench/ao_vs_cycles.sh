@@ -184,8 +184,9 @@ for s in $ladder; do
     echo "Cycles seed 2 ($spp spp)..."
     cycles_run 2 "$work/cycles_s2.exr" "$work/cycles_s2.log"
     c2_wall=$run_written c2_exit=$run_exit
-    target=$("$py" "$stats" noise "$work/cycles_s1.exr" "$work/cycles_s2.exr" ViewLayer.AO.R |
-      value noise)
+    "$py" "$stats" noise "$work/cycles_s1.exr" "$work/cycles_s2.exr" ViewLayer.AO.R \
+      >"$work/cycles_noise.txt"
+    target=$(value noise <"$work/cycles_noise.txt")
     echo "Cycles $spp-spp noise: $target"
   fi
   echo "  noise ${noise[$s]}, wall ${wall[$s]} s"
@@ -234,6 +235,11 @@ if [ -n "$chosen" ]; then
 else
   echo "| passforge | none of: $ladder | reached $target | | |"
 fi
+covered=$(value covered_fraction <"$work/cycles_noise.txt")
+echo
+echo "Noise is over all ${width}x${height} pixels; over the $(awk -v c="$covered" \
+  'BEGIN { printf "%.1f", 100 * c }')% a surface covers (background is 0 in both renderers)" \
+  "each noise figure is divided by sqrt($covered): Cycles $(value noise_covered <"$work/cycles_noise.txt")."
 echo
 echo "Same quantity: converged passforge ($reference) against the mean of the two Cycles seeds"
 echo

@@ -2,7 +2,8 @@
 """Noise and agreement figures for bench/ao_vs_cycles.sh (numpy; EXR channels through oiiotool).
 
   ao_vs_cycles_stats.py noise A.exr B.exr CHANNEL
-      Cycles' noise from two seeds: rms(a - b) / sqrt(2), over every pixel.
+      Cycles' noise from two seeds: rms(a - b) / sqrt(2), over every pixel, and over the
+      pixels either seed covers.
   ao_vs_cycles_stats.py rmse TEST.exr REF.exr CHANNEL
       passforge's noise: rms(test - ref) against the converged render, over every pixel.
   ao_vs_cycles_stats.py compare CYC1.exr CYC2.exr CYC_CHANNEL PF.exr PF_CHANNEL PF_CHECK_CHANNEL
@@ -71,6 +72,11 @@ def main(argv):
         a, b = read_channel(argv[1], argv[3]), read_channel(argv[2], argv[3])
         same_size(a, b, "noise")
         print("noise %.6f" % (rms(a - b) / np.sqrt(2.0)))
+        # The same over the pixels some surface covers (background is 0 in every render, so
+        # this is the whole-frame figure / sqrt(covered); it ranks settings identically).
+        covered = (a > 0) | (b > 0)
+        print("covered_fraction %.6f" % float(np.mean(covered)))
+        print("noise_covered %.6f" % (rms((a - b)[covered]) / np.sqrt(2.0)))
         print("mean_a %.6f" % a.mean())
         print("mean_b %.6f" % b.mean())
     elif len(argv) >= 1 and argv[0] == "rmse" and len(argv) == 4:
