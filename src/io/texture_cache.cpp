@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -19,6 +20,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/limits.h"
 #include "io/color_manager.h"
 
 namespace pf {
@@ -69,6 +71,27 @@ OIIO::TextureOpt::InterpMode toOiio(TextureFilter f) {
   return OIIO::TextureOpt::InterpSmartBicubic;
 }
 
+// Refuses, before anything is allocated, an image over the pixel limit or one whose
+// `channels` decoded to float would exceed the image-memory limit. `file` is named.
+void checkTextureSize(const std::string& file, int width, int height, int channels) {
+  const uint64_t pixels = uint64_t(std::max(width, 0)) * uint64_t(std::max(height, 0));
+  if (width <= 0 || height <= 0 || channels <= 0)
+    throw InputError(fmt::format("texture '{}': an empty image ({}x{}, {} channels)", file, width,
+                                 height, channels));
+  if (pixels > limitAmount(Limit::Pixels))
+    throw InputError(fmt::format("texture '{}': {}x{} is too many pixels (the limit is {}; {})",
+                                 file, width, height, limitAmount(Limit::Pixels),
+                                 limitHint(Limit::Pixels)));
+  const uint64_t bytes = pixels * uint64_t(channels) * sizeof(float);
+  const uint64_t maxBytes = limitAmount(Limit::ImageMemory);
+  if (bytes > maxBytes)
+    throw InputError(fmt::format(
+        "texture '{}': {}x{} with {} channels decodes to {:.1f} GiB, over the image-memory "
+        "limit of {:.1f} GiB ({})",
+        file, width, height, channels, double(bytes) / double(uint64_t(1) << 30),
+        double(maxBytes) / double(uint64_t(1) << 30), limitHint(Limit::ImageMemory)));
+}
+
 // The image as RGBA float (gray replicated, alpha 1 when absent).
 OIIO::ImageBuf toRgba(const OIIO::ImageBuf& src) {
   const int n = src.nchannels();
@@ -95,6 +118,7 @@ struct TextureCache::Impl {
     std::string key;
     std::string source, space, cached;
     OIIO::TextureSystem::TextureHandle* handle = nullptr;
+    std::shared_ptr<const RgbImage> finest;  // read on the first finestLevelRgb()
   };
 
   Impl(const ColorManager& c, fs::path dir) : color(c), cacheDir(std::move(dir)) {
@@ -138,6 +162,11 @@ struct TextureCache::Impl {
   void prepare(const std::string& source, const ColorConversion* conversion,
                const std::string& workingSpace, const fs::path& target) const {
     OIIO::ImageBuf src(source);
+    // The header first: the read below decodes the whole image (to float when converting).
+    const OIIO::ImageSpec& header = src.spec();
+    if (src.has_error())
+      throw InputError(fmt::format("cannot read texture '{}': {}", source, src.geterror()));
+    checkTextureSize(source, header.width, header.height, std::max(header.nchannels, 4));
     if (!src.read(0, 0, true, conversion ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UNKNOWN))
       throw InputError(fmt::format("cannot read texture '{}': {}", source, src.geterror()));
     if (!conversion) {
@@ -269,6 +298,33 @@ Color TextureCache::lookup(int handle, Vec2 st, const TextureLookupOptions& opti
     return Color(0.f, 0.f, 0.f, 1.f);
   }
   return Color(result[0], result[1], result[2], result[3]);
+}
+
+std::shared_ptr<const RgbImage> TextureCache::finestLevelRgb(int handle) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  Impl::Entry& entry = impl_->entries.at(static_cast<size_t>(handle));
+  if (entry.finest) return entry.finest;
+  auto in = OIIO::ImageInput::open(entry.cached);
+  if (!in)
+    throw RuntimeError(fmt::format("cannot open the texture cache file '{}' for '{}': {}",
+                                   entry.cached, entry.source, OIIO::geterror()));
+  const OIIO::ImageSpec spec = in->spec(0, 0);  // subimage 0, mip level 0: the finest
+  checkTextureSize(entry.source, spec.width, spec.height, 3);
+  const int channels = std::min(spec.nchannels, 3);
+  auto image = std::make_shared<RgbImage>();
+  image->width = spec.width;
+  image->height = spec.height;
+  image->rgb.resize(size_t(spec.width) * size_t(spec.height) * 3);
+  // Channels [0, channels) land in the first `channels` floats of each texel.
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image->rgb.data(),
+                      3 * sizeof(float)))
+    throw RuntimeError(fmt::format("cannot read the texture cache file '{}' for '{}': {}",
+                                   entry.cached, entry.source, in->geterror()));
+  if (channels < 3)  // gray (and gray + alpha): the gray in R, G and B
+    for (size_t i = 0; i < image->rgb.size(); i += 3)
+      image->rgb[i + 1] = image->rgb[i + 2] = image->rgb[i];
+  entry.finest = std::move(image);
+  return entry.finest;
 }
 
 const std::string& TextureCache::sourcePath(int handle) const {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/color.h"
 #include "core/math.h"
@@ -23,6 +24,13 @@ enum class TextureFilter { SmartCubic, Bicubic, Bilinear, Closest };
 struct TextureLookupOptions {
   TextureWrap wrap = TextureWrap::Periodic;
   TextureFilter filter = TextureFilter::SmartCubic;
+};
+
+// The finest level of a prepared texture in memory: 3 floats (R, G, B) per texel,
+// rows from the top (t = 0) down, as the TextureSystem would return them.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // width * height * 3
 };
 
 class TextureCache {
@@ -52,6 +60,13 @@ class TextureCache {
   // missing alpha is 1.
   Color lookup(int handle, Vec2 st, const TextureLookupOptions& options, float dsdx = 0.f,
                float dtdx = 0.f, float dsdy = 0.f, float dtdy = 0.f) const;
+
+  // The finest level of texture `handle` (as prepared by acquire(): converted to the working
+  // space, premultiplied) as float RGB, read from the cache file once and shared by every
+  // caller (one copy per texture). One channel is gray; two are gray and alpha (RGB = the
+  // gray). Throws InputError naming the source file when its size is over the pixel or
+  // image-memory limit (checked before allocating). Call while building the scene.
+  std::shared_ptr<const RgbImage> finestLevelRgb(int handle);
 
   // What acquire() resolved, for logs and tests.
   const std::string& sourcePath(int handle) const;

@@ -6,6 +6,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   embree_scene.cpp
   environment.cpp
   latlong_environment.cpp
+  latlong_map.cpp
   film.cpp
   motion_vectors.cpp
   final_gather.cpp
@@ -42,6 +43,7 @@ pf_add_test(render_test LINKS pf_passes SOURCES
   camera_test.cpp
   pass_registry_test.cpp
   environment_test.cpp
+  latlong_map_test.cpp
   lights/lights_test.cpp
   final_gather_test.cpp
   uv_baker_test.cpp

@@ -28,13 +28,14 @@ std::unique_ptr<Shader> latLong(const EnvironmentDesc& desc, const std::string& 
   std::filesystem::path path(desc.file);
   if (path.is_relative() && !sceneDirectory.empty())
     path = std::filesystem::path(sceneDirectory) / path;
-  int handle;
+  std::shared_ptr<const RgbImage> image;
   try {
-    handle = textures->acquire(path.lexically_normal().string(), desc.colorSpace, false);
+    const int handle = textures->acquire(path.lexically_normal().string(), desc.colorSpace, false);
+    image = textures->finestLevelRgb(handle);  // one copy per file, shared by its shaders
   } catch (const InputError& e) {
     throw InputError(desc.where, std::string("latlong environment: ") + e.what());
   }
-  return makeLatLongEnvironment(*textures, handle, desc.intensity, desc.rotationDegrees);
+  return makeLatLongEnvironment(std::move(image), desc.intensity, desc.rotationDegrees);
 }
 
 std::unique_ptr<Shader> build(const EnvironmentDesc& desc, const Color& workingColor,

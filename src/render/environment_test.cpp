@@ -16,6 +16,7 @@
 #include "passes/testing/mock_scene.h"
 #include "render/environment.h"
 #include "render/latlong_environment.h"
+#include "render/latlong_map.h"
 #include "render/render_job.h"
 #include "scene/scene_parser.h"
 #include "support/temp_dir.h"
@@ -153,6 +154,77 @@ TEST_F(EnvironmentTest, MissingFileIsAnInputErrorNamingIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("nope.exr"), std::string::npos) << e.what();
   }
+}
+
+// The in-memory lookup against the TextureSystem lookup it replaces (the finest level,
+// bilinear, periodic in s and t) on a real HDR map, along random directions. They agree
+// everywhere except within half a texel row of a pole, where the old lookup wrapped t
+// and blended in the opposite pole's row and the new one clamps.
+TEST_F(EnvironmentTest, LatLongAgreesWithTheTextureSystemLookup) {
+  const std::string studio = std::string(PASSFORGE_SHARED_DIR) + "/envmaps/studio.exr";
+  if (!fs::exists(studio)) GTEST_SKIP() << "no " << studio;
+  const int handle = cache_->acquire(studio, "", false);
+  std::shared_ptr<const RgbImage> image = cache_->finestLevelRgb(handle);
+  ASSERT_EQ(image->width, 1024);
+  ASSERT_EQ(image->height, 512);
+  EXPECT_EQ(cache_->finestLevelRgb(handle), image);  // one copy, shared
+  const LatLongMap map(image);
+  TextureLookupOptions previous;
+  previous.wrap = TextureWrap::Periodic;
+  previous.filter = TextureFilter::Bilinear;
+  uint32_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return float(state >> 8) / float(1u << 24);
+  };
+  const float halfRow = 0.5f / float(image->height);
+  float maxRelative = 0.f;
+  int compared = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float y = 2.f * uniform() - 1.f, phi = 2.f * kPi * uniform();
+    const float r = std::sqrt(std::max(0.f, 1.f - y * y));
+    const Vec2 st = latLongCoordinates(Vec3(r * std::cos(phi), y, r * std::sin(phi)), 30.f);
+    if (st.y < halfRow || st.y > 1.f - halfRow) continue;
+    const Color want = cache_->lookup(handle, st, previous);
+    const Color got = map.bilinear(st);  // at the same (s, t) to the last bit
+    for (int c = 0; c < 3; ++c) {
+      float rel = std::abs(got[c] - want[c]) / (std::abs(want[c]) + 1e-3f);
+      maxRelative = std::max(maxRelative, rel);
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 19900);
+  EXPECT_LT(maxRelative, 1e-5f) << "over " << compared << " directions";
+}
+
+TEST_F(EnvironmentTest, LatLongOverThePixelLimitIsAnInputErrorNamingTheFile) {
+  EnvironmentDesc desc;
+  desc.type = "latlong";
+  desc.file = writeCoordinateMap();  // 64x32 = 2048 pixels
+  desc.colorSpace = "raw";
+  ASSERT_EQ(setenv("PASSFORGE_LIMIT_PIXELS", "2000", 1), 0);
+  try {
+    makeEnvironmentShader(desc, *color_, "", cache_.get());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("coords.exr"), std::string::npos) << what;
+    EXPECT_NE(what.find("64x32"), std::string::npos) << what;
+    EXPECT_NE(what.find("--limit pixels"), std::string::npos) << what;
+  }
+  unsetenv("PASSFORGE_LIMIT_PIXELS");
+  // Decoded to float, 64 x 32 x 4 channels x 4 bytes = 32 KiB.
+  ASSERT_EQ(setenv("PASSFORGE_LIMIT_IMAGE_MEMORY", "0.00002", 1), 0);
+  try {
+    makeEnvironmentShader(desc, *color_, "", cache_.get());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("coords.exr"), std::string::npos) << what;
+    EXPECT_NE(what.find("image-memory"), std::string::npos) << what;
+  }
+  unsetenv("PASSFORGE_LIMIT_IMAGE_MEMORY");
+  EXPECT_NO_THROW(makeEnvironmentShader(desc, *color_, "", cache_.get()));
 }
 
 TEST_F(EnvironmentTest, ShaderNodeSharesTheImplementation) {

@@ -1,9 +1,9 @@
-// A lat-long environment image looked up through the texture cache.
+// A lat-long environment image held in memory, looked up bilinearly.
 #include "render/latlong_environment.h"
 
 #include <cmath>
 
-#include "io/texture_cache.h"
+#include "render/latlong_map.h"
 #include "shading/shading_context.h"
 
 namespace pf {
@@ -11,28 +11,18 @@ namespace {
 
 class LatLongEnvironment final : public Shader {
  public:
-  LatLongEnvironment(const TextureCache& textures, int handle, float intensity, float rotation)
-      : textures_(textures), handle_(handle), intensity_(intensity), rotation_(rotation) {
-    // s wraps around the horizon; at the poles the periodic wrap only blends
-    // within the first/last texel row, which all map to (nearly) one direction.
-    options_.wrap = TextureWrap::Periodic;
-    // Bilinear: environment lookups are as frequent as glossy rays, and bicubic
-    // made the glossy benchmark ~30% slower for no visible gain in reflections.
-    options_.filter = TextureFilter::Bilinear;
-  }
+  LatLongEnvironment(std::shared_ptr<const RgbImage> image, float intensity, float rotation)
+      : map_(std::move(image)), intensity_(intensity), rotation_(rotation) {}
 
   Color eval(ShadingContext& ctx) const override {
-    Color c = textures_.lookup(handle_, latLongCoordinates(ctx.hit.I, rotation_), options_);
-    c = c * intensity_;
+    Color c = map_.bilinear(latLongCoordinates(ctx.hit.I, rotation_)) * intensity_;
     c.a = 1.f;
     return c;
   }
 
  private:
-  const TextureCache& textures_;
-  int handle_;
+  LatLongMap map_;
   float intensity_, rotation_;
-  TextureLookupOptions options_;
 };
 
 }  // namespace
@@ -49,9 +39,9 @@ Vec2 latLongCoordinates(const Vec3& direction, float rotationDegrees) {
   return Vec2(s, t);
 }
 
-std::unique_ptr<Shader> makeLatLongEnvironment(const TextureCache& textures, int handle,
+std::unique_ptr<Shader> makeLatLongEnvironment(std::shared_ptr<const RgbImage> image,
                                                float intensity, float rotationDegrees) {
-  return std::make_unique<LatLongEnvironment>(textures, handle, intensity, rotationDegrees);
+  return std::make_unique<LatLongEnvironment>(std::move(image), intensity, rotationDegrees);
 }
 
 }  // namespace pf

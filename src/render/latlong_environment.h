@@ -1,6 +1,8 @@
-// A lat-long (equirectangular) environment image, looked up through the
-// TextureCache (OCIO-converted at load, tiled, mip-mapped; OIIO bilinear
-// lookups in the finest level, wrapping around the horizon).
+// A lat-long (equirectangular) environment image: the texture cache's finest level
+// (OCIO-converted at load) held in memory as float RGB, looked up with bilinear
+// filtering, wrapping around the horizon and clamping at the poles (render/latlong_map.h).
+// Every caller (camera background, glossy, final gather, occlusion) reads the finest
+// level, as the TextureSystem lookups with zero footprint did before.
 //
 // Orientation (Y up, right-handed): the image center (s, t) = (0.5, 0.5) is the
 // direction -Z (what the default camera looks at); s grows toward +X, so +X is
@@ -16,15 +18,15 @@
 
 namespace pf {
 
-class TextureCache;
+struct RgbImage;
 
 // Texture coordinates (s, t) (OIIO's convention, t = 0 at the top row) of a
 // world direction for an environment rotated by `rotationDegrees` about +Y.
 Vec2 latLongCoordinates(const Vec3& direction, float rotationDegrees);
 
-// A shader returning intensity x the filtered image along ctx.hit.I, alpha 1.
-// `handle` comes from textures.acquire(); the cache must outlive the shader.
-std::unique_ptr<Shader> makeLatLongEnvironment(const TextureCache& textures, int handle,
+// A shader returning intensity x the filtered image along ctx.hit.I, alpha 1. `image`
+// comes from TextureCache::finestLevelRgb() and is shared, read-only.
+std::unique_ptr<Shader> makeLatLongEnvironment(std::shared_ptr<const RgbImage> image,
                                                float intensity, float rotationDegrees);
 
 }  // namespace pf
