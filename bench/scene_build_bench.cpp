@@ -6,6 +6,7 @@
 //
 // usage: scene_build_bench [SHARED_DIR] [BUMPY_OBJ] [EMBREE_LIMIT]
 #include <fmt/core.h>
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <array>
@@ -121,6 +122,7 @@ int measureOne(const std::string& obj, int copies, bool render) {
   pf::SceneDesc desc = ballScene(obj, copies);
   pf::BuiltScene built = pf::buildScene(desc, pf::builtinShaders());
   const double build = std::chrono::duration<double>(Clock::now() - start).count();
+  malloc_trim(0);  // the OBJ parser's freed buffers would otherwise stay counted as resident
   const size_t rssAfter = residentBytes();
   const pf::TriangleMesh& m = built.scene->object(0).mesh;
   const size_t meshBytes =

@@ -64,10 +64,8 @@ int main(int argc, char** argv) {
   double bestRender = 1e30, bestBare = 1e30;
   pf::RenderStats stats;
   for (int i = 0; i < repeats; ++i) {
-    // The scene counts rays over its lifetime: keep this render's share.
-    const pf::RayCounts before = built.scene->rayCounts();
+    // The render's statistics count its own rays (not the recording's).
     pf::RenderJobResult r = pf::renderBuiltScene(desc, built, pf::RenderJobOptions{});
-    for (size_t k = 0; k < before.size(); ++k) r.stats.rays[k] -= before[k];
     if (r.stats.renderSeconds() < bestRender) {
       bestRender = r.stats.renderSeconds();
       stats = r.stats;
