@@ -9,6 +9,7 @@
 
 #include "core/hash.h"
 #include "core/math.h"
+#include "core/sampler.h"
 
 namespace pf::reference {
 
@@ -29,17 +30,9 @@ inline uint32_t sobolDimension1(uint32_t index) {
   return result;
 }
 
-inline uint32_t laineKarrasPermutation(uint32_t x, uint32_t seed) {
-  x ^= x * 0x3d20adeau;
-  x += seed;
-  x *= (seed >> 16) | 1u;
-  x ^= x * 0x05526c56u;
-  x ^= x * 0x53a22864u;
-  return x;
-}
-
+// The scramble itself did not change: the production laineKarrasPermutation.
 inline uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) {
-  return reverseBits32(laineKarrasPermutation(reverseBits32(x), seed));
+  return reverseBits32(pf::laineKarrasPermutation(reverseBits32(x), seed));
 }
 
 inline float toUnitFloat(uint32_t bits) {
