@@ -32,7 +32,8 @@ class EmbreeScene {
 
   // Returns the object index. The geometry must outlive the scene and stay unchanged:
   // Embree reads its positions and indices in place (a mesh's vectors need one spare
-  // element of capacity, which Embree's 16-byte loads may touch; see addObject).
+  // element of capacity, which Embree's 16-byte loads may touch; RenderScene::addObject
+  // reserves it).
   int addObject(const Geometry& geometry);
   // Returns the instance index (== its Embree geometry id in the top-level scene). More
   // than one transform: time steps evenly over the shutter, which Embree interpolates
