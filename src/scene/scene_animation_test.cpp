@@ -119,5 +119,21 @@ TEST(FrameMotion, ShutterStepsAndNeighbourFrames) {
   EXPECT_FALSE(s.next);
 }
 
+// Keyed transforms keep an instance out of the flattened top-level BVH (embree_scene.h).
+TEST(FrameMotion, MarksTheInstancesWhoseTransformIsKeyed) {
+  std::string text(kShot);
+  const std::string keyed = R"("instances": [)";
+  text.replace(text.find(keyed), keyed.size(),
+               R"("instances": [{"name": "still", "object": "ball", "material": "red"},)");
+  SceneFile shot = shotOf(text);
+  FrameMotion m = frameMotion(shot, shot.at(1002), false);
+  ASSERT_EQ(m.keyedInstances.size(), 2u);
+  EXPECT_FALSE(m.keyedInstances[0]);
+  EXPECT_TRUE(m.keyedInstances[1]);
+  // A scene without keys marks none.
+  SceneFile still = shotOf(R"({"camera": {"fov": 30}})");
+  EXPECT_TRUE(frameMotion(still, still.at(1), false).keyedInstances.empty());
+}
+
 }  // namespace
 }  // namespace pf
