@@ -84,7 +84,9 @@ if(PASSFORGE_BUILD_TESTS)
   # Test-only shaders and scenes shared by the tests of several rooms.
   add_library(passforge_test_support STATIC tests/support/test_shaders.cpp)
   target_include_directories(passforge_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(passforge_test_support PUBLIC pf_scene)
+  # Test code may call libOpenImageIO itself (reading files back, foreign files); test
+  # executables link with --as-needed (cmake/Testing.cmake), so only those that do load it.
+  target_link_libraries(passforge_test_support PUBLIC pf_scene PkgConfig::OIIO)
   target_compile_definitions(passforge_test_support PRIVATE
     PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}")
 endif()

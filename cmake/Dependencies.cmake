@@ -13,6 +13,14 @@ find_package(Threads REQUIRED)
 # OIIO's CMake config points at /usr/include/opencv4 (only present with
 # libopencv-dev) and OCIO's lives in /usr/share/cmake: pkg-config avoids both.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+# passforge itself links only libOpenImageIO_Util (TypeDesc, ParamValue, ustring, Strutil,
+# farmhash: 9 libraries). libOpenImageIO proper brings 258 more (FFmpeg, OpenCV, DCMTK, ...),
+# ~0.2-0.6 s of dynamic loading per process: only the module src/io/oiio_module links it
+# (PkgConfig::OIIO), loaded when needed (src/io/oiio_loader.h), and test code that calls it.
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util HINTS ${OIIO_LIBRARY_DIRS} REQUIRED)
+add_library(passforge_oiio_util INTERFACE)
+target_include_directories(passforge_oiio_util INTERFACE ${OIIO_INCLUDE_DIRS})
+target_link_libraries(passforge_oiio_util INTERFACE ${OIIO_UTIL_LIBRARY})
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 # libdeflate inflates EXR ZIP chunks ~2.3x faster than zlib (src/io/exr_core_scanlines.cpp).
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
@@ -22,4 +30,4 @@ add_library(passforge::deps ALIAS passforge_deps)
 target_link_libraries(passforge_deps INTERFACE
   embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
   nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads
-  PkgConfig::OIIO PkgConfig::OCIO PkgConfig::DEFLATE)
+  passforge_oiio_util PkgConfig::OCIO PkgConfig::DEFLATE ${CMAKE_DL_LIBS})

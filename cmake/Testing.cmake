@@ -21,6 +21,8 @@ function(pf_add_test name)
   target_link_libraries(${name} PRIVATE ${arg_LINKS} passforge_test_support GTest::gtest
     GTest::gmock GTest::gtest_main)
   pf_sanitized_test_options(${name})
+  # Only the tests that call libOpenImageIO themselves load it (passforge_test_support).
+  target_link_options(${name} PRIVATE -Wl,--as-needed)
   # Test code compiles at -O1 in Release: about a third less compile time than -O3 for the
   # gtest-heavy sources, while the rooms they test keep the release optimization.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)

@@ -155,6 +155,12 @@ if(TARGET cli_test)
   add_dependencies(cli_test passforge)
 endif()
 
+# libOpenImageIO is loaded only when a command needs it (docs/cli.md).
+add_test(NAME openimageio_loaded_on_demand
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/openimageio_on_demand.sh $<TARGET_FILE:passforge>
+          ${CMAKE_BINARY_DIR}/test-out/oiio-on-demand
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 # The regression suite: example renders against committed references (docs/diff.md).
 add_subdirectory(regression)
 
@@ -213,7 +219,7 @@ set_tests_properties(blender_reads_every_pass PROPERTIES LABELS blender SKIP_RET
 # glTF from a real client (docs/scene-format.md "glTF"): Blender 3.4 exports, passforge
 # renders. Skipped (exit 77) when blender is not installed.
 add_executable(gltf_blender_check gltf/gltf_blender_check.cpp)
-target_link_libraries(gltf_blender_check PRIVATE pf_scene)
+target_link_libraries(gltf_blender_check PRIVATE pf_scene PkgConfig::OIIO)
 foreach(mode cornell scene)
   add_test(NAME gltf_blender_${mode}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf/blender_gltf_test.sh ${mode}

@@ -1,8 +1,6 @@
 // `passforge sheet`: lays out one labeled thumbnail per layer of an EXR.
 #include "comp/contact_sheet.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -26,6 +24,7 @@
 #include "io/exr_window_read.h"
 #include "io/id_palette.h"
 #include "io/layer_class.h"
+#include "io/oiio_loader.h"
 
 namespace pf {
 namespace {
@@ -210,25 +209,29 @@ void finishTile(LayerTile& tile, const ColorConversion& displayView) {
   tile.caption = fmt::format("{} | {}", toString(tile.layer->passClass), detail);
 }
 
-// Draws text with the first font OIIO can load; false when none can.
+// Draws text into an RGBA float canvas with the first font OIIO can load; false when none can.
 class Labeler {
  public:
-  bool draw(OIIO::ImageBuf& canvas, int x, int y, std::string text, int size, int maxWidth,
+  Labeler(std::vector<float>& canvas, int width, int height)
+      : canvas_(canvas), width_(width), height_(height) {}
+
+  bool draw(int x, int y, std::string text, int size, int maxWidth,
             const std::array<float, 4>& color) {
+    const oiio::Library& library = oiioLibrary();
     for (size_t f = font_; f < kFonts.size(); ++f) {
       // Shorten until it fits the cell.
       std::string shown = text;
-      OIIO::ROI box = OIIO::ImageBufAlgo::text_size(shown, size, kFonts[f]);
-      if (!box.defined()) continue;
-      while (box.width() > maxWidth && shown.size() > 4) {
+      int shownWidth = library.textWidth(shown, size, kFonts[f]);
+      if (shownWidth < 0) continue;
+      while (shownWidth > maxWidth && shown.size() > 4) {
         shown = shown.substr(0, shown.size() - 4) + "...";
-        box = OIIO::ImageBufAlgo::text_size(shown, size, kFonts[f]);
+        shownWidth = library.textWidth(shown, size, kFonts[f]);
       }
-      if (OIIO::ImageBufAlgo::render_text(canvas, x, y, shown, size, kFonts[f], color)) {
+      if (library.drawText(canvas_.data(), width_, height_, x, y, shown, size, kFonts[f],
+                           color.data())) {
         font_ = f;
         return true;
       }
-      canvas.geterror();  // clear, try the next font
     }
     font_ = kFonts.size();
     return false;
@@ -238,6 +241,8 @@ class Labeler {
   // DejaVu comes with Debian's fonts-dejavu-core; "" lets OIIO pick a system font.
   static inline const std::vector<std::string> kFonts = {
       "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", ""};
+  std::vector<float>& canvas_;
+  int width_, height_;
   size_t font_ = 0;
 };
 
@@ -339,22 +344,20 @@ SheetReport runSheet(const SheetOptions& options) {
                   &canvas[(size_t(y0 + y) * width + x0) * 4]);
   }
 
-  OIIO::ImageBuf buf(OIIO::ImageSpec(width, height, 4, OIIO::TypeFloat), canvas.data());
-  Labeler labeler;
+  Labeler labeler(canvas, width, height);
   const PartInfo& first = file->parts()[0];
   std::string title = fmt::format("{}  |  {}x{} data window of {}x{}  |  {} layers",
                                   std::filesystem::path(options.input).filename().string(),
                                   first.dataWindow.width(), first.dataWindow.height(),
                                   first.displayWindow.width(), first.displayWindow.height(), count);
-  bool labeled =
-      labeler.draw(buf, kMargin, 24, title, 17, width - 2 * kMargin, {1.f, 1.f, 1.f, 1.f});
+  bool labeled = labeler.draw(kMargin, 24, title, 17, width - 2 * kMargin, {1.f, 1.f, 1.f, 1.f});
   for (int i = 0; labeled && i < count; ++i) {
     const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
     const int y0 = kHeader + (i / columns) * (cellHeight + kGap) + tiles[i].thumbnail->height();
-    labeled = labeler.draw(buf, x0, y0 + 17, layerLabel(*tiles[i].layer), kNameSize, cellWidth,
-                           {1.f, 1.f, 1.f, 1.f}) &&
-              labeler.draw(buf, x0, y0 + 33, tiles[i].caption, kTextSize, cellWidth,
-                           {0.7f, 0.7f, 0.7f, 1.f});
+    labeled =
+        labeler.draw(x0, y0 + 17, layerLabel(*tiles[i].layer), kNameSize, cellWidth,
+                     {1.f, 1.f, 1.f, 1.f}) &&
+        labeler.draw(x0, y0 + 33, tiles[i].caption, kTextSize, cellWidth, {0.7f, 0.7f, 0.7f, 1.f});
   }
 
   QuantizeOptions quantize;

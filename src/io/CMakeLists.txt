@@ -18,12 +18,35 @@ pf_add_room(io ROOMS core SOURCES
   texture_cache.cpp
   exr_strip_writer.cpp
   attribute_value.cpp
+  oiio_loader.cpp
   exr_core/exr_core_scanlines.cpp
   exr_core/exr_core_error.cpp
   exr_core/zip_bytes.cpp
   exr_core/exr_core_strip_sink.cpp
   exr_core/exr_core_attributes.cpp
 )
+# Everything passforge asks of libOpenImageIO proper, in a module loaded on first use
+# (io/oiio_module/oiio_library.h says why). It links nothing of passforge: only standard and
+# OpenImageIO types cross into it, and (outside sanitizer builds, whose runtime the executable
+# provides) the link fails on any symbol it would expect from the process.
+add_library(passforge_oiio MODULE
+  oiio_module/image_files.cpp
+  oiio_module/textures.cpp
+  oiio_module/text.cpp
+  oiio_module/library.cpp
+)
+target_include_directories(passforge_oiio PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(passforge_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(passforge_oiio PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+if(NOT PASSFORGE_SANITIZE)
+  target_link_options(passforge_oiio PRIVATE -Wl,-z,defs)
+endif()
+# Whatever links pf_io gets the module built; the loader knows where the build put it.
+add_dependencies(pf_io passforge_oiio)
+set_source_files_properties(oiio_loader.cpp PROPERTIES
+  COMPILE_DEFINITIONS PASSFORGE_OIIO_MODULE_PATH="$<TARGET_FILE:passforge_oiio>")
+
 # The bundled OCIO config is found beside the sources when passforge is not installed.
 set_source_files_properties(color_manager.cpp PROPERTIES
   COMPILE_DEFINITIONS PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -11,6 +10,7 @@
 
 #include "core/atomic_output.h"
 #include "core/error.h"
+#include "io/oiio_loader.h"
 
 namespace fs = std::filesystem;
 
@@ -95,16 +95,24 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   const int channels = jpeg ? 3 : image.channels;
 
   // The writer is chosen from the real name; the data goes to a hidden temp name beside it.
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw RuntimeError(fmt::format("'{}': {}", path, OIIO::geterror()));
+  std::string error;
+  std::unique_ptr<oiio::ImageWriter> out = oiioLibrary().createWriter(path, error);
+  if (!out) throw RuntimeError(fmt::format("'{}': {}", path, error));
   AtomicOutput output(path);  // checks the destination before anything is written
 
   const OIIO::TypeDesc format = image.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
-  OIIO::ImageSpec spec(image.width, image.height, channels, format);
-  spec.attribute("Software", "passforge " PASSFORGE_VERSION);
-  if (jpeg) spec.attribute("Compression", "jpeg:95");
+  oiio::ImageLayout layout;
+  layout.width = layout.fullWidth = image.width;
+  layout.height = layout.fullHeight = image.height;
+  layout.format = format;
+  // OIIO's default names: Y for one channel, else R, G, B, A.
+  for (int c = 0; c < channels; ++c)
+    layout.channelNames.push_back(channels == 1 ? "Y" : std::string(1, "RGBA"[c]));
+  if (channels == 4) layout.alphaChannel = 3;
+  layout.attributes.attribute("Software", "passforge " PASSFORGE_VERSION);
+  if (jpeg) layout.attributes.attribute("Compression", "jpeg:95");
   // Values are written exactly as given: stop OIIO from un-premultiplying PNG RGBA.
-  if (channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
+  if (channels == 4) layout.attributes.attribute("oiio:UnassociatedAlpha", 1);
 
   // OIIO converts between integer types by rescaling, so hand it the exact type.
   std::vector<uint8_t> bytes;
@@ -113,15 +121,15 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
     bytes.assign(image.values.begin(), image.values.end());
     data = bytes.data();
   }
-  const OIIO::stride_t xstride = static_cast<OIIO::stride_t>(image.channels) * format.size();
+  const std::ptrdiff_t xstride = static_cast<std::ptrdiff_t>(image.channels) * format.size();
 
-  const bool ok =
-      out->open(output.tempPath(), spec) && out->write_image(format, data, xstride) && out->close();
+  const bool ok = out->open(output.tempPath(), {layout}) &&
+                  out->writeImage(format, data, xstride) && out->close();
   if (!ok) {
-    const std::string error = out->geterror();
+    const std::string why = out->error();
     out.reset();
     output.discard();
-    throw RuntimeError(fmt::format("cannot write '{}': {}", path, error));
+    throw RuntimeError(fmt::format("cannot write '{}': {}", path, why));
   }
   out.reset();
   output.commit();

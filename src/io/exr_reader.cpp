@@ -3,7 +3,6 @@
 // ExrCoreScanlines). Layout rules: docs/exr-layout.md.
 #include "io/exr_reader.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -21,6 +20,7 @@
 #include "io/exr_window_read.h"
 #include "io/exr_yc_file.h"
 #include "io/layer_class.h"
+#include "io/oiio_loader.h"
 
 namespace pf {
 namespace {
@@ -41,10 +41,10 @@ bool isHeaderAttribute(const std::string& name) {
   return name.rfind("oiio:", 0) != 0 && name != "compression";
 }
 
-ImageMetadata readMetadata(const OIIO::ImageSpec& spec,
+ImageMetadata readMetadata(const OIIO::ParamValueList& attributes,
                            std::map<std::string, AttributeText>& other) {
   ImageMetadata meta;
-  for (const OIIO::ParamValue& param : spec.extra_attribs) {
+  for (const OIIO::ParamValue& param : attributes) {
     std::string name = exrAttributeName(param.name().string());
     if (!isHeaderAttribute(name)) continue;
     const OIIO::TypeDesc type = param.type();
@@ -110,13 +110,16 @@ size_t indexIn(const std::vector<std::string>& names, const std::string& name) {
   return size_t(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
-std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
-  auto in = OIIO::ImageInput::create("openexr");
-  if (!in) throw RuntimeError(fmt::format("cannot open EXR '{}': {}", path, OIIO::geterror()));
-  OIIO::ImageSpec spec;
-  if (!in->open(path, spec))
-    throw RuntimeError(fmt::format("cannot open EXR '{}': {}", path, in->geterror()));
+std::unique_ptr<oiio::ImageReader> openInput(const std::string& path) {
+  std::string error;
+  std::unique_ptr<oiio::ImageReader> in = oiioLibrary().openReader(path, "openexr", error);
+  if (!in) throw RuntimeError(fmt::format("cannot open EXR '{}': {}", path, error));
   return in;
+}
+
+// A string attribute as ImageSpec::get_string_attribute finds it (any case, strings only).
+std::string stringAttribute(const OIIO::ParamValueList& attributes, const char* name) {
+  return attributes.get_string(name, "", /*casesensitive=*/false, /*convert=*/false);
 }
 
 // The channels of a part and what readChannels needs beyond PartInfo.
@@ -129,9 +132,8 @@ struct PartLayout {
 
 class ExrFileImpl final : public ExrFile {
  public:
-  ExrFileImpl(std::string path, std::unique_ptr<OIIO::ImageInput> in)
-      : path_(std::move(path)),
-        core_(kExrCoreFastPath ? ExrCoreScanlines::open(path_) : nullptr) {
+  ExrFileImpl(std::string path, std::unique_ptr<oiio::ImageReader> in)
+      : path_(std::move(path)), core_(kExrCoreFastPath ? ExrCoreScanlines::open(path_) : nullptr) {
     if (kExrCoreFastPath && !core_)
       noteFallback("all parts: OpenEXRCore cannot parse the header");
     readParts(*in);
@@ -175,15 +177,15 @@ class ExrFileImpl final : public ExrFile {
   }
 
  private:
-  void readParts(OIIO::ImageInput& in);
+  void readParts(oiio::ImageReader& in);
   void buildLayers();
   // Reads rows [y0, y1) of channels [chBegin, chEnd) of one part into `buffer`.
-  void readPartRows(OIIO::ImageInput& in, int part, int chBegin, int chEnd, int y0, int y1,
+  void readPartRows(oiio::ImageReader& in, int part, int chBegin, int chEnd, int y0, int y1,
                     std::vector<float>& buffer) const;
 
   // One ImageInput per concurrent readChannels call: OIIO serializes calls on one input.
-  std::unique_ptr<OIIO::ImageInput> takeInput() const;
-  void returnInput(std::unique_ptr<OIIO::ImageInput> in) const;
+  std::unique_ptr<oiio::ImageReader> takeInput() const;
+  void returnInput(std::unique_ptr<oiio::ImageReader> in) const;
   void noteFallback(const std::string& note) const {
     std::lock_guard<std::mutex> lock(notesMutex_);
     notes_.insert(note);
@@ -197,38 +199,37 @@ class ExrFileImpl final : public ExrFile {
   std::vector<std::string> views_;
   std::string defaultView_;
   mutable std::mutex inputsMutex_;
-  mutable std::vector<std::unique_ptr<OIIO::ImageInput>> idleInputs_;
+  mutable std::vector<std::unique_ptr<oiio::ImageReader>> idleInputs_;
   mutable std::mutex notesMutex_;
   mutable std::set<std::string> notes_;  // sorted and once each, whichever thread saw it first
 };
 
-void ExrFileImpl::readParts(OIIO::ImageInput& in) {
-  const int expected = std::max(1, in.spec().get_int_attribute("oiio:subimages", 1));
+void ExrFileImpl::readParts(oiio::ImageReader& in) {
+  const int expected = in.subimageCount();
   for (int s = 0; s < expected; ++s) {
-    if (!in.seek_subimage(s, 0))
-      throw RuntimeError(
-          fmt::format("cannot read part {} of EXR '{}': {}", s, path_, in.geterror()));
-    const OIIO::ImageSpec& spec = in.spec();
+    oiio::ImageLayout spec;
+    if (!in.seek(s, spec))
+      throw RuntimeError(fmt::format("cannot read part {} of EXR '{}': {}", s, path_, in.error()));
     if (spec.deep)
       throw RuntimeError(
           fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, s));
     PartInfo part;
-    part.name = spec.get_string_attribute("name");
-    part.view = spec.get_string_attribute("view");
-    part.compression = spec.get_string_attribute("compression");
+    part.name = stringAttribute(spec.attributes, "name");
+    part.view = stringAttribute(spec.attributes, "view");
+    part.compression = stringAttribute(spec.attributes, "compression");
     part.dataWindow = Box2i::fromOriginSize(spec.x, spec.y, spec.width, spec.height);
     part.displayWindow =
-        Box2i::fromOriginSize(spec.full_x, spec.full_y, spec.full_width, spec.full_height);
-    part.tiled = spec.tile_width > 0;
-    part.metadata = readMetadata(spec, part.otherAttributes);
+        Box2i::fromOriginSize(spec.fullX, spec.fullY, spec.fullWidth, spec.fullHeight);
+    part.tiled = spec.tileWidth > 0;
+    part.metadata = readMetadata(spec.attributes, part.otherAttributes);
     parts_.push_back(std::move(part));
 
     PartLayout layout;
-    layout.tileHeight = spec.tile_width > 0 ? spec.tile_height : 0;
-    for (int c = 0; c < spec.nchannels; ++c) {
-      layout.channelNames.push_back(spec.channelnames[c]);
+    layout.tileHeight = spec.tileWidth > 0 ? spec.tileHeight : 0;
+    for (int c = 0; c < int(spec.channelNames.size()); ++c) {
+      layout.channelNames.push_back(spec.channelNames[c]);
       // Non-float EXR types (uint ids) are read as float like everything else.
-      layout.channelTypes.push_back(spec.channelformat(c) == OIIO::TypeHalf ? PixelType::Half
+      layout.channelTypes.push_back(spec.channelFormat(c) == OIIO::TypeHalf ? PixelType::Half
                                                                             : PixelType::Float);
     }
     layouts_.push_back(std::move(layout));
@@ -372,7 +373,7 @@ void ExrFileImpl::buildLayers() {
   });
 }
 
-std::unique_ptr<OIIO::ImageInput> ExrFileImpl::takeInput() const {
+std::unique_ptr<oiio::ImageReader> ExrFileImpl::takeInput() const {
   {
     std::lock_guard<std::mutex> lock(inputsMutex_);
     if (!idleInputs_.empty()) {
@@ -384,12 +385,12 @@ std::unique_ptr<OIIO::ImageInput> ExrFileImpl::takeInput() const {
   return openInput(path_);  // all busy: open another one, outside the lock
 }
 
-void ExrFileImpl::returnInput(std::unique_ptr<OIIO::ImageInput> in) const {
+void ExrFileImpl::returnInput(std::unique_ptr<oiio::ImageReader> in) const {
   std::lock_guard<std::mutex> lock(inputsMutex_);
   idleInputs_.push_back(std::move(in));
 }
 
-void ExrFileImpl::readPartRows(OIIO::ImageInput& in, int part, int chBegin, int chEnd, int y0,
+void ExrFileImpl::readPartRows(oiio::ImageReader& in, int part, int chBegin, int chEnd, int y0,
                                int y1, std::vector<float>& buffer) const {
   const PartInfo& info = parts_[part];
   const size_t span = size_t(chEnd - chBegin);
@@ -398,24 +399,23 @@ void ExrFileImpl::readPartRows(OIIO::ImageInput& in, int part, int chBegin, int 
   bool ok = true;
   if (tileHeight == 0) {
     buffer.resize(rowValues * size_t(y1 - y0));
-    ok = in.read_scanlines(part, 0, info.dataWindow.minY + y0, info.dataWindow.minY + y1, 0,
-                           chBegin, chEnd, OIIO::TypeFloat, buffer.data());
+    ok = in.readScanlines(part, info.dataWindow.minY + y0, info.dataWindow.minY + y1, chBegin,
+                          chEnd, buffer.data());
   } else {
     // Tiles must be read whole: cover [y0, y1) with tile rows, then drop the extra rows.
     const int t0 = y0 / tileHeight * tileHeight;
     const int t1 =
         std::min((y1 + tileHeight - 1) / tileHeight * tileHeight, info.dataWindow.height());
     std::vector<float> tiles(rowValues * size_t(t1 - t0));
-    ok = in.read_tiles(part, 0, info.dataWindow.minX, info.dataWindow.maxX,
-                       info.dataWindow.minY + t0, info.dataWindow.minY + t1, 0, 1, chBegin, chEnd,
-                       OIIO::TypeFloat, tiles.data());
+    ok = in.readTiles(part, info.dataWindow.minX, info.dataWindow.maxX, info.dataWindow.minY + t0,
+                      info.dataWindow.minY + t1, chBegin, chEnd, tiles.data());
     if (ok) {
       auto first = tiles.begin() + std::ptrdiff_t(rowValues * size_t(y0 - t0));
       buffer.assign(first, first + std::ptrdiff_t(rowValues * size_t(y1 - y0)));
     }
   }
-  if (!ok || in.has_error()) {
-    std::string error = in.geterror();
+  if (!ok || in.hasError()) {
+    std::string error = in.error();
     throw RuntimeError(fmt::format("cannot read pixels of EXR '{}' (part {}, rows {}-{}): {}",
                                    path_, part, y0, y1,
                                    error.empty() ? "unknown OpenImageIO error" : error));
@@ -454,7 +454,7 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
   out.assign(pixels * n, 0.f);
   if (pixels == 0) return;
 
-  std::unique_ptr<OIIO::ImageInput> in;  // taken only for parts the fast path does not read
+  std::unique_ptr<oiio::ImageReader> in;  // taken only for parts the fast path does not read
   std::vector<float> buffer;
   for (const auto& [part, slots] : slotsByPart) {
     if (core_) {

@@ -1,7 +1,6 @@
 // ExrStripWriter: strips to a temporary EXR through OpenEXRCore or OIIO, renamed on commit.
 #include "io/exr_strip_writer.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include <memory>
@@ -12,6 +11,7 @@
 #include "io/chromaticities.h"
 #include "io/exr_core/exr_core_strip_sink.h"
 #include "io/exr_core/fast_path.h"
+#include "io/oiio_loader.h"
 #include "io/oiio_windows.h"
 
 namespace pf {
@@ -22,7 +22,7 @@ struct ExrStripWriter::Impl {
   std::string tempPath;
   // One of the two: OpenEXRCore + libdeflate for none/zip/zips, OIIO for the rest.
   std::unique_ptr<ExrCoreStripSink> core;
-  std::unique_ptr<OIIO::ImageOutput> out;
+  std::unique_ptr<oiio::ImageWriter> out;
   int dataY = 0;
   int height = 0;
   int nextRow = 0;
@@ -30,7 +30,7 @@ struct ExrStripWriter::Impl {
   std::string fallbackReason;
 
   [[noreturn]] void fail(const std::string& what) {
-    std::string error = out ? out->geterror() : OIIO::geterror();
+    std::string error = out ? out->error() : "";
     throw RuntimeError(
         fmt::format("cannot write EXR '{}': {}{}", path, what, error.empty() ? "" : ": " + error));
   }
@@ -48,35 +48,35 @@ struct ExrStripWriter::Impl {
 };
 
 void ExrStripWriter::Impl::openOiio(const ExrStripSpec& s) {
-  OIIO::ImageSpec spec;
-  setOiioWindows(spec, s.dataWindow, s.displayWindow);
-  spec.alpha_channel = -1;
-  spec.z_channel = -1;
+  oiio::ImageLayout layout;
+  setOiioWindows(layout, s.dataWindow, s.displayWindow);
   bool anyFloat = false;
   for (size_t c = 0; c < s.channelNames.size(); ++c) {
     bool isFloat = s.channelTypes[c] == PixelType::Float;
     anyFloat |= isFloat;
-    if (s.channelNames[c] == "A") spec.alpha_channel = int(c);
-    spec.channelnames.push_back(s.channelNames[c]);
-    spec.channelformats.push_back(isFloat ? OIIO::TypeFloat : OIIO::TypeHalf);
+    if (s.channelNames[c] == "A") layout.alphaChannel = int(c);
+    layout.channelNames.push_back(s.channelNames[c]);
+    layout.channelFormats.push_back(isFloat ? OIIO::TypeFloat : OIIO::TypeHalf);
   }
-  spec.nchannels = int(spec.channelnames.size());
-  spec.format = anyFloat ? OIIO::TypeFloat : OIIO::TypeHalf;
+  layout.format = anyFloat ? OIIO::TypeFloat : OIIO::TypeHalf;
   for (const auto& [name, attribute] : s.otherAttributes)
-    spec.extra_attribs.add_or_replace(toParamValue(name, attribute));
-  for (const auto& [name, value] : s.metadata.strings) spec.attribute(name, value);
-  for (const auto& [name, value] : s.metadata.ints) spec.attribute(name, value);
-  for (const auto& [name, value] : s.metadata.floats) spec.attribute(name, value);
+    layout.extraAttributes.add_or_replace(toParamValue(name, attribute));
+  OIIO::ParamValueList& set = layout.attributes;
+  for (const auto& [name, value] : s.metadata.strings) set.attribute(name, value);
+  for (const auto& [name, value] : s.metadata.ints) set.attribute(name, value);
+  for (const auto& [name, value] : s.metadata.floats) set.attribute(name, value);
   for (const auto& [name, value] : s.metadata.matrices)
-    spec.attribute(name, OIIO::TypeMatrix44, value.getValue());
+    set.attribute(name, OIIO::TypeMatrix44, value.getValue());
   for (const auto& [name, value] : s.metadata.rationals)
-    spec.attribute(name, OIIO::TypeRational, value.data());
-  spec.attribute("compression", s.compression);
+    set.attribute(name, OIIO::TypeRational, value.data());
+  set.attribute("compression", s.compression);
 
-  out = OIIO::ImageOutput::create("openexr");
-  if (!out) fail("no OpenEXR writer");
-  if (!out->open(tempPath, spec)) {
-    std::string error = out->geterror();
+  std::string error;
+  out = oiioLibrary().createWriter("openexr", error);
+  if (!out)
+    throw RuntimeError(fmt::format("cannot write EXR '{}': no OpenEXR writer: {}", path, error));
+  if (!out->open(tempPath, {layout})) {
+    error = out->error();
     out.reset();
     discard();
     throw RuntimeError(fmt::format("cannot write EXR '{}': {}", path, error));
@@ -145,7 +145,7 @@ void ExrStripWriter::writeRows(int y0, int y1, const float* pixels) {
                                    impl.path, y0, y1, impl.nextRow));
   if (impl.core)
     impl.core->writeRows(y0, y1, pixels);
-  else if (!impl.out->write_scanlines(impl.dataY + y0, impl.dataY + y1, 0, OIIO::TypeFloat, pixels))
+  else if (!impl.out->writeScanlines(impl.dataY + y0, impl.dataY + y1, OIIO::TypeFloat, pixels))
     impl.fail(fmt::format("rows {}-{}", y0, y1));
   impl.nextRow = y1;
 }
@@ -159,7 +159,7 @@ void ExrStripWriter::commit() {
     impl.core->finish();  // on failure the destructor removes the temporary file
     impl.core.reset();
   } else {
-    if (!impl.out->close() || impl.out->has_error()) impl.fail("closing");
+    if (!impl.out->close() || impl.out->hasError()) impl.fail("closing");
     impl.out.reset();
   }
   impl.output->commit();  // on failure it removes the temporary file

@@ -2,7 +2,6 @@
 // The layout rules are documented in docs/exr-layout.md.
 #include "io/exr_writer.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
@@ -20,6 +19,7 @@
 #include "io/chromaticities.h"
 #include "io/exr_strip_writer.h"
 #include "io/exr_writer_internal.h"
+#include "io/oiio_loader.h"
 #include "io/oiio_windows.h"
 
 namespace pf {
@@ -175,13 +175,11 @@ std::optional<Chromaticities> partChromaticities(const std::vector<PartPlan>& pl
   return own;
 }
 
-OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
-                         const std::optional<Chromaticities>& primaries,
-                         const std::string& passes) {
-  OIIO::ImageSpec spec;
-  setOiioWindows(spec, image.dataWindow, image.displayWindow);
-  spec.alpha_channel = -1;
-  spec.z_channel = -1;
+oiio::ImageLayout partLayout(const RenderImage& image, const PartPlan& part,
+                             const std::optional<Chromaticities>& primaries,
+                             const std::string& passes) {
+  oiio::ImageLayout layout;
+  setOiioWindows(layout, image.dataWindow, image.displayWindow);
 
   bool anyFloat = false;
   for (const ImageLayer* layer : part.layers) {
@@ -189,31 +187,31 @@ OIIO::ImageSpec partSpec(const RenderImage& image, const PartPlan& part,
     anyFloat |= isFloat;
     for (size_t c = 0; c < layer->channels.size(); ++c) {
       if (layer->passClass == PassClass::Beauty && layer->channels[c] == "A")
-        spec.alpha_channel = int(spec.channelnames.size());
-      spec.channelnames.push_back(layer->exrChannelName(c));
-      spec.channelformats.push_back(isFloat ? OIIO::TypeFloat : OIIO::TypeHalf);
+        layout.alphaChannel = int(layout.channelNames.size());
+      layout.channelNames.push_back(layer->exrChannelName(c));
+      layout.channelFormats.push_back(isFloat ? OIIO::TypeFloat : OIIO::TypeHalf);
     }
   }
-  spec.nchannels = int(spec.channelnames.size());
-  spec.format = anyFloat ? OIIO::TypeFloat : OIIO::TypeHalf;
+  layout.format = anyFloat ? OIIO::TypeFloat : OIIO::TypeHalf;
 
   const ImageMetadata& meta = image.metadata;
-  for (const auto& [name, value] : meta.strings) spec.attribute(name, value);
-  for (const auto& [name, value] : meta.ints) spec.attribute(name, value);
-  for (const auto& [name, value] : meta.floats) spec.attribute(name, value);
+  OIIO::ParamValueList& set = layout.attributes;
+  for (const auto& [name, value] : meta.strings) set.attribute(name, value);
+  for (const auto& [name, value] : meta.ints) set.attribute(name, value);
+  for (const auto& [name, value] : meta.floats) set.attribute(name, value);
   for (const auto& [name, value] : meta.matrices)
-    spec.attribute(name, OIIO::TypeMatrix44, value.getValue());
+    set.attribute(name, OIIO::TypeMatrix44, value.getValue());
   for (const auto& [name, value] : meta.rationals)
-    spec.attribute(name, OIIO::TypeRational, value.data());
+    set.attribute(name, OIIO::TypeRational, value.data());
   // The writer's own attributes win over same-named caller metadata.
-  spec.attribute("passforge/passes", passes);
-  if (!part.colorInteropId.empty()) spec.attribute("colorInteropID", part.colorInteropId);
+  set.attribute("passforge/passes", passes);
+  if (!part.colorInteropId.empty()) set.attribute("colorInteropID", part.colorInteropId);
   // The same primaries for readers that predate colorInteropID; none for data parts.
   if (primaries)
-    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), primaries->data());
-  if (!part.name.empty()) spec.attribute("name", part.name);
-  spec.attribute("compression", part.compression);
-  return spec;
+    set.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), primaries->data());
+  if (!part.name.empty()) set.attribute("name", part.name);
+  set.attribute("compression", part.compression);
+  return layout;
 }
 
 // Interleaves the part's layers for rows [y0, y1) of the data window.
@@ -239,31 +237,32 @@ std::string writeParts(const std::string& tempPath, const RenderImage& image,
                        const std::vector<PartPlan>& plans,
                        const detail::ExrPartWrittenHook& afterPart) {
   const std::string passes = passesJson(image);
-  std::vector<OIIO::ImageSpec> specs;
+  std::vector<oiio::ImageLayout> layouts;
   for (size_t p = 0; p < plans.size(); ++p)
-    specs.push_back(partSpec(image, plans[p], partChromaticities(plans, p), passes));
+    layouts.push_back(partLayout(image, plans[p], partChromaticities(plans, p), passes));
 
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out) return OIIO::geterror();
-  if (specs.size() > 1 && !out->supports("multiimage"))
+  std::string error;
+  std::unique_ptr<oiio::ImageWriter> out = oiioLibrary().createWriter("openexr", error);
+  if (!out) return error;
+  if (layouts.size() > 1 && !out->supportsMultiImage())
     return "this OpenImageIO cannot write multi-part OpenEXR";
 
   std::vector<float> strip;
   for (size_t p = 0; p < plans.size(); ++p) {
-    bool opened = p == 0 ? out->open(tempPath, int(specs.size()), specs.data())
-                         : out->open(tempPath, specs[p], OIIO::ImageOutput::AppendSubimage);
-    if (!opened) return out->geterror();
+    bool opened = p == 0 ? out->open(tempPath, layouts) : out->appendSubimage(tempPath, layouts[p]);
+    if (!opened) return out->error();
+    const int nchannels = int(layouts[p].channelNames.size());
     for (int y0 = 0; y0 < image.dataWindow.height(); y0 += kStripRows) {
       int y1 = std::min(y0 + kStripRows, image.dataWindow.height());
-      fillStrip(image, plans[p], specs[p].nchannels, y0, y1, strip);
-      if (!out->write_scanlines(image.dataWindow.minY + y0, image.dataWindow.minY + y1, 0,
-                                OIIO::TypeFloat, strip.data()))
-        return out->geterror();
+      fillStrip(image, plans[p], nchannels, y0, y1, strip);
+      if (!out->writeScanlines(image.dataWindow.minY + y0, image.dataWindow.minY + y1,
+                               OIIO::TypeFloat, strip.data()))
+        return out->error();
     }
     if (afterPart) afterPart(tempPath, int(p));
   }
-  if (!out->close()) return out->geterror();
-  if (out->has_error()) return out->geterror();
+  if (!out->close()) return out->error();
+  if (out->hasError()) return out->error();
   return "";
 }
 

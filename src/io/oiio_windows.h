@@ -1,21 +1,20 @@
-// Data and display windows into an OIIO ImageSpec, for both EXR writers.
+// Data and display windows into an OIIO image layout, for both EXR writers.
 #pragma once
 
-#include <OpenImageIO/imageio.h>
-
 #include "core/box2i.h"
+#include "io/oiio_module/oiio_library.h"
 
 namespace pf {
 
-inline void setOiioWindows(OIIO::ImageSpec& spec, const Box2i& data, const Box2i& display) {
-  spec.x = data.minX;
-  spec.y = data.minY;
-  spec.width = data.width();
-  spec.height = data.height();
-  spec.full_x = display.minX;
-  spec.full_y = display.minY;
-  spec.full_width = display.width();
-  spec.full_height = display.height();
+inline void setOiioWindows(oiio::ImageLayout& layout, const Box2i& data, const Box2i& display) {
+  layout.x = data.minX;
+  layout.y = data.minY;
+  layout.width = data.width();
+  layout.height = data.height();
+  layout.fullX = display.minX;
+  layout.fullY = display.minY;
+  layout.fullWidth = display.width();
+  layout.fullHeight = display.height();
 }
 
 }  // namespace pf

@@ -2,9 +2,6 @@
 #include "io/texture_cache.h"
 
 #include <OpenImageIO/hash.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/texture.h>
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -22,6 +19,7 @@
 #include "core/hash.h"
 #include "core/limits.h"
 #include "io/color_manager.h"
+#include "io/oiio_loader.h"
 
 namespace pf {
 namespace fs = std::filesystem;
@@ -43,32 +41,32 @@ bool equalsIgnoreCase(const std::string& a, const char* b) {
   return OIIO::Strutil::iequals(a, b);
 }
 
-OIIO::TextureOpt::Wrap toOiio(TextureWrap w) {
+oiio::TextureWrap toOiio(TextureWrap w) {
   switch (w) {
     case TextureWrap::Periodic:
-      return OIIO::TextureOpt::WrapPeriodic;
+      return oiio::TextureWrap::Periodic;
     case TextureWrap::Clamp:
-      return OIIO::TextureOpt::WrapClamp;
+      return oiio::TextureWrap::Clamp;
     case TextureWrap::Black:
-      return OIIO::TextureOpt::WrapBlack;
+      return oiio::TextureWrap::Black;
     case TextureWrap::Mirror:
-      return OIIO::TextureOpt::WrapMirror;
+      return oiio::TextureWrap::Mirror;
   }
-  return OIIO::TextureOpt::WrapPeriodic;
+  return oiio::TextureWrap::Periodic;
 }
 
-OIIO::TextureOpt::InterpMode toOiio(TextureFilter f) {
+oiio::TextureInterpolation toOiio(TextureFilter f) {
   switch (f) {
     case TextureFilter::SmartCubic:
-      return OIIO::TextureOpt::InterpSmartBicubic;
+      return oiio::TextureInterpolation::SmartBicubic;
     case TextureFilter::Bicubic:
-      return OIIO::TextureOpt::InterpBicubic;
+      return oiio::TextureInterpolation::Bicubic;
     case TextureFilter::Bilinear:
-      return OIIO::TextureOpt::InterpBilinear;
+      return oiio::TextureInterpolation::Bilinear;
     case TextureFilter::Closest:
-      return OIIO::TextureOpt::InterpClosest;
+      return oiio::TextureInterpolation::Closest;
   }
-  return OIIO::TextureOpt::InterpSmartBicubic;
+  return oiio::TextureInterpolation::SmartBicubic;
 }
 
 // Refuses, before anything is allocated, an image over the pixel limit or one whose
@@ -92,61 +90,58 @@ void checkTextureSize(const std::string& file, int width, int height, int channe
         double(maxBytes) / double(uint64_t(1) << 30), limitHint(Limit::ImageMemory)));
 }
 
-// The image as RGBA float (gray replicated, alpha 1 when absent).
-OIIO::ImageBuf toRgba(const OIIO::ImageBuf& src) {
-  const int n = src.nchannels();
-  std::vector<int> order;
-  if (n == 1)
-    order = {0, 0, 0, -1};
-  else if (n == 2)
-    order = {0, 0, 0, 1};
-  else if (n == 3)
-    order = {0, 1, 2, -1};
-  else
-    order = {0, 1, 2, 3};
-  const float values[4] = {0.f, 0.f, 0.f, 1.f};
-  const std::string names[4] = {"R", "G", "B", "A"};
-  OIIO::ImageBuf rgba = OIIO::ImageBufAlgo::channels(src, 4, order, values, names);
-  rgba.specmod().alpha_channel = 3;
-  return rgba;
-}
-
 }  // namespace
 
 struct TextureCache::Impl {
   struct Entry {
     std::string key;
     std::string source, space, cached;
-    OIIO::TextureSystem::TextureHandle* handle = nullptr;
+    void* handle = nullptr;                  // in `system`
     std::shared_ptr<const RgbImage> finest;  // read on the first finestLevelRgb()
   };
 
-  Impl(const ColorManager& c, fs::path dir) : color(c), cacheDir(std::move(dir)) {
-    system = OIIO::TextureSystem::create(/*shared=*/false);
-    system->attribute("gray_to_rgb", 1);  // one-channel data textures read as gray
-    system->attribute("automip", 0);      // our files are mip-mapped already
-  }
-  ~Impl() { OIIO::TextureSystem::destroy(system); }
+  Impl(const ColorManager& c, fs::path dir) : color(c), cacheDir(std::move(dir)) {}
 
-  // Writes `buf` as a tiled, mip-mapped EXR at `target` (via a temp file, so a
-  // crash or a concurrent render never leaves a half-written cache entry).
-  void writeTexture(const OIIO::ImageBuf& buf, const fs::path& target, bool half,
-                    const std::string& source) const {
-    OIIO::ImageSpec config;
-    config.tile_width = config.tile_height = 64;
-    if (half) config.set_format(OIIO::TypeDesc::HALF);
-    config.attribute("compression", "zip");
+  // The TextureSystem, made by the first acquire(): a scene without textures never loads
+  // OpenImageIO.
+  oiio::TextureSystem& textures() {
+    if (!system) system = oiioLibrary().createTextureSystem();
+    return *system;
+  }
+
+  // Reads `source`, converts it (unless `conversion` is null) and writes it as a tiled,
+  // mip-mapped EXR at `target` (via a temp file, so a crash or a concurrent render never
+  // leaves a half-written cache entry).
+  void prepare(const std::string& source, const ColorConversion* conversion,
+               const std::string& workingSpace, const fs::path& target) const {
     const size_t unique =
         std::hash<std::thread::id>()(std::this_thread::get_id()) ^ reinterpret_cast<size_t>(this);
     const fs::path temp =
         target.parent_path() /
         fmt::format("{}.{}-{:x}.tmp.exr", target.stem().string(), getpid(), unique);
-    if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, buf, temp.string(),
-                                          config)) {
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw RuntimeError(fmt::format("cannot write the texture cache file '{}' for '{}': {}",
-                                     target.string(), source, OIIO::geterror()));
+    oiio::TexturePreparation request;
+    request.source = source;
+    request.output = temp.string();
+    request.checkSize = [&](int width, int height, int channels) {
+      checkTextureSize(source, width, height, std::max(channels, 4));
+    };
+    if (conversion)
+      request.convert = [conversion](float* rgba, size_t pixels) {
+        conversion->apply(rgba, pixels);
+      };
+    request.workingSpace = workingSpace;
+    std::string error;
+    switch (oiioLibrary().prepareTexture(request, error)) {
+      case oiio::PrepareResult::Done:
+        break;
+      case oiio::PrepareResult::CannotRead:
+        throw InputError(fmt::format("cannot read texture '{}': {}", source, error));
+      case oiio::PrepareResult::CannotWrite: {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw RuntimeError(fmt::format("cannot write the texture cache file '{}' for '{}': {}",
+                                       target.string(), source, error));
+      }
     }
     std::error_code ec;
     fs::rename(temp, target, ec);
@@ -158,38 +153,9 @@ struct TextureCache::Impl {
     }
   }
 
-  // Reads `source`, converts it (unless `conversion` is null) and caches it.
-  void prepare(const std::string& source, const ColorConversion* conversion,
-               const std::string& workingSpace, const fs::path& target) const {
-    OIIO::ImageBuf src(source);
-    // The header first: the read below decodes the whole image (to float when converting).
-    const OIIO::ImageSpec& header = src.spec();
-    if (src.has_error())
-      throw InputError(fmt::format("cannot read texture '{}': {}", source, src.geterror()));
-    checkTextureSize(source, header.width, header.height, std::max(header.nchannels, 4));
-    if (!src.read(0, 0, true, conversion ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UNKNOWN))
-      throw InputError(fmt::format("cannot read texture '{}': {}", source, src.geterror()));
-    if (!conversion) {
-      writeTexture(src, target, false, source);
-      return;
-    }
-    OIIO::ImageBuf rgba = toRgba(src);
-    // Color spaces apply to unpremultiplied color.
-    OIIO::ImageBufAlgo::unpremult(rgba, rgba);
-    const OIIO::ROI roi = rgba.roi();
-    std::vector<float> pixels(roi.npixels() * 4);
-    rgba.get_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
-    conversion->apply(pixels.data(), roi.npixels());
-    rgba.set_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
-    OIIO::ImageBufAlgo::premult(rgba, rgba);
-    // For people inspecting the cache (OIIO's EXR reader reports any EXR as "Linear").
-    rgba.specmod().attribute("passforge/colorSpace", workingSpace);
-    writeTexture(rgba, target, true, source);
-  }
-
   const ColorManager& color;
   fs::path cacheDir;
-  OIIO::TextureSystem* system = nullptr;
+  std::unique_ptr<oiio::TextureSystem> system;
   std::mutex mutex;
   std::vector<Entry> entries;
 };
@@ -268,11 +234,11 @@ int TextureCache::acquire(const std::string& path, const std::string& colorSpace
   if (!fs::exists(cached))
     impl_->prepare(path, conversion ? conversion.get() : nullptr, color.workingSpace(), cached);
 
-  OIIO::TextureSystem::TextureHandle* handle =
-      impl_->system->get_texture_handle(OIIO::ustring(cached.string()));
-  if (!handle || !impl_->system->good(handle))
+  oiio::TextureSystem& textures = impl_->textures();
+  void* handle = textures.handle(cached.string());
+  if (!handle)
     throw RuntimeError(fmt::format("cannot open the texture cache file '{}' for '{}': {}",
-                                   cached.string(), path, impl_->system->geterror()));
+                                   cached.string(), path, textures.error()));
   Impl::Entry entry;
   entry.key = key;
   entry.source = path;
@@ -286,17 +252,11 @@ int TextureCache::acquire(const std::string& path, const std::string& colorSpace
 Color TextureCache::lookup(int handle, Vec2 st, const TextureLookupOptions& options, float dsdx,
                            float dtdx, float dsdy, float dtdy) const {
   const Impl::Entry& entry = impl_->entries[static_cast<size_t>(handle)];
-  OIIO::TextureOpt opt;
-  opt.swrap = opt.twrap = toOiio(options.wrap);
-  opt.interpmode = toOiio(options.filter);
-  opt.fill = 1.f;  // a missing alpha channel reads as opaque
   float result[4] = {0.f, 0.f, 0.f, 1.f};
-  OIIO::TextureSystem* ts = impl_->system;
-  if (!ts->texture(entry.handle, ts->get_perthread_info(), opt, st.x, st.y, dsdx, dtdx, dsdy, dtdy,
-                   4, result)) {
-    (void)ts->geterror();  // acquire() opened the file; keep the error queue empty
+  // acquire() made the system; a failed lookup (the file vanished) reads as black.
+  if (!impl_->system->lookup(entry.handle, toOiio(options.wrap), toOiio(options.filter), st.x, st.y,
+                             dsdx, dtdx, dsdy, dtdy, result))
     return Color(0.f, 0.f, 0.f, 1.f);
-  }
   return Color(result[0], result[1], result[2], result[3]);
 }
 
@@ -304,22 +264,22 @@ std::shared_ptr<const RgbImage> TextureCache::finestLevelRgb(int handle) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Impl::Entry& entry = impl_->entries.at(static_cast<size_t>(handle));
   if (entry.finest) return entry.finest;
-  auto in = OIIO::ImageInput::open(entry.cached);
-  if (!in)
+  std::string error;
+  std::unique_ptr<oiio::ImageReader> in = oiioLibrary().openReader(entry.cached, "", error);
+  oiio::ImageLayout finest;  // subimage 0, mip level 0
+  if (!in || !in->seek(0, finest))
     throw RuntimeError(fmt::format("cannot open the texture cache file '{}' for '{}': {}",
-                                   entry.cached, entry.source, OIIO::geterror()));
-  const OIIO::ImageSpec spec = in->spec(0, 0);  // subimage 0, mip level 0: the finest
-  checkTextureSize(entry.source, spec.width, spec.height, 3);
-  const int channels = std::min(spec.nchannels, 3);
+                                   entry.cached, entry.source, in ? in->error() : error));
+  checkTextureSize(entry.source, finest.width, finest.height, 3);
+  const int channels = std::min(int(finest.channelNames.size()), 3);
   auto image = std::make_shared<RgbImage>();
-  image->width = spec.width;
-  image->height = spec.height;
-  image->rgb.resize(size_t(spec.width) * size_t(spec.height) * 3);
+  image->width = finest.width;
+  image->height = finest.height;
+  image->rgb.resize(size_t(finest.width) * size_t(finest.height) * 3);
   // Channels [0, channels) land in the first `channels` floats of each texel.
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image->rgb.data(),
-                      3 * sizeof(float)))
+  if (!in->readImage(0, channels, image->rgb.data(), 3 * sizeof(float)))
     throw RuntimeError(fmt::format("cannot read the texture cache file '{}' for '{}': {}",
-                                   entry.cached, entry.source, in->geterror()));
+                                   entry.cached, entry.source, in->error()));
   if (channels < 3)  // gray (and gray + alpha): the gray in R, G and B
     for (size_t i = 0; i < image->rgb.size(); i += 3)
       image->rgb[i + 1] = image->rgb[i + 2] = image->rgb[i];

@@ -27,6 +27,8 @@
 
 #include <fmt/core.h>
 
+#include "io/oiio_loader.h"
+
 int pf_passforge_main(int argc, char** argv);  // src/cmd/main.cpp, renamed (passforge_main.cpp)
 
 namespace {
@@ -446,6 +448,9 @@ int main(int argc, char** argv) {
   }
   const std::string kindName = argv[1];
   const int count = argc > 2 ? std::atoi(argv[2]) : 240;
+  // passforge loads OpenImageIO on first use (io/oiio_loader.h): load it here, once, so the
+  // children inherit it instead of each spending ~0.5 s loading its 258 libraries.
+  pf::oiioLibrary();
   std::mt19937 rng(20240615u);  // fixed: the same cases every run
   Setup setup = makeKind(kindName, count, rng);
   const fs::path work =
