@@ -124,6 +124,10 @@ class MibAmbOcclusion final : public Shader {
     orthonormalBasis(hit.N, t, b);
     Probes p;
     const ShaderPattern2D pattern = ctx.pattern2D(nodeId(), SamplePurpose::Occlusion, n);
+    if (!labels_.any() && maxDistance <= 0.f) {
+      probeInBatches(ctx, pattern, t, b, spread, p);
+      return p;
+    }
     for (uint32_t i = 0; i < n; ++i) {
       const Vec2 u = pattern.at(i);
       Vec3 d = toWorld(cosineHemisphere(u), t, b, hit.N);
@@ -145,6 +149,38 @@ class MibAmbOcclusion final : public Shader {
       }
     }
     return p;
+  }
+
+  // The common case, any hit occluding fully: the probes of the point go to the scene in
+  // batches (traced as packets). Sums are taken in the same order as probe()'s loop.
+  void probeInBatches(ShadingContext& ctx, const ShaderPattern2D& pattern, const Vec3& t,
+                      const Vec3& b, float spread, Probes& p) const {
+    const SurfacePoint& hit = ctx.hit;
+    const bool wantEnv = mode_ == OutputMode::Environment;
+    const uint32_t n = static_cast<uint32_t>(samples_);
+    constexpr int kBatch = SceneServices::kAnyHitBatch;
+    Vec3 origins[kBatch], dirs[kBatch];
+    bool occluded[kBatch];
+    for (uint32_t first = 0; first < n; first += kBatch) {
+      int m = 0;
+      for (uint32_t i = first; i < std::min(n, first + kBatch); ++i) {
+        Vec3 d = toWorld(cosineHemisphere(pattern.at(i)), t, b, hit.N);
+        d = normalize(hit.N * (1.f - spread) + d * spread);
+        if (reflective_) d = reflect(hit.I, d);
+        if (dot(d, hit.Ng) < 0.f) continue;  // below the surface: not counted
+        dirs[m] = d;
+        origins[m] = ctx.spawnOrigin(d);
+        ++m;
+      }
+      ctx.scene().anyHits(origins, dirs, m, 0.f, 0.f, hit.time, RayKind::Occlusion, occluded);
+      p.counted += m;
+      for (int k = 0; k < m; ++k) {
+        if (occluded[k]) continue;
+        p.visible += 1.f;
+        p.bent += dirs[k];
+        if (wantEnv) p.env += ctx.scene().environment(ctx, dirs[k]);
+      }
+    }
   }
 
   // Whether an occluding hit lies along d within maxDistance (<= 0: any

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -203,6 +204,36 @@ bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, flo
   ray.flags = 0;
   rtcOccluded1(top_, &context, &ray);
   return ray.tfar < 0.f;
+}
+
+void EmbreeScene::occluded8(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
+                            float time, bool* hit) const {
+  if (n <= 0) return;
+  if (n > 8) throw std::logic_error("EmbreeScene::occluded8: more than 8 rays");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(32) int valid[8];
+  alignas(32) RTCRay8 rays;
+  const float far = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
+  for (int i = 0; i < 8; ++i) {
+    // Lanes past n repeat ray 0 but are masked off.
+    const int r = i < n ? i : 0;
+    valid[i] = i < n ? -1 : 0;
+    rays.org_x[i] = origins[r].x;
+    rays.org_y[i] = origins[r].y;
+    rays.org_z[i] = origins[r].z;
+    rays.dir_x[i] = dirs[r].x;
+    rays.dir_y[i] = dirs[r].y;
+    rays.dir_z[i] = dirs[r].z;
+    rays.tnear[i] = tnear;
+    rays.tfar[i] = far;
+    rays.time[i] = time;
+    rays.mask[i] = 0xffffffffu;
+    rays.id[i] = unsigned(i);
+    rays.flags[i] = 0;
+  }
+  rtcOccluded8(valid, top_, &context, &rays);
+  for (int i = 0; i < n; ++i) hit[i] = rays.tfar[i] < 0.f;
 }
 
 }  // namespace pf

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "scene/primitives.h"
@@ -119,6 +120,46 @@ TEST(EmbreeScene, AFlattenedInstanceFollowsNewTransforms) {
   EXPECT_NEAR(hit.t, 3.f, 1e-4f);
   ASSERT_TRUE(scene.intersect(origin, down, 0.f, 0.f, 1.f, hit));
   EXPECT_NEAR(hit.t, 1.f, 1e-4f);
+}
+
+// The packet path answers each ray as the single-ray path does, for every batch size, with
+// an instanced and a flattened mesh and rays that hit, miss, start past or stop short of it.
+TEST(EmbreeScene, PacketsOfUpTo8RaysAnswerAsSingleRays) {
+  const auto quad = quadGeometry();
+  const auto shared = quadGeometry();
+  EmbreeScene scene;
+  scene.addObject(*quad);
+  scene.addInstance(0, {placement()});
+  Mat4 lower;
+  lower.setTranslation(Vec3(0.f, -3.f, 0.f));
+  scene.addObject(*shared);
+  scene.addInstance(1, {lower});
+  scene.addInstance(1, {placement() * lower});
+  scene.commit();
+
+  Vec3 origins[8], dirs[8];
+  int hits = 0, rays = 0;
+  for (int round = 0; round < 64; ++round) {
+    for (int i = 0; i < 8; ++i) {
+      const float a = 0.37f * float(round * 8 + i);
+      origins[i] = Vec3(0.8f * std::sin(a), 5.f - 0.11f * float(i), 0.8f * std::cos(1.7f * a));
+      dirs[i] = normalize(Vec3(0.3f * std::cos(a), i % 3 == 0 ? 1.f : -1.f, 0.2f * std::sin(a)));
+    }
+    const float tfar = round % 4 == 0 ? 3.f : 0.f;  // some stop short of the lower quads
+    for (int n = 0; n <= 8; ++n) {
+      bool packet[8] = {};
+      scene.occluded8(origins, dirs, n, 0.f, tfar, 0.5f, packet);
+      for (int i = 0; i < n; ++i) {
+        const bool single = scene.occluded(origins[i], dirs[i], 0.f, tfar, 0.5f);
+        EXPECT_EQ(packet[i], single) << "round " << round << ", batch of " << n << ", ray " << i;
+        hits += single;
+        ++rays;
+      }
+    }
+  }
+  // Both answers occur, so the comparison means something.
+  EXPECT_GT(hits, rays / 10);
+  EXPECT_LT(hits, rays * 9 / 10);
 }
 
 }  // namespace

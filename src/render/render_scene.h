@@ -118,6 +118,8 @@ class RenderScene : public SceneServices {
   bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance, float time) const override;
   bool anyHit(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
               RayKind kind) const override;
+  void anyHits(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar, float time,
+               RayKind kind, bool* hit) const override;
   Color environment(const ShadingContext& ctx, const Vec3& dir,
                     const Shader* shader) const override;
   const std::vector<const Light*>& lights() const override { return lightViews_; }
