@@ -37,6 +37,7 @@ cases=(
   "CryptoAsset ball ball_left,ball_right"
   "CryptoAsset hero_asset hero"
 )
+blender_args=() checks=()
 for c in "${cases[@]}"; do
   read -r type name members <<<"$c"
   sets=()
@@ -44,17 +45,18 @@ for c in "${cases[@]}"; do
     if [[ ",$members," == *",$inst,"* ]]; then m=matte_white; else m=matte_black; fi
     sets+=(--set "instances.$inst.material=$m")
   done
-  matte=$out/matte-$type-$name.exr
-  "$passforge" render "$scene" -q "${sets[@]}" -o "$matte"
-  /usr/bin/python3 "$check" coverage "$out/crypto.exr" "$type" "$name" "$matte"
-  blended=$out/blender-$type-$name.exr
-  if ! blender -b --factory-startup --python "$here/blender_cryptomatte.py" -- \
-      "$out/crypto.exr" "$type" "$name" 64x48 "$blended" >"$out/blender-$type-$name.log" 2>&1; then
-    cat "$out/blender-$type-$name.log"
-    echo "FAIL: blender failed for $type $name"
-    exit 1
-  fi
-  grep -E "cryptomatte layer|unknown channel" "$out/blender-$type-$name.log" || true
-  /usr/bin/python3 "$check" blender "$blended" "$matte"
+  "$passforge" render "$scene" -q "${sets[@]}" -o "$out/matte-$type-$name.exr"
+  blender_args+=("$type" "$name" "$out/blender-$type-$name.exr")
+  checks+=("$type:$name")
 done
+# One Blender session for every case (a fresh node tree each): each start costs seconds.
+log=$out/blender.log
+if ! blender -b --factory-startup --python "$here/blender_cryptomatte.py" -- \
+    "$out/crypto.exr" 64x48 "${blender_args[@]}" >"$log" 2>&1; then
+  cat "$log"
+  echo "FAIL: blender failed"
+  exit 1
+fi
+grep -E "cryptomatte layer|unknown channel" "$log" || true
+/usr/bin/python3 "$check" cases "$out/crypto.exr" "$out" "${checks[@]}"
 echo "PASS"
