@@ -11,10 +11,16 @@ foreach(scene ${PF_EXAMPLE_SCENES})
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
-# passforge merge: each example at 2 and 5 tiles, merged, bit-identical to the whole render.
+# passforge merge: each example at 5 tiles, merged, bit-identical to the whole render. Five
+# bands (7, 7, 7, 7 and 8 of 36 rows) have a first, last and middle tiles and uneven heights,
+# everything two bands have; two tiles (an even split) stay for a still and a shot only.
 foreach(scene ${PF_EXAMPLE_SCENES})
   get_filename_component(name ${scene} NAME_WE)
-  foreach(tiles 2 5)
+  set(tile_counts 5)
+  if(name STREQUAL "cornell" OR name STREQUAL "turntable")
+    set(tile_counts 2 5)
+  endif()
+  foreach(tiles ${tile_counts})
     add_test(NAME merge_identity_${name}_${tiles}_tiles
       COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSCENE=${scene}
               -DTILES=${tiles} -DWORK=${CMAKE_BINARY_DIR}/merge-identity/${name}-${tiles}
@@ -234,11 +240,9 @@ set_tests_properties(cryptomatte_blender PROPERTIES LABELS blender SKIP_RETURN_C
 add_test(NAME cryptomatte_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte/crypto_cli_test.sh
           $<TARGET_FILE:passforge> ${CMAKE_BINARY_DIR}/test-out/cryptomatte-cli)
-foreach(tiles 2 5)
-  add_test(NAME merge_identity_cryptomatte_${tiles}_tiles
-    COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge>
-            -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte/crypto-scene.json -DTILES=${tiles}
-            -DWORK=${CMAKE_BINARY_DIR}/merge-identity/cryptomatte-${tiles}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/merge_identity.cmake
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-endforeach()
+add_test(NAME merge_identity_cryptomatte_5_tiles
+  COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge>
+          -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte/crypto-scene.json -DTILES=5
+          -DWORK=${CMAKE_BINARY_DIR}/merge-identity/cryptomatte-5
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/merge_identity.cmake
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
