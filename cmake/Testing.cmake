@@ -1,7 +1,10 @@
+include(${CMAKE_CURRENT_LIST_DIR}/GTestSuites.cmake)
+
 # pf_add_test(NAME LINKS room-libraries... SOURCES files...): one GoogleTest executable per
-# room, registered with CTest test by test. It links the room library it tests (which brings
-# the rooms below it) and the shared test support. Tests run from the repo root so relative
-# paths like ../shared work.
+# room, registered with CTest suite by suite (cmake/GTestSuites.cmake: one process per
+# suite, not per case, since every process start costs ~0.5 s of dynamic loading). It links
+# the room library it tests (which brings the rooms below it) and the shared test support.
+# Tests run from the repo root so relative paths like ../shared work.
 # Under PASSFORGE_SANITIZE, GCC 12 reports false -Wmaybe-uninitialized in libstdc++'s <regex>
 # (std::function moves in _NFA::_M_insert_subexpr_*), which only tests include: tests build
 # without that warning there; libraries and the Release build keep it.
@@ -28,6 +31,5 @@ function(pf_add_test name)
     PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PASSFORGE_SHARED_DIR="${PASSFORGE_SHARED_DIR}"
     PASSFORGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60)
+  pf_discover_gtest_suites(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
