@@ -23,6 +23,9 @@ pf_add_room(io ROOMS core SOURCES
   exr_core/zip_bytes.cpp
   exr_core/exr_core_strip_sink.cpp
   exr_core/exr_core_attributes.cpp
+  exr_core/exr_core_header.cpp
+  exr_metadata_params.cpp
+  exr_oiio_header.cpp
 )
 # The bundled OCIO config is found beside the sources when passforge is not installed.
 set_source_files_properties(color_manager.cpp PROPERTIES
@@ -45,6 +48,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   exr_core/exr_core_scanlines_test.cpp
   exr_core/exr_core_strip_sink_test.cpp
   exr_core/core_unpack_repro_test.cpp
+  exr_core/exr_core_header_test.cpp
 )
 
 # The bundled OCIO config must pass OCIO's own checker (exit code, and no ERROR lines).

@@ -1,6 +1,8 @@
-// Reads multilayer EXRs through OIIO: parts, layers grouped by the last dot, and
-// strips of chosen channels as float (scanline zip/none parts through the faster
-// ExrCoreScanlines). Layout rules: docs/exr-layout.md.
+// Reads multilayer EXRs: parts and channels from the header (OpenEXRCore's, described as
+// OpenImageIO would, exr_core/exr_core_header.h; OIIO's own when Core cannot parse it),
+// layers grouped by the last dot, and strips of chosen channels as float (scanline
+// zip/none parts through the faster ExrCoreScanlines, the rest through an OIIO ImageInput
+// opened on first need). Layout rules: docs/exr-layout.md.
 #include "io/exr_reader.h"
 
 #include <OpenImageIO/imageio.h>
@@ -18,6 +20,7 @@
 #include "io/exr_core/exr_core_scanlines.h"
 #include "io/exr_core/fast_path.h"
 #include "io/exr_header_check.h"
+#include "io/exr_oiio_header.h"
 #include "io/exr_window_read.h"
 #include "io/exr_yc_file.h"
 #include "io/layer_class.h"
@@ -28,53 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kBeautyLayerName = "beauty";
-
-// Older OIIO versions renamed these EXR attributes on read; report the EXR names.
-std::string exrAttributeName(const std::string& oiioName) {
-  if (oiioName == "worldtocamera") return "worldToCamera";
-  if (oiioName == "worldtoscreen") return "worldToNDC";
-  return oiioName;
-}
-
-// "oiio:*" attributes are synthesized by OIIO; compression has its own PartInfo field.
-bool isHeaderAttribute(const std::string& name) {
-  return name.rfind("oiio:", 0) != 0 && name != "compression";
-}
-
-ImageMetadata readMetadata(const OIIO::ImageSpec& spec,
-                           std::map<std::string, AttributeText>& other) {
-  ImageMetadata meta;
-  for (const OIIO::ParamValue& param : spec.extra_attribs) {
-    std::string name = exrAttributeName(param.name().string());
-    if (!isHeaderAttribute(name)) continue;
-    const OIIO::TypeDesc type = param.type();
-    if (type == OIIO::TypeString) {
-      meta.strings[name] = param.get_string();
-    } else if (type == OIIO::TypeInt) {
-      meta.ints[name] = param.get_int();
-    } else if (type == OIIO::TypeFloat) {
-      meta.floats[name] = param.get_float();
-    } else if (type == OIIO::TypeRational) {
-      const int* v = static_cast<const int*>(param.data());
-      meta.rationals[name] = {v[0], v[1]};
-    } else if (type == OIIO::TypeMatrix44) {
-      Mat4 m;
-      std::memcpy(m.getValue(), param.data(), sizeof(float) * 16);
-      meta.matrices[name] = m;
-    } else {
-      AttributeValue exact{type.basetype, type.aggregate, type.vecsemantics, type.arraylen, {}, {}};
-      if (type.basetype == OIIO::TypeDesc::STRING) {
-        for (int i = 0; i < std::max(1, type.arraylen); ++i)
-          exact.strings.emplace_back(static_cast<const OIIO::ustring*>(param.data())[i].string());
-      } else {
-        auto first = static_cast<const unsigned char*>(param.data());
-        exact.bytes.assign(first, first + type.size() * size_t(param.nvalues()));
-      }
-      other[name] = AttributeText{type.c_str(), param.get_string(), std::move(exact)};
-    }
-  }
-  return meta;
-}
 
 struct PassEntry {
   size_t order = 0;
@@ -119,24 +75,23 @@ std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
   return in;
 }
 
-// The channels of a part and what readChannels needs beyond PartInfo.
-struct PartLayout {
-  std::vector<std::string> channelNames;
-  std::vector<PixelType> channelTypes;
-  int tileHeight = 0;  // 0 = scanline part
-  int nchannels() const { return int(channelNames.size()); }
-};
-
 class ExrFileImpl final : public ExrFile {
  public:
-  ExrFileImpl(std::string path, std::unique_ptr<OIIO::ImageInput> in)
-      : path_(std::move(path)),
-        core_(kExrCoreFastPath ? ExrCoreScanlines::open(path_) : nullptr) {
-    if (kExrCoreFastPath && !core_)
-      noteFallback("all parts: OpenEXRCore cannot parse the header");
-    readParts(*in);
+  // `in` is the ImageInput that parsed the header, or null when OpenEXRCore did.
+  ExrFileImpl(std::string path, std::unique_ptr<ExrCoreScanlines> core,
+              std::vector<ExrPartHeader> headers, std::unique_ptr<OIIO::ImageInput> in)
+      : path_(std::move(path)), core_(std::move(core)), headers_(std::move(headers)) {
+    for (size_t p = 0; p < headers_.size(); ++p) {
+      if (headers_[p].deep)
+        throw RuntimeError(
+            fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, p));
+      parts_.push_back(headers_[p].info);
+    }
     buildLayers();
-    idleInputs_.push_back(std::move(in));
+    if (in) {
+      ++inputsOpened_;
+      idleInputs_.push_back(std::move(in));
+    }
   }
 
   const std::string& path() const override { return path_; }
@@ -173,9 +128,17 @@ class ExrFileImpl final : public ExrFile {
     std::lock_guard<std::mutex> lock(notesMutex_);
     return std::vector<std::string>(notes_.begin(), notes_.end());
   }
+  void noteFallback(const std::string& note) const {
+    std::lock_guard<std::mutex> lock(notesMutex_);
+    notes_.insert(note);
+  }
+
+  int imageInputsOpened() const override {
+    std::lock_guard<std::mutex> lock(inputsMutex_);
+    return inputsOpened_;
+  }
 
  private:
-  void readParts(OIIO::ImageInput& in);
   void buildLayers();
   // Reads rows [y0, y1) of channels [chBegin, chEnd) of one part into `buffer`.
   void readPartRows(OIIO::ImageInput& in, int part, int chBegin, int chEnd, int y0, int y1,
@@ -184,56 +147,20 @@ class ExrFileImpl final : public ExrFile {
   // One ImageInput per concurrent readChannels call: OIIO serializes calls on one input.
   std::unique_ptr<OIIO::ImageInput> takeInput() const;
   void returnInput(std::unique_ptr<OIIO::ImageInput> in) const;
-  void noteFallback(const std::string& note) const {
-    std::lock_guard<std::mutex> lock(notesMutex_);
-    notes_.insert(note);
-  }
 
   std::string path_;
   std::unique_ptr<ExrCoreScanlines> core_;  // null when OpenEXRCore cannot read the header
+  std::vector<ExrPartHeader> headers_;      // channels (in OIIO's order) and tiling per part
   std::vector<PartInfo> parts_;
-  std::vector<PartLayout> layouts_;
   std::vector<LayerInfo> layers_;
   std::vector<std::string> views_;
   std::string defaultView_;
   mutable std::mutex inputsMutex_;
   mutable std::vector<std::unique_ptr<OIIO::ImageInput>> idleInputs_;
+  mutable int inputsOpened_ = 0;
   mutable std::mutex notesMutex_;
   mutable std::set<std::string> notes_;  // sorted and once each, whichever thread saw it first
 };
-
-void ExrFileImpl::readParts(OIIO::ImageInput& in) {
-  const int expected = std::max(1, in.spec().get_int_attribute("oiio:subimages", 1));
-  for (int s = 0; s < expected; ++s) {
-    if (!in.seek_subimage(s, 0))
-      throw RuntimeError(
-          fmt::format("cannot read part {} of EXR '{}': {}", s, path_, in.geterror()));
-    const OIIO::ImageSpec& spec = in.spec();
-    if (spec.deep)
-      throw RuntimeError(
-          fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, s));
-    PartInfo part;
-    part.name = spec.get_string_attribute("name");
-    part.view = spec.get_string_attribute("view");
-    part.compression = spec.get_string_attribute("compression");
-    part.dataWindow = Box2i::fromOriginSize(spec.x, spec.y, spec.width, spec.height);
-    part.displayWindow =
-        Box2i::fromOriginSize(spec.full_x, spec.full_y, spec.full_width, spec.full_height);
-    part.tiled = spec.tile_width > 0;
-    part.metadata = readMetadata(spec, part.otherAttributes);
-    parts_.push_back(std::move(part));
-
-    PartLayout layout;
-    layout.tileHeight = spec.tile_width > 0 ? spec.tile_height : 0;
-    for (int c = 0; c < spec.nchannels; ++c) {
-      layout.channelNames.push_back(spec.channelnames[c]);
-      // Non-float EXR types (uint ids) are read as float like everything else.
-      layout.channelTypes.push_back(spec.channelformat(c) == OIIO::TypeHalf ? PixelType::Half
-                                                                            : PixelType::Float);
-    }
-    layouts_.push_back(std::move(layout));
-  }
-}
 
 // The `multiView` attribute of a part (a string array), or null.
 const std::vector<std::string>* multiViewOf(const PartInfo& part) {
@@ -274,11 +201,11 @@ void ExrFileImpl::buildLayers() {
 
   std::map<std::pair<std::string, std::string>, size_t> byKey;  // (view, name) -> layer
   std::map<std::string, size_t> firstPartOfView;
-  for (size_t p = 0; p < layouts_.size(); ++p) {
-    const PartLayout& layout = layouts_[p];
+  for (size_t p = 0; p < headers_.size(); ++p) {
+    const ExrPartHeader& layout = headers_[p];
     const PartInfo& part = parts_[p];
     const std::vector<std::string>* multiView = multiViewOf(part);
-    for (int c = 0; c < layout.nchannels(); ++c) {
+    for (int c = 0; c < int(layout.channelNames.size()); ++c) {
       const std::string& fullName = layout.channelNames[c];
       const size_t dot = fullName.rfind('.');
       std::string view = part.view;
@@ -381,7 +308,11 @@ std::unique_ptr<OIIO::ImageInput> ExrFileImpl::takeInput() const {
       return in;
     }
   }
-  return openInput(path_);  // all busy: open another one, outside the lock
+  // None idle (the first fallback read, or all busy): open one, outside the lock.
+  std::unique_ptr<OIIO::ImageInput> in = openInput(path_);
+  std::lock_guard<std::mutex> lock(inputsMutex_);
+  ++inputsOpened_;
+  return in;
 }
 
 void ExrFileImpl::returnInput(std::unique_ptr<OIIO::ImageInput> in) const {
@@ -394,7 +325,7 @@ void ExrFileImpl::readPartRows(OIIO::ImageInput& in, int part, int chBegin, int 
   const PartInfo& info = parts_[part];
   const size_t span = size_t(chEnd - chBegin);
   const size_t rowValues = size_t(info.dataWindow.width()) * span;
-  const int tileHeight = layouts_[part].tileHeight;
+  const int tileHeight = headers_[size_t(part)].tileHeight;
   bool ok = true;
   if (tileHeight == 0) {
     buffer.resize(rowValues * size_t(y1 - y0));
@@ -430,7 +361,8 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
   for (size_t i = 0; i < channels.size(); ++i) {
     const ChannelInfo* channel = channels[i];
     if (!channel || channel->part < 0 || channel->part >= int(parts_.size()) ||
-        channel->indexInPart < 0 || channel->indexInPart >= layouts_[channel->part].nchannels())
+        channel->indexInPart < 0 ||
+        channel->indexInPart >= int(headers_[size_t(channel->part)].channelNames.size()))
       throw RuntimeError(fmt::format("EXR '{}' has no channel '{}'", path_,
                                      channel ? channel->fullName : "<null>"));
     const PartInfo& part = parts_[channel->part];
@@ -522,7 +454,20 @@ std::unique_ptr<ExrFile> ExrFile::open(const std::string& path) {
   // Before OpenImageIO or OpenEXRCore allocate anything the header declares.
   const ExrHeaderSummary summary = checkExrFile(path, maxImageMemoryBytes());
   if (summary.luminanceChroma) return openLuminanceChromaExr(path, summary.luminanceChromaLayer);
-  return std::make_unique<ExrFileImpl>(path, openInput(path));
+  std::unique_ptr<ExrCoreScanlines> core =
+      kExrCoreFastPath ? ExrCoreScanlines::open(path) : nullptr;
+  std::vector<ExrPartHeader> headers;
+  std::string why;
+  if (core && core->readHeader(headers, why))  // no OpenImageIO unless a read needs it
+    return std::make_unique<ExrFileImpl>(path, std::move(core), std::move(headers), nullptr);
+  std::unique_ptr<OIIO::ImageInput> in = openInput(path);
+  headers = readOiioHeader(*in, path);
+  auto file =
+      std::make_unique<ExrFileImpl>(path, std::move(core), std::move(headers), std::move(in));
+  if (kExrCoreFastPath)
+    file->noteFallback(why.empty() ? "all parts: OpenEXRCore cannot parse the header"
+                                   : "the header: " + why);
+  return file;
 }
 
 }  // namespace pf

@@ -96,6 +96,10 @@ class ExrFile {
   // and reason, for commands' --verbose. Empty when every read took the fast path.
   virtual std::vector<std::string> fallbackNotes() const = 0;
 
+  // How many OpenImageIO ImageInputs this file has opened so far: 0 while OpenEXRCore parsed
+  // the header and every read took the fast path (a test hook; OIIO is loaded only for those).
+  virtual int imageInputsOpened() const { return 0; }
+
   // For comparing two files without decoding them (`passforge diff`, docs/exr-layout.md
   // "Comparing stored chunks"). How `part` stores its rows, as text: two parts with the same
   // non-empty text decode equal chunk bytes to equal values. "" when this reader cannot

@@ -19,6 +19,7 @@
 #include <mutex>
 
 #include "io/exr_core/exr_core_error.h"
+#include "io/exr_core/exr_core_header.h"
 #include "io/exr_core/zip_bytes.h"
 
 namespace pf {
@@ -77,9 +78,17 @@ struct DecodeBuffers {
 
 class CoreScanlines final : public ExrCoreScanlines {
  public:
-  CoreScanlines(exr_context_t context, std::vector<PartLayout> parts)
-      : context_(context), parts_(std::move(parts)) {}
+  CoreScanlines(exr_context_t context, std::vector<PartLayout> parts, std::string headerError)
+      : context_(context), parts_(std::move(parts)), headerError_(std::move(headerError)) {}
   ~CoreScanlines() override { exr_finish(&context_); }
+
+  bool readHeader(std::vector<ExrPartHeader>& parts, std::string& why) const override {
+    if (!headerError_.empty()) {  // Core skipped what it could not parse; OIIO may not
+      why = "OpenEXRCore reported '" + headerError_ + "' parsing it";
+      return false;
+    }
+    return readCoreHeader(context_, parts, why);
+  }
 
   bool handles(int part, const std::vector<ChannelTarget>& channels,
                std::string& why) const override {
@@ -153,6 +162,7 @@ class CoreScanlines final : public ExrCoreScanlines {
 
   exr_context_t context_;
   std::vector<PartLayout> parts_;
+  std::string headerError_;  // the first error Core reported (and recovered from) in the header
   mutable std::mutex poolMutex_;
   mutable std::vector<std::unique_ptr<DecodeBuffers>> pool_;
 };
@@ -259,9 +269,13 @@ bool CoreScanlines::storedChunks(int part, int y0, int y1, std::vector<uint64_t>
 std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path) {
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
   init.error_handler_fn = &captureExrCoreError;
-  init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
+  // Errors are kept, not printed: Core recovers from some (it drops an attribute it cannot
+  // parse and reads on), and then its header is not the one OIIO's reader sees.
   exr_context_t context = nullptr;
-  if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS) {
+  lastExrCoreError().clear();
+  const exr_result_t started = exr_start_read(&context, path.c_str(), &init);
+  const std::string headerError = lastExrCoreError();
+  if (started != EXR_ERR_SUCCESS) {
     exr_finish(&context);
     return nullptr;
   }
@@ -294,7 +308,7 @@ std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path
                                  entry.pixel_type, entry.x_sampling != 1 || entry.y_sampling != 1});
     }
   }
-  return std::make_unique<CoreScanlines>(context, std::move(parts));
+  return std::make_unique<CoreScanlines>(context, std::move(parts), headerError);
 }
 
 }  // namespace pf

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "io/exr_part_header.h"
+
 namespace pf {
 
 // Where one decoded channel goes: out[pixel * stride + offset].
@@ -25,6 +27,10 @@ class ExrCoreScanlines {
   // why, naming the file).
   static std::unique_ptr<ExrCoreScanlines> open(const std::string& path);
   virtual ~ExrCoreScanlines() = default;
+
+  // Every part's header as OpenImageIO's reader describes it (exr_core_header.h), from the
+  // header Core parsed at open; false with `why` when it cannot be described that way.
+  virtual bool readHeader(std::vector<ExrPartHeader>& parts, std::string& why) const = 0;
 
   // True when `part` is a scanline part compressed with none, zips or zip and every
   // named channel exists there as half or float; else `why` says which is not.

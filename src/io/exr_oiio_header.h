@@ -1,0 +1,19 @@
+// The parts of an EXR as OpenImageIO's ImageSpec describes them: the reference the
+// OpenEXRCore header reader (exr_core/exr_core_header.h) matches, and the path ExrFile takes
+// when OpenEXRCore cannot parse a header.
+#pragma once
+
+#include <OpenImageIO/imageio.h>
+
+#include <string>
+#include <vector>
+
+#include "io/exr_part_header.h"
+
+namespace pf {
+
+// Every part of the file `in` has open (`path` names it in errors). Throws RuntimeError
+// naming the file when OIIO cannot seek to a part.
+std::vector<ExrPartHeader> readOiioHeader(OIIO::ImageInput& in, const std::string& path);
+
+}  // namespace pf
