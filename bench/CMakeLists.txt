@@ -79,3 +79,8 @@ add_custom_target(bench_ao_cycles
   DEPENDS passforge
   USES_TERMINAL
   COMMENT "passforge occlusion vs Blender Cycles AO pass at equal noise (640x360)")
+
+# Parsing an EXR header through OpenEXRCore (ExrFile::open's path) against OpenImageIO's
+# ImageInput, alternately on one file (issue #14).
+add_executable(exr_header_bench exr_header_bench.cpp)
+target_link_libraries(exr_header_bench PRIVATE pf_io)
