@@ -64,8 +64,8 @@ ParamValue param(std::string_view name, TypeDesc type, const T* value) {
   return ParamValue(name, type, 1, value);
 }
 
-// A 32-bit rational as OIIO keeps it: an int pair, reduced when the denominator does not fit
-// an int; false when even reduced it does not (OIIO drops those).
+// A 32-bit rational as OIIO keeps it: an int pair, divided by their common factor when the
+// denominator does not fit an int; false when they have none (OIIO drops those).
 bool rationalPair(const exr_attr_rational_t& r, int pair[2]) {
   if (r.denom < (1u << 31)) {
     pair[0] = r.num;
@@ -79,8 +79,8 @@ bool rationalPair(const exr_attr_rational_t& r, int pair[2]) {
   return true;
 }
 
-// One attribute as the ParamValue OIIO makes of it. False: OIIO drops it (`dropped`) or
-// this reader declines the file (`why` set).
+// One attribute as the ParamValue OIIO makes of it. False: OIIO drops it (`why` stays
+// empty) or this reader declines the file (`why` set).
 bool toParam(const exr_attribute_t& attr, std::string_view name, ParamValue& out,
              std::string& why) {
   const bool inPlace =
@@ -346,6 +346,17 @@ std::string stringAttribute(const OIIO::ParamValueList& list, std::string_view n
   return it == list.end() ? "" : it->get_string();
 }
 
+// An inclusive EXR box as a Box2i (exclusive max). exr_header_check.cpp bounds the data
+// window, not the display window: a hostile max of 2^31 - 1 wraps, as OIIO's int width does,
+// without overflowing here.
+int32_t wrapped(int64_t v) {
+  return int32_t(uint32_t(uint64_t(v)));
+}
+Box2i windowOf(const exr_attr_box2i_t& box) {
+  return Box2i{box.min.x, box.min.y, wrapped(int64_t(box.max.x) + 1),
+               wrapped(int64_t(box.max.y) + 1)};
+}
+
 bool readPart(exr_const_context_t context, int p, int partCount, ExrPartHeader& part,
               std::string& why) {
   exr_storage_t storage;
@@ -371,19 +382,16 @@ bool readPart(exr_const_context_t context, int p, int partCount, ExrPartHeader& 
       return false;
     }
   }
-  // Width and height as OIIO computes them; exr_header_check.cpp keeps windows under 2^31.
-  part.info.dataWindow = Box2i::fromOriginSize(data.min.x, data.min.y, data.max.x - data.min.x + 1,
-                                               data.max.y - data.min.y + 1);
-  part.info.displayWindow =
-      Box2i::fromOriginSize(display.min.x, display.min.y, display.max.x - display.min.x + 1,
-                            display.max.y - display.min.y + 1);
+  part.info.dataWindow = windowOf(data);
+  part.info.displayWindow = windowOf(display);
   // OIIO sizes a mip-mapped cube map's display window by its face: the data width squared.
   if (tiled && levels != EXR_TILE_ONE_LEVEL) {
     exr_envmap_t envmap;
     if (exr_attr_get_envmap(context, p, "envmap", &envmap) == EXR_ERR_SUCCESS &&
         envmap == EXR_ENVMAP_CUBE)
-      part.info.displayWindow = Box2i::fromOriginSize(
-          display.min.x, display.min.y, part.info.dataWindow.width(), part.info.dataWindow.width());
+      part.info.displayWindow = {display.min.x, display.min.y,
+                                 wrapped(int64_t(display.min.x) + part.info.dataWindow.width()),
+                                 wrapped(int64_t(display.min.y) + part.info.dataWindow.width())};
   }
   part.info.tiled = tiled;
   part.tileHeight = tiled ? int(tileY) : 0;
