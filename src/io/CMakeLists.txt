@@ -24,6 +24,9 @@ pf_add_room(io ROOMS core SOURCES
   exr_core/zip_bytes.cpp
   exr_core/exr_core_strip_sink.cpp
   exr_core/exr_core_attributes.cpp
+  exr_core/exr_core_header.cpp
+  exr_metadata_params.cpp
+  exr_oiio_header.cpp
 )
 # Everything passforge asks of libOpenImageIO proper, in a module loaded on first use
 # (io/oiio_module/oiio_library.h says why). It links nothing of passforge: only standard and
@@ -68,6 +71,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   exr_core/exr_core_scanlines_test.cpp
   exr_core/exr_core_strip_sink_test.cpp
   exr_core/core_unpack_repro_test.cpp
+  exr_core/exr_core_header_test.cpp
 )
 
 # The bundled OCIO config must pass OCIO's own checker (exit code, and no ERROR lines).

@@ -1,6 +1,8 @@
-// Reads multilayer EXRs through OIIO: parts, layers grouped by the last dot, and
-// strips of chosen channels as float (scanline zip/none parts through the faster
-// ExrCoreScanlines). Layout rules: docs/exr-layout.md.
+// Reads multilayer EXRs: parts and channels from the header (OpenEXRCore's, described as
+// OpenImageIO would, exr_core/exr_core_header.h; OIIO's own when Core cannot parse it),
+// layers grouped by the last dot, and strips of chosen channels as float (scanline
+// zip/none parts through the faster ExrCoreScanlines, the rest through an OIIO ImageInput
+// opened on first need). Layout rules: docs/exr-layout.md.
 #include "io/exr_reader.h"
 
 #include <fmt/core.h>
@@ -17,6 +19,7 @@
 #include "io/exr_core/exr_core_scanlines.h"
 #include "io/exr_core/fast_path.h"
 #include "io/exr_header_check.h"
+#include "io/exr_oiio_header.h"
 #include "io/exr_window_read.h"
 #include "io/exr_yc_file.h"
 #include "io/layer_class.h"
@@ -28,53 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kBeautyLayerName = "beauty";
-
-// Older OIIO versions renamed these EXR attributes on read; report the EXR names.
-std::string exrAttributeName(const std::string& oiioName) {
-  if (oiioName == "worldtocamera") return "worldToCamera";
-  if (oiioName == "worldtoscreen") return "worldToNDC";
-  return oiioName;
-}
-
-// "oiio:*" attributes are synthesized by OIIO; compression has its own PartInfo field.
-bool isHeaderAttribute(const std::string& name) {
-  return name.rfind("oiio:", 0) != 0 && name != "compression";
-}
-
-ImageMetadata readMetadata(const OIIO::ParamValueList& attributes,
-                           std::map<std::string, AttributeText>& other) {
-  ImageMetadata meta;
-  for (const OIIO::ParamValue& param : attributes) {
-    std::string name = exrAttributeName(param.name().string());
-    if (!isHeaderAttribute(name)) continue;
-    const OIIO::TypeDesc type = param.type();
-    if (type == OIIO::TypeString) {
-      meta.strings[name] = param.get_string();
-    } else if (type == OIIO::TypeInt) {
-      meta.ints[name] = param.get_int();
-    } else if (type == OIIO::TypeFloat) {
-      meta.floats[name] = param.get_float();
-    } else if (type == OIIO::TypeRational) {
-      const int* v = static_cast<const int*>(param.data());
-      meta.rationals[name] = {v[0], v[1]};
-    } else if (type == OIIO::TypeMatrix44) {
-      Mat4 m;
-      std::memcpy(m.getValue(), param.data(), sizeof(float) * 16);
-      meta.matrices[name] = m;
-    } else {
-      AttributeValue exact{type.basetype, type.aggregate, type.vecsemantics, type.arraylen, {}, {}};
-      if (type.basetype == OIIO::TypeDesc::STRING) {
-        for (int i = 0; i < std::max(1, type.arraylen); ++i)
-          exact.strings.emplace_back(static_cast<const OIIO::ustring*>(param.data())[i].string());
-      } else {
-        auto first = static_cast<const unsigned char*>(param.data());
-        exact.bytes.assign(first, first + type.size() * size_t(param.nvalues()));
-      }
-      other[name] = AttributeText{type.c_str(), param.get_string(), std::move(exact)};
-    }
-  }
-  return meta;
-}
 
 struct PassEntry {
   size_t order = 0;
@@ -117,28 +73,23 @@ std::unique_ptr<oiio::ImageReader> openInput(const std::string& path) {
   return in;
 }
 
-// A string attribute as ImageSpec::get_string_attribute finds it (any case, strings only).
-std::string stringAttribute(const OIIO::ParamValueList& attributes, const char* name) {
-  return attributes.get_string(name, "", /*casesensitive=*/false, /*convert=*/false);
-}
-
-// The channels of a part and what readChannels needs beyond PartInfo.
-struct PartLayout {
-  std::vector<std::string> channelNames;
-  std::vector<PixelType> channelTypes;
-  int tileHeight = 0;  // 0 = scanline part
-  int nchannels() const { return int(channelNames.size()); }
-};
-
 class ExrFileImpl final : public ExrFile {
  public:
-  ExrFileImpl(std::string path, std::unique_ptr<oiio::ImageReader> in)
-      : path_(std::move(path)), core_(kExrCoreFastPath ? ExrCoreScanlines::open(path_) : nullptr) {
-    if (kExrCoreFastPath && !core_)
-      noteFallback("all parts: OpenEXRCore cannot parse the header");
-    readParts(*in);
+  // `in` is the ImageInput that parsed the header, or null when OpenEXRCore did.
+  ExrFileImpl(std::string path, std::unique_ptr<ExrCoreScanlines> core,
+              std::vector<ExrPartHeader> headers, std::unique_ptr<oiio::ImageReader> in)
+      : path_(std::move(path)), core_(std::move(core)), headers_(std::move(headers)) {
+    for (size_t p = 0; p < headers_.size(); ++p) {
+      if (headers_[p].deep)
+        throw RuntimeError(
+            fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, p));
+      parts_.push_back(headers_[p].info);
+    }
     buildLayers();
-    idleInputs_.push_back(std::move(in));
+    if (in) {
+      ++inputsOpened_;
+      idleInputs_.push_back(std::move(in));
+    }
   }
 
   const std::string& path() const override { return path_; }
@@ -175,9 +126,17 @@ class ExrFileImpl final : public ExrFile {
     std::lock_guard<std::mutex> lock(notesMutex_);
     return std::vector<std::string>(notes_.begin(), notes_.end());
   }
+  void noteFallback(const std::string& note) const {
+    std::lock_guard<std::mutex> lock(notesMutex_);
+    notes_.insert(note);
+  }
+
+  int imageInputsOpened() const override {
+    std::lock_guard<std::mutex> lock(inputsMutex_);
+    return inputsOpened_;
+  }
 
  private:
-  void readParts(oiio::ImageReader& in);
   void buildLayers();
   // Reads rows [y0, y1) of channels [chBegin, chEnd) of one part into `buffer`.
   void readPartRows(oiio::ImageReader& in, int part, int chBegin, int chEnd, int y0, int y1,
@@ -186,55 +145,20 @@ class ExrFileImpl final : public ExrFile {
   // One ImageInput per concurrent readChannels call: OIIO serializes calls on one input.
   std::unique_ptr<oiio::ImageReader> takeInput() const;
   void returnInput(std::unique_ptr<oiio::ImageReader> in) const;
-  void noteFallback(const std::string& note) const {
-    std::lock_guard<std::mutex> lock(notesMutex_);
-    notes_.insert(note);
-  }
 
   std::string path_;
   std::unique_ptr<ExrCoreScanlines> core_;  // null when OpenEXRCore cannot read the header
+  std::vector<ExrPartHeader> headers_;      // channels (in OIIO's order) and tiling per part
   std::vector<PartInfo> parts_;
-  std::vector<PartLayout> layouts_;
   std::vector<LayerInfo> layers_;
   std::vector<std::string> views_;
   std::string defaultView_;
   mutable std::mutex inputsMutex_;
   mutable std::vector<std::unique_ptr<oiio::ImageReader>> idleInputs_;
+  mutable int inputsOpened_ = 0;
   mutable std::mutex notesMutex_;
   mutable std::set<std::string> notes_;  // sorted and once each, whichever thread saw it first
 };
-
-void ExrFileImpl::readParts(oiio::ImageReader& in) {
-  const int expected = in.subimageCount();
-  for (int s = 0; s < expected; ++s) {
-    oiio::ImageLayout spec;
-    if (!in.seek(s, spec))
-      throw RuntimeError(fmt::format("cannot read part {} of EXR '{}': {}", s, path_, in.error()));
-    if (spec.deep)
-      throw RuntimeError(
-          fmt::format("EXR '{}': part {} is deep, which passforge does not read", path_, s));
-    PartInfo part;
-    part.name = stringAttribute(spec.attributes, "name");
-    part.view = stringAttribute(spec.attributes, "view");
-    part.compression = stringAttribute(spec.attributes, "compression");
-    part.dataWindow = Box2i::fromOriginSize(spec.x, spec.y, spec.width, spec.height);
-    part.displayWindow =
-        Box2i::fromOriginSize(spec.fullX, spec.fullY, spec.fullWidth, spec.fullHeight);
-    part.tiled = spec.tileWidth > 0;
-    part.metadata = readMetadata(spec.attributes, part.otherAttributes);
-    parts_.push_back(std::move(part));
-
-    PartLayout layout;
-    layout.tileHeight = spec.tileWidth > 0 ? spec.tileHeight : 0;
-    for (int c = 0; c < int(spec.channelNames.size()); ++c) {
-      layout.channelNames.push_back(spec.channelNames[c]);
-      // Non-float EXR types (uint ids) are read as float like everything else.
-      layout.channelTypes.push_back(spec.channelFormat(c) == OIIO::TypeHalf ? PixelType::Half
-                                                                            : PixelType::Float);
-    }
-    layouts_.push_back(std::move(layout));
-  }
-}
 
 // The `multiView` attribute of a part (a string array), or null.
 const std::vector<std::string>* multiViewOf(const PartInfo& part) {
@@ -275,11 +199,11 @@ void ExrFileImpl::buildLayers() {
 
   std::map<std::pair<std::string, std::string>, size_t> byKey;  // (view, name) -> layer
   std::map<std::string, size_t> firstPartOfView;
-  for (size_t p = 0; p < layouts_.size(); ++p) {
-    const PartLayout& layout = layouts_[p];
+  for (size_t p = 0; p < headers_.size(); ++p) {
+    const ExrPartHeader& layout = headers_[p];
     const PartInfo& part = parts_[p];
     const std::vector<std::string>* multiView = multiViewOf(part);
-    for (int c = 0; c < layout.nchannels(); ++c) {
+    for (int c = 0; c < int(layout.channelNames.size()); ++c) {
       const std::string& fullName = layout.channelNames[c];
       const size_t dot = fullName.rfind('.');
       std::string view = part.view;
@@ -382,7 +306,11 @@ std::unique_ptr<oiio::ImageReader> ExrFileImpl::takeInput() const {
       return in;
     }
   }
-  return openInput(path_);  // all busy: open another one, outside the lock
+  // None idle (the first fallback read, or all busy): open one, outside the lock.
+  std::unique_ptr<oiio::ImageReader> in = openInput(path_);
+  std::lock_guard<std::mutex> lock(inputsMutex_);
+  ++inputsOpened_;
+  return in;
 }
 
 void ExrFileImpl::returnInput(std::unique_ptr<oiio::ImageReader> in) const {
@@ -395,7 +323,7 @@ void ExrFileImpl::readPartRows(oiio::ImageReader& in, int part, int chBegin, int
   const PartInfo& info = parts_[part];
   const size_t span = size_t(chEnd - chBegin);
   const size_t rowValues = size_t(info.dataWindow.width()) * span;
-  const int tileHeight = layouts_[part].tileHeight;
+  const int tileHeight = headers_[size_t(part)].tileHeight;
   bool ok = true;
   if (tileHeight == 0) {
     buffer.resize(rowValues * size_t(y1 - y0));
@@ -430,7 +358,8 @@ void ExrFileImpl::readChannels(const std::vector<const ChannelInfo*>& channels, 
   for (size_t i = 0; i < channels.size(); ++i) {
     const ChannelInfo* channel = channels[i];
     if (!channel || channel->part < 0 || channel->part >= int(parts_.size()) ||
-        channel->indexInPart < 0 || channel->indexInPart >= layouts_[channel->part].nchannels())
+        channel->indexInPart < 0 ||
+        channel->indexInPart >= int(headers_[size_t(channel->part)].channelNames.size()))
       throw RuntimeError(fmt::format("EXR '{}' has no channel '{}'", path_,
                                      channel ? channel->fullName : "<null>"));
     const PartInfo& part = parts_[channel->part];
@@ -522,7 +451,20 @@ std::unique_ptr<ExrFile> ExrFile::open(const std::string& path) {
   // Before OpenImageIO or OpenEXRCore allocate anything the header declares.
   const ExrHeaderSummary summary = checkExrFile(path, maxImageMemoryBytes());
   if (summary.luminanceChroma) return openLuminanceChromaExr(path, summary.luminanceChromaLayer);
-  return std::make_unique<ExrFileImpl>(path, openInput(path));
+  std::unique_ptr<ExrCoreScanlines> core =
+      kExrCoreFastPath ? ExrCoreScanlines::open(path) : nullptr;
+  std::vector<ExrPartHeader> headers;
+  std::string why;
+  if (core && core->readHeader(headers, why))  // no OpenImageIO unless a read needs it
+    return std::make_unique<ExrFileImpl>(path, std::move(core), std::move(headers), nullptr);
+  std::unique_ptr<oiio::ImageReader> in = openInput(path);
+  headers = readOiioHeader(*in, path);
+  auto file =
+      std::make_unique<ExrFileImpl>(path, std::move(core), std::move(headers), std::move(in));
+  if (kExrCoreFastPath)
+    file->noteFallback(why.empty() ? "all parts: OpenEXRCore cannot parse the header"
+                                   : "the header: " + why);
+  return file;
 }
 
 }  // namespace pf

@@ -1,8 +1,9 @@
 #!/bin/sh
 # libOpenImageIO (and its 258 dependencies) is loaded only when a command needs it
-# (src/io/oiio_loader.h): the binary does not link it, a zip-EXR render without a preview
-# never loads the module, a PNG preview or a dwab EXR does, and a missing module is an
-# error naming the file. Usage: openimageio_on_demand.sh PASSFORGE OUTDIR
+# (src/io/oiio_loader.h): the binary does not link it; a zip-EXR render without a preview,
+# and info, comp and diff of zip EXRs never load the module; a PNG preview or a dwab EXR
+# does; and a missing module is an error naming the file.
+# Usage: openimageio_on_demand.sh PASSFORGE OUTDIR
 set -u
 pf=$1 out=$2
 rm -rf "$out" && mkdir -p "$out" || exit 1
@@ -39,6 +40,26 @@ render dwab --preview none --set outputs.compression=dwab
 check "a dwab render succeeds" $?
 loads "$out/dwab.log"
 check "a dwab EXR (OpenImageIO's writer) loads the module" $?
+
+# The header comes from OpenEXRCore, zip pixels too: no OpenImageIO for these.
+render zip2 --preview none --set options.samples=2
+LD_DEBUG=files "$pf" info "$out/zip.exr" > /dev/null 2> "$out/info.log"
+check "info of a zip EXR succeeds" $?
+! loads "$out/info.log"
+check "info of a zip EXR does not load the module" $?
+LD_DEBUG=files "$pf" comp "$out/zip.exr" -q -o "$out/comp.exr" 2> "$out/comp.log"
+check "comp of a zip EXR succeeds" $?
+! loads "$out/comp.log"
+check "comp of a zip EXR does not load the module" $?
+LD_DEBUG=files "$pf" diff "$out/zip.exr" "$out/zip2.exr" -q 2> "$out/diff.log"
+status=$?
+test "$status" -le 2
+check "diff of two zip EXRs runs (exit $status)" $?
+! loads "$out/diff.log"
+check "diff of two zip EXRs does not load the module" $?
+LD_DEBUG=files "$pf" diff "$out/zip.exr" "$out/dwab.exr" -q 2> "$out/diff-dwab.log"
+loads "$out/diff-dwab.log"
+check "diff against a dwab EXR (OpenImageIO's reader) loads the module" $?
 
 PASSFORGE_OIIO_MODULE="$out/no-such-module.so" "$pf" render examples/cornell.json \
   --resolution 16x12 --samples 1 --quiet -o "$out/missing.exr" > "$out/missing.log" 2>&1
