@@ -41,34 +41,6 @@ bool equalsIgnoreCase(const std::string& a, const char* b) {
   return OIIO::Strutil::iequals(a, b);
 }
 
-oiio::TextureWrap toOiio(TextureWrap w) {
-  switch (w) {
-    case TextureWrap::Periodic:
-      return oiio::TextureWrap::Periodic;
-    case TextureWrap::Clamp:
-      return oiio::TextureWrap::Clamp;
-    case TextureWrap::Black:
-      return oiio::TextureWrap::Black;
-    case TextureWrap::Mirror:
-      return oiio::TextureWrap::Mirror;
-  }
-  return oiio::TextureWrap::Periodic;
-}
-
-oiio::TextureInterpolation toOiio(TextureFilter f) {
-  switch (f) {
-    case TextureFilter::SmartCubic:
-      return oiio::TextureInterpolation::SmartBicubic;
-    case TextureFilter::Bicubic:
-      return oiio::TextureInterpolation::Bicubic;
-    case TextureFilter::Bilinear:
-      return oiio::TextureInterpolation::Bilinear;
-    case TextureFilter::Closest:
-      return oiio::TextureInterpolation::Closest;
-  }
-  return oiio::TextureInterpolation::SmartBicubic;
-}
-
 // Refuses, before anything is allocated, an image over the pixel limit or one whose
 // `channels` decoded to float would exceed the image-memory limit. `file` is named.
 void checkTextureSize(const std::string& file, int width, int height, int channels) {
@@ -254,8 +226,8 @@ Color TextureCache::lookup(int handle, Vec2 st, const TextureLookupOptions& opti
   const Impl::Entry& entry = impl_->entries[static_cast<size_t>(handle)];
   float result[4] = {0.f, 0.f, 0.f, 1.f};
   // acquire() made the system; a failed lookup (the file vanished) reads as black.
-  if (!impl_->system->lookup(entry.handle, toOiio(options.wrap), toOiio(options.filter), st.x, st.y,
-                             dsdx, dtdx, dsdy, dtdy, result))
+  if (!impl_->system->lookup(entry.handle, options.wrap, options.filter, st.x, st.y, dsdx, dtdx,
+                             dsdy, dtdy, result))
     return Color(0.f, 0.f, 0.f, 1.f);
   return Color(result[0], result[1], result[2], result[3]);
 }

@@ -13,13 +13,11 @@
 
 #include "core/color.h"
 #include "core/math.h"
+#include "io/texture_modes.h"
 
 namespace pf {
 
 class ColorManager;
-
-enum class TextureWrap { Periodic, Clamp, Black, Mirror };
-enum class TextureFilter { SmartCubic, Bicubic, Bilinear, Closest };
 
 struct TextureLookupOptions {
   TextureWrap wrap = TextureWrap::Periodic;

@@ -19,10 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "io/texture_modes.h"
+
 namespace pf::oiio {
 
 // Bumped whenever anything below changes, so a stale module is refused, not misused.
-inline constexpr int kInterfaceVersion = 1;
+inline constexpr int kInterfaceVersion = 2;
 
 // One subimage as OpenImageIO's ImageSpec describes it (the fields passforge uses).
 struct ImageLayout {
@@ -80,9 +82,6 @@ class ImageWriter {
   virtual std::string error() = 0;  // and clears it
 };
 
-enum class TextureWrap { Periodic, Clamp, Black, Mirror };
-enum class TextureInterpolation { SmartBicubic, Bicubic, Bilinear, Closest };
-
 // Filtered lookups in tiled, mip-mapped files (an OIIO TextureSystem of its own).
 class TextureSystem {
  public:
@@ -91,9 +90,8 @@ class TextureSystem {
   virtual void* handle(const std::string& file) = 0;
   // RGBA at (s, t) with the st derivatives; gray files read as gray, missing alpha as 1.
   // Thread-safe.
-  virtual bool lookup(void* handle, TextureWrap wrap, TextureInterpolation interpolation, float s,
-                      float t, float dsdx, float dtdx, float dsdy, float dtdy,
-                      float rgba[4]) const = 0;
+  virtual bool lookup(void* handle, TextureWrap wrap, TextureFilter filter, float s, float t,
+                      float dsdx, float dtdx, float dsdy, float dtdy, float rgba[4]) const = 0;
   virtual std::string error() const = 0;  // and clears it
 };
 

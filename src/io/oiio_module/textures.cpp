@@ -22,15 +22,15 @@ OIIO::TextureOpt::Wrap toOiio(TextureWrap wrap) {
   return OIIO::TextureOpt::WrapPeriodic;
 }
 
-OIIO::TextureOpt::InterpMode toOiio(TextureInterpolation interpolation) {
-  switch (interpolation) {
-    case TextureInterpolation::SmartBicubic:
+OIIO::TextureOpt::InterpMode toOiio(TextureFilter filter) {
+  switch (filter) {
+    case TextureFilter::SmartCubic:
       return OIIO::TextureOpt::InterpSmartBicubic;
-    case TextureInterpolation::Bicubic:
+    case TextureFilter::Bicubic:
       return OIIO::TextureOpt::InterpBicubic;
-    case TextureInterpolation::Bilinear:
+    case TextureFilter::Bilinear:
       return OIIO::TextureOpt::InterpBilinear;
-    case TextureInterpolation::Closest:
+    case TextureFilter::Closest:
       return OIIO::TextureOpt::InterpClosest;
   }
   return OIIO::TextureOpt::InterpSmartBicubic;
@@ -49,11 +49,11 @@ class OiioTextureSystem final : public TextureSystem {
     return h && system_->good(h) ? h : nullptr;
   }
 
-  bool lookup(void* handle, TextureWrap wrap, TextureInterpolation interpolation, float s, float t,
-              float dsdx, float dtdx, float dsdy, float dtdy, float rgba[4]) const override {
+  bool lookup(void* handle, TextureWrap wrap, TextureFilter filter, float s, float t, float dsdx,
+              float dtdx, float dsdy, float dtdy, float rgba[4]) const override {
     OIIO::TextureOpt opt;
     opt.swrap = opt.twrap = toOiio(wrap);
-    opt.interpmode = toOiio(interpolation);
+    opt.interpmode = toOiio(filter);
     opt.fill = 1.f;  // a missing alpha channel reads as opaque
     auto* h = static_cast<OIIO::TextureSystem::TextureHandle*>(handle);
     if (system_->texture(h, system_->get_perthread_info(), opt, s, t, dsdx, dtdx, dsdy, dtdy, 4,
