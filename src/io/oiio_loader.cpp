@@ -4,7 +4,6 @@
 #include <dlfcn.h>
 #include <fmt/core.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -19,8 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kModuleName = "libpassforge_oiio.so";
-
-std::atomic<bool> loaded{false};
 
 // The directory of the executable or shared object this function was linked into (the
 // passforge tool, a test, the Python extension).
@@ -69,7 +66,6 @@ const oiio::Library& load() {
       dlclose(handle);
       continue;
     }
-    loaded = true;
     return *library;  // never unloaded: OpenImageIO keeps threads and caches until exit
   }
   throw RuntimeError(
@@ -88,10 +84,6 @@ const oiio::Library& oiioLibrary() {
   std::lock_guard<std::mutex> lock(mutex);
   if (!library) library = &load();
   return *library;
-}
-
-bool oiioLibraryLoaded() {
-  return loaded;
 }
 
 }  // namespace pf

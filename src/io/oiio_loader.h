@@ -12,7 +12,4 @@ namespace pf {
 // Throws RuntimeError naming every file tried and why it did not load.
 const oiio::Library& oiioLibrary();
 
-// Whether this process has loaded the module (and so libOpenImageIO).
-bool oiioLibraryLoaded();
-
 }  // namespace pf
