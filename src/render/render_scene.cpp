@@ -278,7 +278,7 @@ bool RenderScene::anyHit(const Vec3& origin, const Vec3& dir, float tnear, float
 
 void RenderScene::anyHits(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
                           float time, RayKind kind, bool* hit) const {
-  for (int i = 0; i < n; ++i) countRay(kind);
+  countRays(kind, n);
   embree_.occluded8(origins, dirs, n, tnear, tfar, time, hit);
 }
 

@@ -109,6 +109,9 @@ class RenderScene : public SceneServices {
 
   RayCounts rayCounts() const;
   void countRay(RayKind kind) const { ++rayCounters_.local()[static_cast<size_t>(kind)]; }
+  void countRays(RayKind kind, int n) const {
+    rayCounters_.local()[static_cast<size_t>(kind)] += static_cast<uint64_t>(n);
+  }
 
   // --- SceneServices ---
   TraceResult trace(const ShadingContext& from, const Vec3& dir, RayKind kind, float maxDistance,
