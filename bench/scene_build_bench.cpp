@@ -127,8 +127,8 @@ int measureOne(const std::string& obj, int copies, bool render) {
   const pf::TriangleMesh& m = built.scene->object(0).mesh;
   const size_t meshBytes =
       m.positions.capacity() * sizeof(pf::Vec3) + m.indices.capacity() * sizeof(uint32_t) +
-      m.cornerNormals.capacity() * sizeof(pf::Vec3) + m.cornerUvs.capacity() * sizeof(pf::Vec2) +
-      m.cornerTangents.capacity() * sizeof(pf::Vec3) + m.materialSlots.capacity() * sizeof(int);
+      m.normals.capacity() * sizeof(pf::Vec3) + m.uvs.capacity() * sizeof(pf::Vec2) +
+      m.tangents.capacity() * sizeof(pf::Vec3) + m.materialSlots.capacity() * sizeof(int);
   double renderSeconds = 0.0;
   if (render) {
     pf::RenderJobResult r = pf::renderBuiltScene(desc, built, pf::RenderJobOptions{});

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -50,17 +51,36 @@ void checkFile(const std::string& path, const std::string& what, uintmax_t maxBy
   checkStat(st, path, what, maxBytes, hint);
 }
 
+// The file opened without blocking and checked on its descriptor.
+struct CheckedFile {
+  int fd;
+  struct stat st {};
+  CheckedFile(const std::string& path, const std::string& what, uintmax_t maxBytes,
+              const std::string& hint)
+      : fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)) {
+    if (fd < 0) failOpen(path, what, errno);
+    if (::fstat(fd, &st) != 0) {
+      const int error = errno;
+      ::close(fd);
+      failOpen(path, what, error);
+    }
+    try {
+      checkStat(st, path, what, maxBytes, hint);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+  }
+  ~CheckedFile() { ::close(fd); }
+  CheckedFile(const CheckedFile&) = delete;
+  CheckedFile& operator=(const CheckedFile&) = delete;
+};
+
 std::string readFile(const std::string& path, const std::string& what, uintmax_t maxBytes,
                      const std::string& hint) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) failOpen(path, what, errno);
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) failOpen(path, what, errno);
-  checkStat(st, path, what, maxBytes, hint);
+  CheckedFile file(path, what, maxBytes, hint);
+  const int fd = file.fd;
+  const struct stat& st = file.st;
 
   std::string text(static_cast<size_t>(st.st_size), '\0');
   size_t got = 0;
@@ -91,6 +111,21 @@ std::string readInputFile(const std::string& path, const std::string& what, uint
 
 std::string readInputFile(const std::string& path, const std::string& what, Limit limit) {
   return readFile(path, what, limitAmount(limit), limitHint(limit));
+}
+
+MappedInputFile::MappedInputFile(const std::string& path, const std::string& what, Limit limit) {
+  CheckedFile file(path, what, limitAmount(limit), limitHint(limit));
+  size_ = static_cast<size_t>(file.st.st_size);
+  if (size_ == 0) return;  // mmap refuses an empty range
+  data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.fd, 0);
+  if (data_ == MAP_FAILED) {
+    data_ = nullptr;
+    failOpen(path, what, errno);
+  }
+}
+
+MappedInputFile::~MappedInputFile() {
+  if (data_) ::munmap(data_, size_);
 }
 
 }  // namespace pf

@@ -3,8 +3,10 @@
 // would be read forever; a file past the limit would need more memory than it is worth.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "core/limits.h"
 
@@ -23,5 +25,24 @@ void checkInputFile(const std::string& path, const std::string& what, Limit limi
 // without blocking, so a FIFO cannot stall it), so the file cannot be swapped in between.
 std::string readInputFile(const std::string& path, const std::string& what, uintmax_t maxBytes);
 std::string readInputFile(const std::string& path, const std::string& what, Limit limit);
+
+// A whole input file mapped read-only, checked as readInputFile checks it: no copy, and no
+// zero-filled buffer to fault in (on a VM, faulting in 37 MB of fresh memory costs 0.1 s;
+// mapping the cached file, 0.02 s). The text is valid while the object lives. A file that
+// another process truncates meanwhile would fault past its new end: inputs are not
+// expected to change while passforge reads them.
+class MappedInputFile {
+ public:
+  MappedInputFile(const std::string& path, const std::string& what, Limit limit);
+  ~MappedInputFile();
+  MappedInputFile(const MappedInputFile&) = delete;
+  MappedInputFile& operator=(const MappedInputFile&) = delete;
+
+  std::string_view text() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  size_t size_ = 0;
+};
 
 }  // namespace pf

@@ -16,14 +16,14 @@ void triangleAttributes(const TriangleMesh& m, unsigned prim, float u, float v, 
   float w = 1.f - u - v;
   // Interpolate from the vertices: more precise than origin + t * dir.
   P = w * p0 + u * p1 + v * p2;
-  Ns = m.cornerNormals.empty() ? Vec3(0.f)
-                               : w * m.cornerNormals[3 * prim] + u * m.cornerNormals[3 * prim + 1] +
-                                     v * m.cornerNormals[3 * prim + 2];
+  const size_t a0 = m.attributeIndex(prim, 0), a1 = m.attributeIndex(prim, 1),
+               a2 = m.attributeIndex(prim, 2);
+  Ns = m.normals.empty() ? Vec3(0.f) : w * m.normals[a0] + u * m.normals[a1] + v * m.normals[a2];
   Vec2 t0(0, 0), t1(1, 0), t2(0, 1);
-  if (!m.cornerUvs.empty()) {
-    t0 = m.cornerUvs[3 * prim];
-    t1 = m.cornerUvs[3 * prim + 1];
-    t2 = m.cornerUvs[3 * prim + 2];
+  if (!m.uvs.empty()) {
+    t0 = m.uvs[a0];
+    t1 = m.uvs[a1];
+    t2 = m.uvs[a2];
   }
   uv = w * t0 + u * t1 + v * t2;
   // dP/du, dP/dv from the uv layout (the tangents ward_deriv and glossy use).
@@ -39,9 +39,8 @@ void triangleAttributes(const TriangleMesh& m, unsigned prim, float u, float v, 
   }
   // A mesh's own tangents (glTF TANGENT) give the direction of dP/du; its length stays
   // the uv layout's (unit where the layout gives none).
-  if (!m.cornerTangents.empty()) {
-    Vec3 t = w * m.cornerTangents[3 * prim] + u * m.cornerTangents[3 * prim + 1] +
-             v * m.cornerTangents[3 * prim + 2];
+  if (!m.tangents.empty()) {
+    Vec3 t = w * m.tangents[a0] + u * m.tangents[a1] + v * m.tangents[a2];
     float len = length(t);
     if (len > 0.f) {
       float scale = length(dPdu);
@@ -212,7 +211,7 @@ bool RenderScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   if (inst.material >= 0) {
     out.material = inst.material;
   } else {
-    int slot = geom.kind == Geometry::Kind::Mesh ? geom.mesh.materialSlots[rec.prim] : -1;
+    int slot = geom.kind == Geometry::Kind::Mesh ? geom.mesh.materialSlot(rec.prim) : -1;
     out.material = slot >= 0 ? inst.slotMaterials[slot] : inst.defaultMaterial;
   }
   return true;

@@ -83,7 +83,7 @@ void closestOnTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& 
 }
 
 Vec2 cornerUv(const TriangleMesh& m, size_t tri, int k) {
-  if (!m.cornerUvs.empty()) return m.cornerUvs[3 * tri + static_cast<size_t>(k)];
+  if (!m.uvs.empty()) return m.uvs[m.attributeIndex(tri, k)];
   return k == 0 ? Vec2(0.f, 0.f) : k == 1 ? Vec2(1.f, 0.f) : Vec2(0.f, 1.f);
 }
 
@@ -146,10 +146,10 @@ SurfacePoint meshPoint(const TriangleMesh& m, const RenderInstance& inst, size_t
   SurfacePoint s;
   const Vec3 Pobj = b0 * p0 + b1 * p1 + b2 * p2;
   const Vec3 NgObj = cross(p1 - p0, p2 - p0);
-  Vec3 NsObj = m.cornerNormals.empty()
-                   ? NgObj
-                   : b0 * m.cornerNormals[3 * tri] + b1 * m.cornerNormals[3 * tri + 1] +
-                         b2 * m.cornerNormals[3 * tri + 2];
+  Vec3 NsObj = m.normals.empty() ? NgObj
+                                 : b0 * m.normals[m.attributeIndex(tri, 0)] +
+                                       b1 * m.normals[m.attributeIndex(tri, 1)] +
+                                       b2 * m.normals[m.attributeIndex(tri, 2)];
   if (NsObj.length2() == 0.f) NsObj = NgObj;
   s.P = transformPoint(inst.objectToWorld, Pobj);
   s.N = normalize(transformNormal(inst.worldToObject, NsObj));
@@ -187,7 +187,7 @@ int materialOf(const RenderScene& scene, const RenderInstance& inst, const Geome
                int triangle) {
   if (inst.material >= 0) return inst.material;
   const int slot = g.kind == Geometry::Kind::Mesh && triangle >= 0
-                       ? g.mesh.materialSlots[static_cast<size_t>(triangle)]
+                       ? g.mesh.materialSlot(static_cast<size_t>(triangle))
                        : -1;
   const int m = slot >= 0 ? inst.slotMaterials[static_cast<size_t>(slot)] : inst.defaultMaterial;
   return m >= 0 && m < static_cast<int>(scene.materials().size()) ? m : -1;
@@ -266,7 +266,7 @@ BakeResult bakeInstance(const RenderScene& scene, int instance, const Shader& sh
   BakeResult result;
   std::vector<TexelSource> sources;
   if (geom.kind == Geometry::Kind::Mesh) {
-    if (geom.mesh.cornerUvs.empty() && geom.mesh.triangleCount() > 1)
+    if (geom.mesh.uvs.empty() && geom.mesh.triangleCount() > 1)
       throw InputError(fmt::format(
           "instance '{}' cannot be baked: its mesh has no uv layout (every triangle would "
           "cover the same texels)",

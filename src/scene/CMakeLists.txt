@@ -2,7 +2,11 @@
 pf_add_room(scene ROOMS shading io core SOURCES
   gltf_file.cpp
   gltf_scene.cpp
+  obj_fast_reader.cpp
+  obj_fast_syntax.cpp
   obj_loader.cpp
+  obj_materials.cpp
+  obj_tinyobj_reader.cpp
   primitives.cpp
   scene_animation.cpp
   scene_file.cpp
@@ -10,6 +14,8 @@ pf_add_room(scene ROOMS shading io core SOURCES
   scene_parser.cpp
   shader_params_parser.cpp
 )
+# Its numbers and quad splits must round as tinyobjloader's (compiled without contraction).
+set_source_files_properties(obj_fast_reader.cpp obj_fast_syntax.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The parser tests read scenes against the built-in shader tables (passes links scene).
-pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp gltf_file_test.cpp
+pf_add_test(scene_test LINKS pf_passes SOURCES scene_parser_test.cpp obj_loader_test.cpp obj_fast_reader_test.cpp gltf_file_test.cpp
   scene_animation_test.cpp)

@@ -48,16 +48,27 @@ using MeshMaterial = std::variant<ObjMaterial, GltfMaterial>;
 
 struct TriangleMesh {
   std::vector<Vec3> positions;
-  std::vector<uint32_t> indices;    // 3 per triangle
-  std::vector<Vec3> cornerNormals;  // 3 per triangle, or empty (use the face normal)
-  std::vector<Vec2> cornerUvs;      // 3 per triangle, or empty (use barycentrics)
-  // 3 per triangle, or empty: the direction of increasing u (glTF TANGENT), which then
-  // replaces the dP/du derived from the uv layout.
-  std::vector<Vec3> cornerTangents;
-  std::vector<int> materialSlots;  // per triangle, index into materials; -1 = none
+  std::vector<uint32_t> indices;  // 3 per triangle
+  // Shading normals, uvs and tangents (glTF TANGENT: the direction of increasing u, which
+  // then replaces the dP/du derived from the uv layout). Each is empty (the face normal,
+  // barycentrics, the uv layout's dP/du) or holds one value per corner, 3 per triangle; or,
+  // with attributesPerVertex, one per position, shared by every corner at it (an OBJ whose
+  // corners all read `f i/i/i`): 20 bytes per vertex instead of 60 per triangle.
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<Vec3> tangents;
+  bool attributesPerVertex = false;
+  // Per triangle, an index into materials (-1 = none); empty when no triangle has one.
+  std::vector<int> materialSlots;
   std::vector<MeshMaterial> materials;
 
   size_t triangleCount() const { return indices.size() / 3; }
+  int materialSlot(size_t tri) const { return materialSlots.empty() ? -1 : materialSlots[tri]; }
+  // Where corner k (0-2) of triangle `tri` finds its normal, uv and tangent.
+  size_t attributeIndex(size_t tri, int k) const {
+    const size_t corner = 3 * tri + static_cast<size_t>(k);
+    return attributesPerVertex ? indices[corner] : corner;
+  }
 };
 
 struct Geometry {

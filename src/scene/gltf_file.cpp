@@ -551,23 +551,23 @@ struct GltfFile::Impl {
           if (!normals.empty()) {
             Imath::V3d n(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]), w;
             normalMatrix.multDirMatrix(n, w);
-            out.cornerNormals.push_back(normalize(
+            out.normals.push_back(normalize(
                 Vec3(static_cast<float>(w.x), static_cast<float>(w.y), static_cast<float>(w.z))));
-          } else if (!out.cornerNormals.empty()) {
-            out.cornerNormals.push_back(faceNormal(out, t / 3, first, tris));
+          } else if (!out.normals.empty()) {
+            out.normals.push_back(faceNormal(out, t / 3, first, tris));
           }
           if (!uvs.empty())  // glTF's v runs down the image; passforge's (OBJ's) up
-            out.cornerUvs.emplace_back(static_cast<float>(uvs[2 * v]),
+            out.uvs.emplace_back(static_cast<float>(uvs[2 * v]),
                                        static_cast<float>(1.0 - uvs[2 * v + 1]));
-          else if (!out.cornerUvs.empty())
-            out.cornerUvs.emplace_back(0.f, 0.f);
+          else if (!out.uvs.empty())
+            out.uvs.emplace_back(0.f, 0.f);
           if (!tangents.empty()) {
             Imath::V3d d(tangents[4 * v], tangents[4 * v + 1], tangents[4 * v + 2]), w;
             toWorld.multDirMatrix(d, w);
-            out.cornerTangents.emplace_back(static_cast<float>(w.x), static_cast<float>(w.y),
+            out.tangents.emplace_back(static_cast<float>(w.x), static_cast<float>(w.y),
                                             static_cast<float>(w.z));
-          } else if (!out.cornerTangents.empty()) {
-            out.cornerTangents.emplace_back(0.f, 0.f, 0.f);
+          } else if (!out.tangents.empty()) {
+            out.tangents.emplace_back(0.f, 0.f, 0.f);
           }
         }
         out.materialSlots.push_back(slot);
@@ -587,15 +587,15 @@ struct GltfFile::Impl {
   // reverse), the missing corners are filled: face normals, uv (0, 0), no tangent.
   static void fillCorners(TriangleMesh& m, bool normals, bool uvs, bool tangents) {
     const size_t corners = m.indices.size();
-    if (normals && m.cornerNormals.empty() && corners > 0)
+    if (normals && m.normals.empty() && corners > 0)
       for (size_t t = 0; t < corners / 3; ++t) {
         const Vec3& a = m.positions[m.indices[3 * t]];
         const Vec3& b = m.positions[m.indices[3 * t + 1]];
         const Vec3& c = m.positions[m.indices[3 * t + 2]];
-        m.cornerNormals.insert(m.cornerNormals.end(), 3, normalize(cross(b - a, c - a)));
+        m.normals.insert(m.normals.end(), 3, normalize(cross(b - a, c - a)));
       }
-    if (uvs && m.cornerUvs.empty()) m.cornerUvs.assign(corners, Vec2(0.f, 0.f));
-    if (tangents && m.cornerTangents.empty()) m.cornerTangents.assign(corners, Vec3(0.f));
+    if (uvs && m.uvs.empty()) m.uvs.assign(corners, Vec2(0.f, 0.f));
+    if (tangents && m.tangents.empty()) m.tangents.assign(corners, Vec3(0.f));
   }
 };
 

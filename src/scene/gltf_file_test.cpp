@@ -56,14 +56,14 @@ TEST(GltfFile, NodeTransformsApplyScaleThenRotationThenTheParent) {
   expectNear(flat.positions[2], Vec3(1, 4, 3));
   expectNear(transformPoint(file.meshNodes()[0].objectToWorld, Vec3(1, 0, 0)), Vec3(1, 2, 1));
   // The normal +Z turns to +X (and stays unit length under the scale); the tangent +X to -Z.
-  ASSERT_EQ(flat.cornerNormals.size(), 3u);
-  expectNear(flat.cornerNormals[0], Vec3(1, 0, 0));
-  ASSERT_EQ(flat.cornerTangents.size(), 3u);
-  expectNear(normalize(flat.cornerTangents[1]), Vec3(0, 0, -1));
+  ASSERT_EQ(flat.normals.size(), 3u);
+  expectNear(flat.normals[0], Vec3(1, 0, 0));
+  ASSERT_EQ(flat.tangents.size(), 3u);
+  expectNear(normalize(flat.tangents[1]), Vec3(0, 0, -1));
   // glTF's v runs down the image, passforge's up.
-  ASSERT_EQ(flat.cornerUvs.size(), 3u);
-  EXPECT_FLOAT_EQ(flat.cornerUvs[0].y, 1.f);
-  EXPECT_FLOAT_EQ(flat.cornerUvs[2].y, 0.75f);
+  ASSERT_EQ(flat.uvs.size(), 3u);
+  EXPECT_FLOAT_EQ(flat.uvs[0].y, 1.f);
+  EXPECT_FLOAT_EQ(flat.uvs[2].y, 0.75f);
   // mesh() is the mesh in its own space.
   const TriangleMesh own = file.mesh(file.findMesh("tri"));
   expectNear(own.positions[1], Vec3(1, 0, 0));

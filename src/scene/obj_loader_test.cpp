@@ -38,10 +38,10 @@ TEST(ObjLoader, LoadsATriangleWithNormalsAndUvs) {
       loadObj(write(dir, "ok.obj", std::string(kTriangle) + "vn 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n" +
                                         "f 1/1/1 2/2/1 3/3/1\n"));
   ASSERT_EQ(mesh.indices.size(), 3u);
-  ASSERT_EQ(mesh.cornerNormals.size(), 3u);
-  EXPECT_EQ(mesh.cornerNormals[2].z, 1.f);
-  ASSERT_EQ(mesh.cornerUvs.size(), 3u);
-  EXPECT_EQ(mesh.cornerUvs[2].y, 1.f);
+  ASSERT_EQ(mesh.normals.size(), 3u);
+  EXPECT_EQ(mesh.normals[2].z, 1.f);
+  ASSERT_EQ(mesh.uvs.size(), 3u);
+  EXPECT_EQ(mesh.uvs[2].y, 1.f);
 }
 
 TEST(ObjLoader, AUvIndexPastTheDeclaredUvsIsAnErrorNotACrash) {

@@ -12,7 +12,7 @@ void addQuad(TriangleMesh& m, const Vec3& a, const Vec3& b, const Vec3& c, const
   const Vec2 uv[4] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
   for (uint32_t k : tri) {
     m.indices.push_back(base + k);
-    m.cornerUvs.push_back(uv[k]);
+    m.uvs.push_back(uv[k]);
   }
   m.materialSlots.insert(m.materialSlots.end(), {-1, -1});
 }

@@ -143,7 +143,7 @@ TEST(InterruptCli, SigtermWhileARenderWritesRemovesItsTempAndKeepsTheOldExr) {
   const fs::path out = dir / "out.exr";
   write(out, "the previous render");
   const Interrupted r =
-      interrupt(renderArgs(out, "768x768"), dir, SIGTERM, [&] { return hasTempFile(dir); });
+      interrupt(renderArgs(out, "1536x1536"), dir, SIGTERM, [&] { return hasTempFile(dir); });
   EXPECT_EQ(r.exitCode, 143) << r.log;
   EXPECT_NE(r.log.find("passforge: terminated (SIGTERM); temporary files removed"),
             std::string::npos)
@@ -157,7 +157,7 @@ TEST(InterruptCli, SigintWhileARenderWritesExits130) {
   const fs::path out = dir / "out.exr";
   write(out, "the previous render");
   const Interrupted r =
-      interrupt(renderArgs(out, "768x768"), dir, SIGINT, [&] { return hasTempFile(dir); });
+      interrupt(renderArgs(out, "1536x1536"), dir, SIGINT, [&] { return hasTempFile(dir); });
   EXPECT_EQ(r.exitCode, 130) << r.log;
   EXPECT_NE(r.log.find("passforge: interrupted (SIGINT)"), std::string::npos) << r.log;
   EXPECT_FALSE(hasTempFile(dir));
@@ -178,7 +178,7 @@ TEST(InterruptCli, SigkillWhileARenderWritesLeavesOnlyAHiddenTempThatTheNextRunR
   write(out, "the previous render");
   // SIGKILL cannot be handled: what is left is what the rename design guarantees.
   const Interrupted r =
-      interrupt(renderArgs(out, "768x768"), dir, SIGKILL, [&] { return hasTempFile(dir); });
+      interrupt(renderArgs(out, "1536x1536"), dir, SIGKILL, [&] { return hasTempFile(dir); });
   EXPECT_EQ(r.exitCode, 1000 + SIGKILL) << r.log;
   EXPECT_EQ(read(out), "the previous render");
   const std::vector<fs::path> left = tempFiles(dir);
@@ -198,8 +198,9 @@ TEST(InterruptCli, SigtermWhileRenderingLeavesEveryFileAsItWas) {
   const fs::path out = dir / "out.exr";
   write(out, "the previous render");
   const fs::path log = dir / "log.txt";
-  // Progress lines go to the log while tiles render (stderr is not a terminal).
-  const Interrupted r = interrupt(renderArgs(out, "768x768"), dir, SIGTERM,
+  // Progress lines go to the log while tiles render (stderr is not a terminal). 1536x1536
+  // takes ~1.6 s on the 2-core dev machine; 768x768 could end before its first progress line.
+  const Interrupted r = interrupt(renderArgs(out, "1536x1536"), dir, SIGTERM,
                                   [&] { return read(log).find("render: ") != std::string::npos; });
   EXPECT_EQ(r.exitCode, 143) << r.log;
   EXPECT_EQ(r.log.find("wrote"), std::string::npos) << r.log;
