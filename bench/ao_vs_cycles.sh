@@ -26,7 +26,7 @@
 #   WORKDIR    default build/bench/ao_vs_cycles-data (all outputs go there)
 #   BUMPY_OBJ  the gen_bumpy.py 1000 500 ball; generated into WORKDIR when not given
 # Environment: CYCLES_SPP (64), WIDTH/HEIGHT (640/360), THREADS (2), REFERENCE (32x32),
-#   LADDER ("1x16 1x32 2x16 1x64 2x32 4x16 2x64 4x32 8x16 8x32 16x16"), AO_DISTANCE (1000),
+#   LADDER ("1x16 1x32 2x16 1x64 2x32 4x16 5x16 4x20 2x64 4x32 8x16 8x32 16x16"), AO_DISTANCE (1000),
 #   MEAN_TOLERANCE (0.005), QUADRANT_TOLERANCE (0.01), BLENDER (blender);
 #   PREPARE_ONLY=1 renders and caches the reference, then exits before the timed runs.
 # The reference's own noise counts in passforge's RMSE (conservatively, against passforge):
@@ -40,7 +40,7 @@ work=${3:-build/bench/ao_vs_cycles-data}
 bumpy=${4:-}
 spp=${CYCLES_SPP:-64} width=${WIDTH:-640} height=${HEIGHT:-360} threads=${THREADS:-2}
 reference=${REFERENCE:-32x32}
-ladder=${LADDER:-"1x16 1x32 2x16 1x64 2x32 4x16 2x64 4x32 8x16 8x32 16x16"}
+ladder=${LADDER:-"1x16 1x32 2x16 1x64 2x32 4x16 5x16 4x20 2x64 4x32 8x16 8x32 16x16"}
 ao_distance=${AO_DISTANCE:-1000}
 mean_tol=${MEAN_TOLERANCE:-0.005} quad_tol=${QUADRANT_TOLERANCE:-0.01}
 blender=${BLENDER:-blender}
