@@ -161,15 +161,25 @@ class MibAmbOcclusion final : public Shader {
     constexpr int kBatch = SceneServices::kAnyHitBatch;
     Vec3 origins[kBatch], dirs[kBatch];
     bool occluded[kBatch];
+    // Every probe traced leaves on the side Ng points to (the others are not counted), so
+    // they share spawnOrigin's answer for that side.
+    const Vec3 above = ctx.spawnOrigin(hit.Ng);
+    Vec2 u[kBatch];
+    Vec3 local[kBatch];
     for (uint32_t first = 0; first < n; first += kBatch) {
+      const int count = static_cast<int>(std::min(n, first + kBatch) - first);
+      for (int k = 0; k < count; ++k) u[k] = pattern.at(first + static_cast<uint32_t>(k));
+      cosineHemisphereBatch(u, count, local);
+      // In a loop of its own, which the compiler vectorizes (see passes/CMakeLists.txt).
+      for (int k = 0; k < count; ++k)
+        local[k] = normalize(hit.N * (1.f - spread) + toWorld(local[k], t, b, hit.N) * spread);
       int m = 0;
-      for (uint32_t i = first; i < std::min(n, first + kBatch); ++i) {
-        Vec3 d = toWorld(cosineHemisphere(pattern.at(i)), t, b, hit.N);
-        d = normalize(hit.N * (1.f - spread) + d * spread);
+      for (int k = 0; k < count; ++k) {
+        Vec3 d = local[k];
         if (reflective_) d = reflect(hit.I, d);
         if (dot(d, hit.Ng) < 0.f) continue;  // below the surface: not counted
         dirs[m] = d;
-        origins[m] = ctx.spawnOrigin(d);
+        origins[m] = above;
         ++m;
       }
       ctx.scene().anyHits(origins, dirs, m, 0.f, 0.f, hit.time, RayKind::Occlusion, occluded);
