@@ -168,7 +168,7 @@ class MibAmbOcclusion final : public Shader {
     Vec3 local[kBatch];
     for (uint32_t first = 0; first < n; first += kBatch) {
       const int count = static_cast<int>(std::min(n, first + kBatch) - first);
-      for (int k = 0; k < count; ++k) u[k] = pattern.at(first + static_cast<uint32_t>(k));
+      pattern.at(first, count, u);
       cosineHemisphereBatch(u, count, local);
       // In a loop of its own, which the compiler vectorizes (see passes/CMakeLists.txt).
       for (int k = 0; k < count; ++k)

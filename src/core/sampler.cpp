@@ -18,6 +18,27 @@ uint32_t sobolDimension1(uint32_t index) {
   return result;
 }
 
+namespace {
+
+// Integer work on eight points at once: AVX2 has the 32-bit multiplies, byte shuffles and
+// table gathers that SSE2 lacks. point() inlines into each, compiled for its target.
+// Integer arithmetic and the uint-to-float rounding are exact: both give the same bits.
+__attribute__((target("avx2"))) void pointsWithAvx2(const SamplePattern2D& pattern, uint32_t first,
+                                                    int count, Vec2* out) {
+  for (int k = 0; k < count; ++k) out[k] = pattern.point(first + static_cast<uint32_t>(k));
+}
+
+void pointsBaseline(const SamplePattern2D& pattern, uint32_t first, int count, Vec2* out) {
+  for (int k = 0; k < count; ++k) out[k] = pattern.point(first + static_cast<uint32_t>(k));
+}
+
+}  // namespace
+
+void SamplePattern2D::points(uint32_t first, int count, Vec2* out) const {
+  static const bool hasAvx2 = __builtin_cpu_supports("avx2");  // asked once
+  (hasAvx2 ? pointsWithAvx2 : pointsBaseline)(*this, first, count, out);
+}
+
 float sample1D(SampleKey key, uint32_t index) {
   const uint64_t h = mixBits(key.value ^ 0x51ed270b27e1f3a5ull);
   // nestedUniformScramble(reverse(shuffled)) = reverse(LK(shuffled)): two reversals cancel.

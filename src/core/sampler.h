@@ -131,6 +131,8 @@ class SamplePattern2D {
         reverseBits32(laineKarrasPermutation(detail::reversedSobol1OfReversed(w), ySeed_));
     return Vec2(detail::toUnitFloat(x), detail::toUnitFloat(y));
   }
+  // point(first + k) for k < count, the same bits, vectorized where the CPU has AVX2.
+  void points(uint32_t first, int count, Vec2* out) const;
 
  private:
   uint32_t shuffleSeed_, xSeed_, ySeed_;

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <vector>
+
 #include <algorithm>
 #include <set>
 #include <vector>
@@ -118,6 +121,23 @@ TEST(Sampler, PatternObjectEqualsPerCallForm) {
     EXPECT_EQ(pattern.point(i).x, sample2D(key, i).x);
     EXPECT_EQ(pattern.point(i).y, sample2D(key, i).y);
   }
+}
+
+TEST(Sampler, PointsInOneCallEqualPointByPointBitForBit) {
+  size_t differ = 0, compared = 0;
+  for (uint64_t key : {0ull, 1ull, 0x9e3779b97f4a7c15ull, 0xdeadbeefcafef00dull}) {
+    const SamplePattern2D pattern(SampleKey{key});
+    std::vector<Vec2> batch(1u << 18);
+    // Calls of every length up to 41 and starts across the index range.
+    for (uint32_t first = 0, len = 1; first < batch.size(); first += len, len = len % 41 + 1)
+      pattern.points(0xfff00000u + first,
+                     static_cast<int>(std::min<size_t>(len, batch.size() - first)), &batch[first]);
+    for (uint32_t i = 0; i < batch.size(); ++i, ++compared) {
+      const Vec2 one = pattern.point(0xfff00000u + i);
+      differ += std::memcmp(&one, &batch[i], sizeof(Vec2)) != 0;
+    }
+  }
+  EXPECT_EQ(differ, 0u) << "of " << compared;
 }
 
 }  // namespace

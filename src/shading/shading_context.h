@@ -125,6 +125,8 @@ struct ShaderPattern2D {
   SamplePattern2D pattern;
   uint32_t first;  // pixelSample * n
   Vec2 at(uint32_t i) const { return pattern.point(first + i); }
+  // at(i + k) for k < count, in one call (vectorized).
+  void at(uint32_t i, int count, Vec2* out) const { pattern.points(first + i, count, out); }
 };
 
 class ShadingContext {
