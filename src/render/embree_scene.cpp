@@ -206,16 +206,17 @@ bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, flo
   return ray.tfar < 0.f;
 }
 
-void EmbreeScene::occluded8(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
-                            float time, bool* hit) const {
+void EmbreeScene::occludedPacket(const Vec3* origins, const Vec3* dirs, int n, float tnear,
+                                 float tfar, float time, bool* hit) const {
+  static_assert(kPacketWidth == 16, "the packet is an RTCRay16");
   if (n <= 0) return;
-  if (n > 8) throw std::logic_error("EmbreeScene::occluded8: more than 8 rays");
+  if (n > kPacketWidth) throw std::logic_error("EmbreeScene::occludedPacket: too many rays");
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  alignas(32) int valid[8];
-  alignas(32) RTCRay8 rays;
+  alignas(64) int valid[kPacketWidth];
+  alignas(64) RTCRay16 rays;
   const float far = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < kPacketWidth; ++i) {
     // Lanes past n repeat ray 0 but are masked off.
     const int r = i < n ? i : 0;
     valid[i] = i < n ? -1 : 0;
@@ -232,7 +233,7 @@ void EmbreeScene::occluded8(const Vec3* origins, const Vec3* dirs, int n, float 
     rays.id[i] = unsigned(i);
     rays.flags[i] = 0;
   }
-  rtcOccluded8(valid, top_, &context, &rays);
+  rtcOccluded16(valid, top_, &context, &rays);
   for (int i = 0; i < n; ++i) hit[i] = rays.tfar[i] < 0.f;
 }
 

@@ -52,9 +52,10 @@ class EmbreeScene {
   bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
                  RayHitRecord& out) const;
   bool occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time) const;
-  // occluded() for n <= 8 rays sharing tnear, tfar and time, traced as one 8-wide packet.
-  void occluded8(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar, float time,
-                 bool* hit) const;
+  // occluded() for n <= kPacketWidth rays sharing tnear, tfar and time, traced as one packet.
+  static constexpr int kPacketWidth = 16;
+  void occludedPacket(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
+                      float time, bool* hit) const;
 
   RTCScene handle() const { return top_; }
   size_t objectCount() const { return objects_.size(); }

@@ -124,7 +124,7 @@ TEST(EmbreeScene, AFlattenedInstanceFollowsNewTransforms) {
 
 // The packet path answers each ray as the single-ray path does, for every batch size, with
 // an instanced and a flattened mesh and rays that hit, miss, start past or stop short of it.
-TEST(EmbreeScene, PacketsOfUpTo8RaysAnswerAsSingleRays) {
+TEST(EmbreeScene, PacketsAnswerAsSingleRays) {
   const auto quad = quadGeometry();
   const auto shared = quadGeometry();
   EmbreeScene scene;
@@ -137,18 +137,19 @@ TEST(EmbreeScene, PacketsOfUpTo8RaysAnswerAsSingleRays) {
   scene.addInstance(1, {placement() * lower});
   scene.commit();
 
-  Vec3 origins[8], dirs[8];
+  constexpr int kWidth = EmbreeScene::kPacketWidth;
+  Vec3 origins[kWidth], dirs[kWidth];
   int hits = 0, rays = 0;
   for (int round = 0; round < 64; ++round) {
-    for (int i = 0; i < 8; ++i) {
-      const float a = 0.37f * float(round * 8 + i);
+    for (int i = 0; i < kWidth; ++i) {
+      const float a = 0.37f * float(round * kWidth + i);
       origins[i] = Vec3(0.8f * std::sin(a), 5.f - 0.11f * float(i), 0.8f * std::cos(1.7f * a));
       dirs[i] = normalize(Vec3(0.3f * std::cos(a), i % 3 == 0 ? 1.f : -1.f, 0.2f * std::sin(a)));
     }
     const float tfar = round % 4 == 0 ? 3.f : 0.f;  // some stop short of the lower quads
-    for (int n = 0; n <= 8; ++n) {
-      bool packet[8] = {};
-      scene.occluded8(origins, dirs, n, 0.f, tfar, 0.5f, packet);
+    for (int n = 0; n <= kWidth; ++n) {
+      bool packet[kWidth] = {};
+      scene.occludedPacket(origins, dirs, n, 0.f, tfar, 0.5f, packet);
       for (int i = 0; i < n; ++i) {
         const bool single = scene.occluded(origins[i], dirs[i], 0.f, tfar, 0.5f);
         EXPECT_EQ(packet[i], single) << "round " << round << ", batch of " << n << ", ray " << i;

@@ -277,8 +277,9 @@ bool RenderScene::anyHit(const Vec3& origin, const Vec3& dir, float tnear, float
 
 void RenderScene::anyHits(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
                           float time, RayKind kind, bool* hit) const {
+  static_assert(SceneServices::kAnyHitBatch <= EmbreeScene::kPacketWidth);
   countRays(kind, n);
-  embree_.occluded8(origins, dirs, n, tnear, tfar, time, hit);
+  embree_.occludedPacket(origins, dirs, n, tnear, tfar, time, hit);
 }
 
 FinalGatherResult RenderScene::finalGather(const ShadingContext& ctx) const {

@@ -98,7 +98,7 @@ class SceneServices {
   }
   // anyHit for `n` rays (at most kAnyHitBatch) at once, into hit[0..n): Embree traces them
   // as one packet, ~15% faster than one by one for the incoherent probes of a point.
-  static constexpr int kAnyHitBatch = 8;
+  static constexpr int kAnyHitBatch = 16;
   virtual void anyHits(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
                        float time, RayKind kind, bool* hit) const {
     for (int i = 0; i < n; ++i) hit[i] = anyHit(origins[i], dirs[i], tnear, tfar, time, kind);
