@@ -5,18 +5,30 @@ namespace pf {
 
 namespace {
 
-// The concentric map's polar form of u: radius and angle (Shirley and Chiu), without
-// branches. Both are garbage at the centre, where concentricDisc returns (0, 0).
-inline void concentricPolar(Vec2 u, float& r, float& theta) {
+// sin and cos of an angle in [-pi/4, pi/4], by Cephes' single-precision polynomials (within
+// about an ulp of libm's): no range reduction and no call, so a batch's loop vectorizes.
+inline void sinCosQuarterTurn(float x, float& s, float& c) {
+  const float z = x * x;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * x + x;
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
+      0.5f * z + 1.f;
+}
+
+// The concentric map (Shirley and Chiu) of u, away from its centre, without branches: the
+// radius is the major coordinate and the angle is phi = (pi/4) (minor / major) from the
+// major axis (from +x, or pi/2 - phi from +y).
+inline Vec2 concentricAwayFromCentre(Vec2 u) {
   const float ox = 2.f * u.x - 1.f, oy = 2.f * u.y - 1.f;
   const bool xMajor = std::abs(ox) > std::abs(oy);
-  r = xMajor ? ox : oy;
-  const float q = (xMajor ? oy : ox) / r;
-  theta = xMajor ? (kPi / 4.f) * q : kPi / 2.f - (kPi / 4.f) * q;
+  const float r = xMajor ? ox : oy;
+  const float phi = (kPi / 4.f) * ((xMajor ? oy : ox) / r);
+  float s, c;
+  sinCosQuarterTurn(phi, s, c);
+  return xMajor ? Vec2(r * c, r * s) : Vec2(r * s, r * c);
 }
 
 inline bool atCentre(Vec2 u) {
-  return 2.f * u.x - 1.f == 0.f && 2.f * u.y - 1.f == 0.f;
+  return (2.f * u.x - 1.f == 0.f) & (2.f * u.y - 1.f == 0.f);
 }
 
 inline Vec3 hemisphereAbove(Vec2 d) {
@@ -24,34 +36,22 @@ inline Vec3 hemisphereAbove(Vec2 d) {
   return Vec3(d.x, d.y, z);
 }
 
+inline Vec2 concentric(Vec2 u) {
+  return atCentre(u) ? Vec2(0.f, 0.f) : concentricAwayFromCentre(u);
+}
+
 }  // namespace
 
 Vec2 concentricDisc(Vec2 u) {
-  if (atCentre(u)) return Vec2(0.f, 0.f);
-  float r, theta;
-  concentricPolar(u, r, theta);
-  return Vec2(r * std::cos(theta), r * std::sin(theta));
+  return concentric(u);
 }
 
 Vec3 cosineHemisphere(Vec2 u) {
-  return hemisphereAbove(concentricDisc(u));
+  return hemisphereAbove(concentric(u));
 }
 
 void cosineHemisphereBatch(const Vec2* u, int count, Vec3* out) {
-  constexpr int kMax = 16;
-  for (int first = 0; first < count; first += kMax) {
-    const int n = std::min(kMax, count - first);
-    float r[kMax], theta[kMax], c[kMax], s[kMax];
-    for (int k = 0; k < n; ++k) concentricPolar(u[first + k], r[k], theta[k]);
-    for (int k = 0; k < n; ++k) {
-      c[k] = std::cos(theta[k]);
-      s[k] = std::sin(theta[k]);
-    }
-    for (int k = 0; k < n; ++k) {
-      const Vec2 d = atCentre(u[first + k]) ? Vec2(0.f, 0.f) : Vec2(r[k] * c[k], r[k] * s[k]);
-      out[first + k] = hemisphereAbove(d);
-    }
-  }
+  for (int k = 0; k < count; ++k) out[k] = hemisphereAbove(concentric(u[k]));
 }
 
 Vec3 uniformSphere(Vec2 u) {

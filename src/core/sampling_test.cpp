@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -30,6 +32,27 @@ TEST(Sampling, CosineHemisphereBatchEqualsTheOnePointFormBitForBit) {
   }
   EXPECT_EQ(differ, 0u) << "of " << u.size();
   EXPECT_EQ(batch[2 * 7 + 2].z, 1.f);  // (0.5, 0.5): straight up
+}
+
+// The polynomial sine and cosine against libm's, through the concentric map's textbook form.
+TEST(Sampling, ConcentricDiscAgreesWithTheTextbookFormToAFewUlps) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  float worst = 0.f;
+  for (int i = 0; i < 1 << 20; ++i) {
+    const Vec2 u(unit(random), unit(random));
+    const float ox = 2.f * u.x - 1.f, oy = 2.f * u.y - 1.f;
+    if (ox == 0.f && oy == 0.f) continue;
+    const bool xMajor = std::abs(ox) > std::abs(oy);
+    const float r = xMajor ? ox : oy;
+    const float theta = xMajor ? (kPi / 4.f) * (oy / ox) : kPi / 2.f - (kPi / 4.f) * (ox / oy);
+    const Vec2 d = concentricDisc(u);
+    worst =
+        std::max({worst, std::abs(d.x - r * std::cos(theta)), std::abs(d.y - r * std::sin(theta))});
+  }
+  EXPECT_LT(worst, 4e-7f);  // a few float ulps of a unit vector (1 ulp at 1 is 1.2e-7)
+  EXPECT_EQ(concentricDisc(Vec2(0.5f, 0.5f)), Vec2(0.f, 0.f));
+  EXPECT_EQ(concentricDisc(Vec2(1.f, 0.5f)), Vec2(1.f, 0.f));
 }
 
 }  // namespace
