@@ -558,14 +558,14 @@ struct GltfFile::Impl {
           }
           if (!uvs.empty())  // glTF's v runs down the image; passforge's (OBJ's) up
             out.uvs.emplace_back(static_cast<float>(uvs[2 * v]),
-                                       static_cast<float>(1.0 - uvs[2 * v + 1]));
+                                 static_cast<float>(1.0 - uvs[2 * v + 1]));
           else if (!out.uvs.empty())
             out.uvs.emplace_back(0.f, 0.f);
           if (!tangents.empty()) {
             Imath::V3d d(tangents[4 * v], tangents[4 * v + 1], tangents[4 * v + 2]), w;
             toWorld.multDirMatrix(d, w);
             out.tangents.emplace_back(static_cast<float>(w.x), static_cast<float>(w.y),
-                                            static_cast<float>(w.z));
+                                      static_cast<float>(w.z));
           } else if (!out.tangents.empty()) {
             out.tangents.emplace_back(0.f, 0.f, 0.f);
           }

@@ -55,6 +55,12 @@ void expectAgreement(const std::string& text, const fs::path& dir, const std::st
   }
 }
 
+// The fast reader's mesh of `text`, once expectAgreement has compared it with the other's.
+std::optional<TriangleMesh> agreedMesh(const std::string& text, const std::string& label) {
+  expectAgreement(text, ".", label);
+  return readObjFast(text, ".", SourceLocation{label, "", 0, 0});
+}
+
 bool declines(const std::string& text) {
   return !readObjFast(text, ".", SourceLocation{"test.obj", "", 0, 0}).has_value();
 }
@@ -96,21 +102,17 @@ TEST(ObjFastReader, KeepsNormalsAndUvsPerVertexWhereEveryCornerNamesItsOwn) {
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"
       "vn 0 0 1\nvn 0 0.6 0.8\nvn 0.6 0 0.8\nvn 0 0 1\nf 1/1/1 2/2/2 3/3/3\n"
       "f 2/2/2 4/4/4 3/3/3\n";
-  expectAgreement(shared, ".", "per vertex");
-  const std::optional<TriangleMesh> perVertex =
-      readObjFast(shared, ".", SourceLocation{"shared.obj", "", 0, 0});
+  const std::optional<TriangleMesh> perVertex = agreedMesh(shared, "per vertex");
   ASSERT_TRUE(perVertex.has_value());
   EXPECT_TRUE(perVertex->attributesPerVertex);
   ASSERT_EQ(perVertex->normals.size(), 4u);
   ASSERT_EQ(perVertex->uvs.size(), 4u);
   EXPECT_EQ(perVertex->normals[perVertex->attributeIndex(1, 0)].y, 0.6f);  // vertex 2's
   EXPECT_EQ(perVertex->normals[perVertex->attributeIndex(0, 2)].x, 0.6f);  // vertex 3's
-  EXPECT_EQ(perVertex->uvs[perVertex->attributeIndex(1, 1)].x, 1.f);  // vertex 4's uv
+  EXPECT_EQ(perVertex->uvs[perVertex->attributeIndex(1, 1)].x, 1.f);       // vertex 4's uv
 
   const std::string mixed = shared + "f 1/1/2 2/2/2 3/3/3\n";
-  expectAgreement(mixed, ".", "per corner");
-  const std::optional<TriangleMesh> perCorner =
-      readObjFast(mixed, ".", SourceLocation{"mixed.obj", "", 0, 0});
+  const std::optional<TriangleMesh> perCorner = agreedMesh(mixed, "per corner");
   ASSERT_TRUE(perCorner.has_value());
   EXPECT_FALSE(perCorner->attributesPerVertex);
   EXPECT_EQ(perCorner->normals.size(), 9u);
