@@ -81,6 +81,13 @@ std::string withNormalsAndUvs(const std::string& bumpy) {
   return out.string();
 }
 
+// A one-quad OBJ, for what a build costs before its first triangle.
+std::string writeOneQuadObj() {
+  const fs::path out = fs::temp_directory_path() / "passforge-bench-one-quad.obj";
+  std::ofstream(out) << "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 2 3 4\n";
+  return out.string();
+}
+
 pf::SceneDesc ballScene(const std::string& obj, int copies) {
   pf::SceneDesc d;
   d.file = "bench:scene-build";
@@ -202,19 +209,25 @@ int main(int argc, char** argv) {
       if (l > 0) bestLimit = std::min(bestLimit, l);
     }
   }
+  // What any scene costs, whatever its size (the Embree device, worker threads, the shader
+  // tables): a one-quad OBJ's build. B/tri net is the rest, per triangle.
+  const One fixed = childRun(self, writeOneQuadObj(), 1, false);
   auto row = [&](const char* what, const One& r) {
-    fmt::print("{:<34} {:>8.3f} {:>10.1f} {:>10.1f} {:>9.1f} {:>9.1f}\n", what, r.build,
-               r.rss / kMiB, r.peak / kMiB, r.rss / static_cast<double>(r.triangles),
-               r.mesh / static_cast<double>(r.triangles));
+    const double tris = static_cast<double>(r.triangles);
+    fmt::print("{:<34} {:>8.3f} {:>10.1f} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f}\n", what, r.build,
+               r.rss / kMiB, r.peak / kMiB, r.rss / tris, (r.rss - fixed.rss) / tris,
+               r.mesh / tris);
   };
-  fmt::print("{:<34} {:>8} {:>10} {:>10} {:>9} {:>9}\n", "", "build s", "+RSS MiB", "peak MiB",
-             "B/tri", "ours B/t");
+  fmt::print("{:<34} {:>8} {:>10} {:>10} {:>9} {:>9} {:>9}\n", "", "build s", "+RSS MiB",
+             "peak MiB", "B/tri", "B/tri net", "ours B/t");
   row("1M triangles, positions only", best);
   row("1M triangles, normals + uvs", bestNuv);
   if (bestLimit < 1e30)
     fmt::print("{:<34} {:>8.3f}   (load+build, same file, ratio ours/limit {:.2f})\n",
                "embree_limit", bestLimit, best.build / bestLimit);
-  fmt::print("  flattened instances: {}\n", best.flattened);
+  fmt::print(
+      "  flattened instances: {}; a one-quad OBJ's build: +RSS {:.1f} MiB (net = less that)\n",
+      best.flattened, fixed.rss / kMiB);
 
   const One ten = childRun(self, bumpy, 10, true);
   fmt::print(
