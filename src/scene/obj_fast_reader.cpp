@@ -274,7 +274,8 @@ void forEachChunk(std::vector<Chunk>& chunks, Body&& body) {
 
 std::optional<TriangleMesh> readObjFast(std::string_view text, const std::filesystem::path& dir,
                                         const SourceLocation& where) {
-  if (std::memchr(text.data(), '\0', text.size())) return std::nullopt;
+  // Empty: tinyobjloader's reader reports it (and memchr must not see a null pointer).
+  if (text.empty() || std::memchr(text.data(), '\0', text.size())) return std::nullopt;
   std::vector<Chunk> chunks = cutIntoChunks(text);
   forEachChunk(chunks, countChunk);
 

@@ -202,6 +202,8 @@ TEST(ObjFastReader, DeclinesWhatItDoesNotReadExactly) {
     EXPECT_TRUE(declines(tri + line + "\n")) << line;
   }
   EXPECT_TRUE(declines(tri + "f 1 2 3\n" + std::string(1, '\0') + "\n"));
+  EXPECT_TRUE(declines(""));                   // empty: the other reader reports it
+  EXPECT_TRUE(declines(tri + "g nothing\n"));  // no faces
   // A face may name only what the lines above it declared.
   EXPECT_TRUE(declines("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n"));
 }
