@@ -86,11 +86,13 @@ void forEachLine(const Chunk& chunk, LineFunction&& line) {
   }
 }
 
-void minimize(int64_t& lowest, int value) {
-  lowest = std::min<int64_t>(lowest, value);
-}
-void maximize(int64_t& needed, int value, int64_t above) {
-  needed = std::max<int64_t>(needed, int64_t(value) + 1 - above);
+// Records what one index reaches: a relative one, how far back (in the chunk's numbering);
+// a positive one, how many lines of earlier chunks it needs.
+void checkReach(bool relative, int index, int64_t above, int64_t& needed, int64_t& lowest) {
+  if (relative)
+    lowest = std::min<int64_t>(lowest, index);
+  else
+    needed = std::max<int64_t>(needed, int64_t(index) + 1 - above);
 }
 
 // Pass 1: counts, the faces checked, the statements kept.
@@ -129,19 +131,16 @@ void countChunk(Chunk& c) {
         }
         for (int k = 0; k < n; ++k) {
           const Corner& q = corners[k];
-          if (q.relative) {
-            minimize(c.lowest.positions, q.position);
-            if (q.hasUv) minimize(c.lowest.uvs, q.uv);
-            if (q.hasNormal) minimize(c.lowest.normals, q.normal);
-          } else {
-            maximize(c.needed.positions, q.position, c.lines.positions);
-            if (q.hasUv) maximize(c.needed.uvs, q.uv, c.lines.uvs);
-            if (q.hasNormal) maximize(c.needed.normals, q.normal, c.lines.normals);
-          }
+          checkReach(q.relativePosition, q.position, c.lines.positions, c.needed.positions,
+                     c.lowest.positions);
+          if (q.hasUv) checkReach(q.relativeUv, q.uv, c.lines.uvs, c.needed.uvs, c.lowest.uvs);
+          if (q.hasNormal)
+            checkReach(q.relativeNormal, q.normal, c.lines.normals, c.needed.normals,
+                       c.lowest.normals);
           c.cornersWithUv += q.hasUv;
           c.cornersWithNormal += q.hasNormal;
-          c.uvsFollowPositions &= !q.hasUv || (!q.relative && q.uv == q.position);
-          c.normalsFollowPositions &= !q.hasNormal || (!q.relative && q.normal == q.position);
+          c.uvsFollowPositions &= !q.hasUv || (!q.relative() && q.uv == q.position);
+          c.normalsFollowPositions &= !q.hasNormal || (!q.relative() && q.normal == q.position);
         }
         c.corners += static_cast<size_t>(n);
         c.triangles += static_cast<size_t>(n - 2);

@@ -189,6 +189,7 @@ TEST(ObjFastReader, DeclinesWhatItDoesNotReadExactly) {
                            "f 1 2 3 # comment",
                            "f 1 2 1234567890",
                            "f 1 2 6",
+                           "vn 0 0 1\nf -3//1 -2//1 -1//2",
                            "l 1 2",
                            "p 1",
                            "t crease 1/0/0",
@@ -206,6 +207,50 @@ TEST(ObjFastReader, DeclinesWhatItDoesNotReadExactly) {
   EXPECT_TRUE(declines(tri + "g nothing\n"));  // no faces
   // A face may name only what the lines above it declared.
   EXPECT_TRUE(declines("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n"));
+}
+
+// Random edits of a small OBJ, in OBJ's own alphabet: whatever the fast reader accepts,
+// it must read as tinyobjloader does (the edits reach the edges of what it accepts).
+TEST(ObjFastReader, AgreesOnRandomEditsWheneverItAccepts) {
+  const std::string seed =
+      "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 -1.5e-1\nvt 0 0\nvt 1 1\n"
+      "vn 0 0 1\nusemtl red\nf 1/1/1 2/2/1 3/1/1\nf -4 -3 -2 -1\ng x\nf 1//1 3//1 4//1\n";
+  test::TempDir dir("pf-objfast-");
+  std::ofstream(dir.file("a.mtl")) << "newmtl red\nKd 1 0 0\n";
+  const std::string alphabet = "0123456789 /-+.eE\nvtnf#\r\tgousemtl";
+  std::mt19937 random(11);
+  int accepted = 0;
+  for (int round = 0; round < 20000; ++round) {
+    std::string text = seed;
+    for (int edit = 1 + round % 4; edit > 0; --edit) {
+      const size_t at = random() % (text.size() + 1);
+      const char c = alphabet[random() % alphabet.size()];
+      switch (random() % 3) {
+        case 0:
+          text.insert(at, 1, c);
+          break;
+        case 1:
+          if (at < text.size()) text.erase(at, 1);
+          break;
+        default:
+          if (at < text.size()) text[at] = c;
+          break;
+      }
+    }
+    const SourceLocation where{"edit.obj", "", 0, 0};
+    std::optional<TriangleMesh> fast;
+    try {
+      fast = readObjFast(text, dir.path(), where);
+    } catch (const InputError&) {
+      continue;  // a material library error: the same for both (the corpus test compares)
+    }
+    if (!fast) continue;
+    ++accepted;
+    expectAgreement(text, dir.path(), "edit " + std::to_string(round) + ": " + text);
+    if (HasFailure()) break;
+  }
+  RecordProperty("accepted", accepted);
+  EXPECT_GT(accepted, 2000);  // 3,125 of the 20,000 edited files when this was written
 }
 
 // Every fuzz seed and crash reproducer: what the fast reader accepts, it reads as

@@ -75,26 +75,26 @@ bool readIndex(const char*& p, const char* eol, int64_t above, int& out, bool& r
     value = value * 10 + (*p - '0');
   }
   if (value == 0) return false;
-  relative = relative || negative;
+  relative = negative;
   out = negative ? static_cast<int>(above - value) : value - 1;  // may be < 0: the caller checks
   return true;
 }
 
 bool readCorner(const char*& p, const char* eol, const LinesAbove& above, Corner& c) {
   c = Corner{};
-  if (!readIndex(p, eol, above.positions, c.position, c.relative)) return false;
+  if (!readIndex(p, eol, above.positions, c.position, c.relativePosition)) return false;
   if (p < eol && *p == '/') {
     ++p;
     if (p < eol && *p == '/') {
       ++p;
-      if (!readIndex(p, eol, above.normals, c.normal, c.relative)) return false;
+      if (!readIndex(p, eol, above.normals, c.normal, c.relativeNormal)) return false;
       c.hasNormal = true;
     } else {
-      if (!readIndex(p, eol, above.uvs, c.uv, c.relative)) return false;
+      if (!readIndex(p, eol, above.uvs, c.uv, c.relativeUv)) return false;
       c.hasUv = true;
       if (p < eol && *p == '/') {
         ++p;
-        if (!readIndex(p, eol, above.normals, c.normal, c.relative)) return false;
+        if (!readIndex(p, eol, above.normals, c.normal, c.relativeNormal)) return false;
         c.hasNormal = true;
       }
     }

@@ -38,7 +38,9 @@ constexpr int kMaxCorners = 4;
 struct Corner {
   int position = -1, uv = -1, normal = -1;
   bool hasUv = false, hasNormal = false;
-  bool relative = false;  // some index was negative
+  // Which indices were negative: each is checked against what it may reach on its own.
+  bool relativePosition = false, relativeUv = false, relativeNormal = false;
+  bool relative() const { return relativePosition || relativeUv || relativeNormal; }
 };
 
 struct LinesAbove {
