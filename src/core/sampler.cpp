@@ -21,15 +21,20 @@ uint32_t sobolDimension1(uint32_t index) {
 namespace {
 
 // Integer work on eight points at once: AVX2 has the 32-bit multiplies, byte shuffles and
-// table gathers that SSE2 lacks. point() inlines into each, compiled for its target.
+// table gathers that SSE2 lacks. The loop (and point()) inlines into each, compiled for its
+// target.
 // Integer arithmetic and the uint-to-float rounding are exact: both give the same bits.
-__attribute__((target("avx2"))) void pointsWithAvx2(const SamplePattern2D& pattern, uint32_t first,
-                                                    int count, Vec2* out) {
+inline void pointsLoop(const SamplePattern2D& pattern, uint32_t first, int count, Vec2* out) {
   for (int k = 0; k < count; ++k) out[k] = pattern.point(first + static_cast<uint32_t>(k));
 }
 
+__attribute__((target("avx2"))) void pointsWithAvx2(const SamplePattern2D& pattern, uint32_t first,
+                                                    int count, Vec2* out) {
+  pointsLoop(pattern, first, count, out);
+}
+
 void pointsBaseline(const SamplePattern2D& pattern, uint32_t first, int count, Vec2* out) {
-  for (int k = 0; k < count; ++k) out[k] = pattern.point(first + static_cast<uint32_t>(k));
+  pointsLoop(pattern, first, count, out);
 }
 
 }  // namespace
