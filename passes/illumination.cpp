@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "core/error.h"
@@ -117,15 +118,21 @@ Color IlluminationShader::illuminate(ShadingContext& ctx, const SpecularLobe* lo
     const Light& light = *sceneLights[static_cast<size_t>(index)];
     const int samples = light.sampleCount();
     Color diffuse, specular;
-    for (int s = 0; s < samples; ++s) {
-      LightSample ls;
-      if (!light.sample(ctx, s, ls) || ls.dotNL <= 0.f) continue;
-      const Color lc = rgbOnly(ls.color);
-      diffuse += diffuseColor * lc * ls.dotNL;
-      if (lobe) {
-        g.L = ls.direction;
-        g.dotNL = ls.dotNL;
-        specular += rgbOnly(lobe->eval(g)) * lc;
+    for (int first = 0; first < samples; first += Light::kSampleBatch) {
+      const int count = std::min(Light::kSampleBatch, samples - first);
+      LightSample batch[Light::kSampleBatch];
+      bool lit[Light::kSampleBatch];
+      light.sampleBatch(ctx, first, count, batch, lit);
+      for (int k = 0; k < count; ++k) {
+        const LightSample& ls = batch[k];
+        if (!lit[k] || ls.dotNL <= 0.f) continue;
+        const Color lc = rgbOnly(ls.color);
+        diffuse += diffuseColor * lc * ls.dotNL;
+        if (lobe) {
+          g.L = ls.direction;
+          g.dotNL = ls.dotNL;
+          specular += rgbOnly(lobe->eval(g)) * lc;
+        }
       }
     }
     if (samples > 1) {

@@ -167,22 +167,66 @@ bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(top_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  out.t = rh.ray.tfar;
-  out.prim = rh.hit.primID;
-  out.u = rh.hit.u;
-  out.v = rh.hit.v;
-  const Vec3 Ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-  if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
-    out.instance = static_cast<int>(rh.hit.instID[0]);
+  fillRecord(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v,
+             Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), out);
+  return true;
+}
+
+void EmbreeScene::fillRecord(unsigned instID, unsigned geomID, unsigned primID, float t, float u,
+                             float v, const Vec3& Ng, RayHitRecord& out) const {
+  out.t = t;
+  out.prim = primID;
+  out.u = u;
+  out.v = v;
+  if (instID != RTC_INVALID_GEOMETRY_ID) {
+    out.instance = static_cast<int>(instID);
     out.NgObject = Ng;
   } else {
     // A flattened mesh: Embree's normal is in world space; back to object space by the
     // inverse transpose of worldToObject, which is objectToWorld.
-    out.instance = static_cast<int>(rh.hit.geomID);
+    out.instance = static_cast<int>(geomID);
     out.NgObject =
         transformNormal(instances_[static_cast<size_t>(out.instance)].objectToWorld.front(), Ng);
   }
-  return true;
+}
+
+void EmbreeScene::intersectPacket(const Vec3* origins, const Vec3* dirs, const float* times, int n,
+                                  float tnear, float tfar, RayHitRecord* out, bool* hit) const {
+  static_assert(kPacketWidth == 16, "the packet is an RTCRayHit16");
+  if (n <= 0) return;
+  if (n > kPacketWidth) throw std::logic_error("EmbreeScene::intersectPacket: too many rays");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) int valid[kPacketWidth];
+  alignas(64) RTCRayHit16 rh;
+  const float far = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
+  for (int i = 0; i < kPacketWidth; ++i) {
+    // Lanes past n repeat ray 0 but are masked off.
+    const int r = i < n ? i : 0;
+    valid[i] = i < n ? -1 : 0;
+    rh.ray.org_x[i] = origins[r].x;
+    rh.ray.org_y[i] = origins[r].y;
+    rh.ray.org_z[i] = origins[r].z;
+    rh.ray.dir_x[i] = dirs[r].x;
+    rh.ray.dir_y[i] = dirs[r].y;
+    rh.ray.dir_z[i] = dirs[r].z;
+    rh.ray.tnear[i] = tnear;
+    rh.ray.tfar[i] = far;
+    rh.ray.time[i] = times[r];
+    rh.ray.mask[i] = 0xffffffffu;
+    rh.ray.id[i] = unsigned(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, top_, &context, &rh);
+  for (int i = 0; i < n; ++i) {
+    hit[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (hit[i])
+      fillRecord(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i],
+                 rh.hit.u[i], rh.hit.v[i], Vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]),
+                 out[i]);
+  }
 }
 
 bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar,
@@ -207,7 +251,7 @@ bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, flo
 }
 
 void EmbreeScene::occludedPacket(const Vec3* origins, const Vec3* dirs, int n, float tnear,
-                                 float tfar, float time, bool* hit) const {
+                                 const float* tfars, float time, bool* hit) const {
   static_assert(kPacketWidth == 16, "the packet is an RTCRay16");
   if (n <= 0) return;
   if (n > kPacketWidth) throw std::logic_error("EmbreeScene::occludedPacket: too many rays");
@@ -215,7 +259,6 @@ void EmbreeScene::occludedPacket(const Vec3* origins, const Vec3* dirs, int n, f
   rtcInitIntersectContext(&context);
   alignas(64) int valid[kPacketWidth];
   alignas(64) RTCRay16 rays;
-  const float far = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
   for (int i = 0; i < kPacketWidth; ++i) {
     // Lanes past n repeat ray 0 but are masked off.
     const int r = i < n ? i : 0;
@@ -227,7 +270,7 @@ void EmbreeScene::occludedPacket(const Vec3* origins, const Vec3* dirs, int n, f
     rays.dir_y[i] = dirs[r].y;
     rays.dir_z[i] = dirs[r].z;
     rays.tnear[i] = tnear;
-    rays.tfar[i] = far;
+    rays.tfar[i] = tfars[r] > 0.f ? tfars[r] : std::numeric_limits<float>::infinity();
     rays.time[i] = time;
     rays.mask[i] = 0xffffffffu;
     rays.id[i] = unsigned(i);

@@ -52,10 +52,17 @@ class EmbreeScene {
   bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
                  RayHitRecord& out) const;
   bool occluded(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time) const;
-  // occluded() for n <= kPacketWidth rays sharing tnear, tfar and time, traced as one packet.
+  // occluded() for n <= kPacketWidth rays sharing tnear and time, ray i ending at tfars[i]
+  // (<= 0: unbounded), traced as one packet.
   static constexpr int kPacketWidth = 16;
-  void occludedPacket(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar,
+  void occludedPacket(const Vec3* origins, const Vec3* dirs, int n, float tnear, const float* tfars,
                       float time, bool* hit) const;
+
+  // intersect() for n <= kPacketWidth rays sharing tnear and tfar (<= 0: unbounded), ray i
+  // at shutter time times[i], traced as one packet: hit[i] says whether ray i hit, out[i] is
+  // its record then (the one intersect() gives, to the bit).
+  void intersectPacket(const Vec3* origins, const Vec3* dirs, const float* times, int n,
+                       float tnear, float tfar, RayHitRecord* out, bool* hit) const;
 
   RTCScene handle() const { return top_; }
   size_t objectCount() const { return objects_.size(); }
@@ -63,6 +70,11 @@ class EmbreeScene {
   int flattenedInstances() const;
 
  private:
+  // The record of a hit Embree reported on `instID` (RTC_INVALID_GEOMETRY_ID: a flattened
+  // mesh, `geomID`) with its normal in world or instance space.
+  void fillRecord(unsigned instID, unsigned geomID, unsigned primID, float t, float u, float v,
+                  const Vec3& Ng, RayHitRecord& out) const;
+
   struct Object {
     const Geometry* geometry = nullptr;
     RTCScene scene = nullptr;  // built on first use by an instance that is not flattened

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
+#include "scene/obj_loader.h"
 #include "scene/primitives.h"
 
 namespace pf {
@@ -146,12 +149,15 @@ TEST(EmbreeScene, PacketsAnswerAsSingleRays) {
       origins[i] = Vec3(0.8f * std::sin(a), 5.f - 0.11f * float(i), 0.8f * std::cos(1.7f * a));
       dirs[i] = normalize(Vec3(0.3f * std::cos(a), i % 3 == 0 ? 1.f : -1.f, 0.2f * std::sin(a)));
     }
-    const float tfar = round % 4 == 0 ? 3.f : 0.f;  // some stop short of the lower quads
+    // Some stop short of the lower quads: all rays of a round, or every third (per-ray ends).
+    float tfars[kWidth];
+    for (int i = 0; i < kWidth; ++i)
+      tfars[i] = round % 4 == 0 || (round % 4 == 1 && i % 3 == 0) ? 3.f : 0.f;
     for (int n = 0; n <= kWidth; ++n) {
       bool packet[kWidth] = {};
-      scene.occludedPacket(origins, dirs, n, 0.f, tfar, 0.5f, packet);
+      scene.occludedPacket(origins, dirs, n, 0.f, tfars, 0.5f, packet);
       for (int i = 0; i < n; ++i) {
-        const bool single = scene.occluded(origins[i], dirs[i], 0.f, tfar, 0.5f);
+        const bool single = scene.occluded(origins[i], dirs[i], 0.f, tfars[i], 0.5f);
         EXPECT_EQ(packet[i], single) << "round " << round << ", batch of " << n << ", ray " << i;
         hits += single;
         ++rays;
@@ -161,6 +167,78 @@ TEST(EmbreeScene, PacketsAnswerAsSingleRays) {
   // Both answers occur, so the comparison means something.
   EXPECT_GT(hits, rays / 10);
   EXPECT_LT(hits, rays * 9 / 10);
+}
+
+bool sameBits(float a, float b) {
+  uint32_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+// Closest hits by packet are the single-ray hits to the bit (distance, barycentrics,
+// triangle, instance, normal), whatever else shares the packet: the renderer traces camera
+// and glossy rays in packets, and tiles and regions must not change a pixel. The bunny
+// (70k triangles, instanced twice and flattened once) gives neighbouring triangles to tie.
+TEST(EmbreeScene, PacketClosestHitsAreTheSingleRayHitsBitForBit) {
+  auto bunny = std::make_unique<Geometry>();
+  bunny->mesh = loadObj(std::string(PASSFORGE_SHARED_DIR) + "/scenes/bunny/bunny.obj");
+  auto shared = std::make_unique<Geometry>();
+  shared->mesh = bunny->mesh;
+  EmbreeScene scene;
+  Mat4 big, beside;
+  big.setScale(10.f);
+  beside.setTranslation(Vec3(1.5f, 0.f, 0.f));
+  scene.addObject(*bunny);
+  scene.addInstance(0, {big});
+  scene.addObject(*shared);
+  scene.addInstance(1, {big * beside});
+  scene.addInstance(1, {placement() * big});
+  scene.commit();
+  ASSERT_EQ(scene.flattenedInstances(), 1);
+
+  constexpr int kWidth = EmbreeScene::kPacketWidth;
+  uint64_t state = 12345;
+  auto uniform = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<float>(state >> 40) / static_cast<float>(1 << 24);
+  };
+  int hits = 0, rays = 0;
+  for (int round = 0; round < 4000; ++round) {
+    // A coherent bundle (camera-like) or rays from one point in all directions (glossy-like).
+    Vec3 origins[kWidth], dirs[kWidth];
+    const bool bundle = round % 2 == 0;
+    const Vec3 from(3.f * uniform() - 1.f, 2.f * uniform(), 3.f + uniform());
+    for (int i = 0; i < kWidth; ++i) {
+      origins[i] = bundle ? Vec3(0.f, 1.f, 4.f) : from;
+      const Vec3 target(3.f * uniform() - 1.f, 2.f * uniform() - 0.2f, 0.5f * uniform());
+      dirs[i] = normalize(target - origins[i]);
+    }
+    const int n = 1 + round % kWidth;
+    const float tfar = round % 7 == 0 ? 3.5f : 0.f;
+    RayHitRecord packet[kWidth];
+    bool hit[kWidth] = {};
+    float times[kWidth];
+    std::fill_n(times, kWidth, 0.5f);
+    scene.intersectPacket(origins, dirs, times, n, 0.f, tfar, packet, hit);
+    for (int i = 0; i < n; ++i) {
+      RayHitRecord single;
+      const bool singleHit = scene.intersect(origins[i], dirs[i], 0.f, tfar, 0.5f, single);
+      ASSERT_EQ(hit[i], singleHit) << "round " << round << ", ray " << i;
+      ++rays;
+      if (!singleHit) continue;
+      ++hits;
+      const RayHitRecord& p = packet[i];
+      ASSERT_TRUE(sameBits(p.t, single.t) && sameBits(p.u, single.u) && sameBits(p.v, single.v) &&
+                  p.prim == single.prim && p.instance == single.instance &&
+                  sameBits(p.NgObject.x, single.NgObject.x) &&
+                  sameBits(p.NgObject.y, single.NgObject.y) &&
+                  sameBits(p.NgObject.z, single.NgObject.z))
+          << "round " << round << ", ray " << i << ": t " << p.t << " vs " << single.t;
+    }
+  }
+  EXPECT_GT(hits, rays / 4);
+  EXPECT_LT(hits, rays * 3 / 4);
 }
 
 }  // namespace

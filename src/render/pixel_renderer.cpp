@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "io/cryptomatte.h"
 
@@ -40,7 +41,11 @@ void accumulate(TermSink& into, TermSink& sample, PixelStats& stats) {
 }  // namespace
 
 PixelRenderer::PixelRenderer(const RenderScene& scene, const PassLayout& layout, Film& film)
-    : scene_(scene), layout_(layout), film_(film) {
+    : scene_(scene),
+      layout_(layout),
+      film_(film),
+      samples_(scene.options().samples),
+      raysPerPixel_(scene.options().samples + (layout.needsDataRay() ? 1 : 0)) {
   if (!layout.needsCrypto()) return;
   for (const RenderInstance& i : scene.instances()) {
     objectIds_.push_back(cryptomatteId(i.name));
@@ -49,52 +54,67 @@ PixelRenderer::PixelRenderer(const RenderScene& scene, const PassLayout& layout,
   for (const RenderMaterial& m : scene.materials()) materialIds_.push_back(cryptomatteId(m.name));
 }
 
-SampleHit PixelRenderer::renderSample(int x, int y, uint32_t s, TermSink& sample,
-                                      PixelStats& /*stats*/) const {
-  SampleKey pixelKey = SampleKey::forPixel(x, y);
-  Vec2 jitter = sample2D(pixelKey.with(SamplePurpose::PixelFilter), s);
-  // Over the shutter, stratified across the pixel's samples like the jitter.
-  const float time =
-      scene_.motionBlurred() ? sample1D(pixelKey.with(SamplePurpose::ShutterTime), s) : 0.5f;
-  CameraRay ray =
-      scene_.cameraRay(static_cast<float>(x) + jitter.x, static_cast<float>(y) + jitter.y, time);
+void PixelRenderer::pixelRays(int x, int y, PixelRay* out) const {
+  const SampleKey pixelKey = SampleKey::forPixel(x, y);
+  Vec2 jitter[kPixelSamplesAtOnce];
+  const SamplePattern2D filter(pixelKey.with(SamplePurpose::PixelFilter));
+  for (int first = 0; first < samples_; first += kPixelSamplesAtOnce) {
+    const int count = std::min(kPixelSamplesAtOnce, samples_ - first);
+    filter.points(static_cast<uint32_t>(first), count, jitter);
+    for (int k = 0; k < count; ++k) {
+      const uint32_t s = static_cast<uint32_t>(first + k);
+      // Over the shutter, stratified across the pixel's samples like the jitter.
+      const float time =
+          scene_.motionBlurred() ? sample1D(pixelKey.with(SamplePurpose::ShutterTime), s) : 0.5f;
+      const CameraRay ray = scene_.cameraRay(static_cast<float>(x) + jitter[k].x,
+                                             static_cast<float>(y) + jitter[k].y, time);
+      out[s] = PixelRay{ray.origin, ray.direction, time};
+    }
+  }
+  if (raysPerPixel_ > samples_) {
+    // The middle of the shutter, so ids, depth and positions are of one instant.
+    const CameraRay c =
+        scene_.cameraRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, 0.5f);
+    out[samples_] = PixelRay{c.origin, c.direction, 0.5f};
+  }
+}
+
+SampleHit PixelRenderer::shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
+                                     const SurfacePoint& point, TermSink& sample) const {
   ShadingContext ctx(scene_, pixelKey, s);
   ctx.setTermSink(&sample);
-  ctx.hit.time = time;
-  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, time, RayKind::Camera, ctx.hit)) {
+  if (!hit) {
+    ctx.hit.time = ray.time;
     ctx.hit.I = ray.direction;
     Color env = scene_.cameraEnvironment(ctx, ray.direction);
     sample.add(Term::Background, Color(env.r, env.g, env.b, 0.f));
     return SampleHit{};
   }
-  const SampleHit hit{1.f, ctx.hit.instance, ctx.hit.material};
+  ctx.hit = point;
+  const SampleHit result{1.f, ctx.hit.instance, ctx.hit.material};
   // The pixel's footprint on the surface, stretched at grazing angles (the
   // geometric mean of the two axes of the projected pixel).
   ctx.hit.footprint =
       scene_.camera().pixelWidthAt(ctx.hit.t) / std::sqrt(std::max(std::abs(ctx.hit.dotNd), 0.05f));
   bool decomposed = false;
-  Color result = scene_.shadeSurface(ctx, &decomposed);
-  if (!decomposed) sample.add(Term::Emission, Color(result.r, result.g, result.b, 1.f));
-  return hit;
+  Color color = scene_.shadeSurface(ctx, &decomposed);
+  if (!decomposed) sample.add(Term::Emission, Color(color.r, color.g, color.b, 1.f));
+  return result;
 }
 
-DataSample PixelRenderer::dataSample(int x, int y) const {
+DataSample PixelRenderer::dataSample(bool hit, const SurfacePoint& point) const {
   DataSample d;
-  // The middle of the shutter, so ids, depth and positions are of one instant.
-  CameraRay ray =
-      scene_.cameraRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, 0.5f);
-  SurfacePoint hit;
-  if (!scene_.intersect(ray.origin, ray.direction, 0.f, 0.f, 0.5f, RayKind::Data, hit)) return d;
+  if (!hit) return d;
   d.hit = true;
-  d.depth = -transformPoint(scene_.camera().worldToCamera(), hit.P).z;
-  d.normal = hit.N;
-  d.position = hit.P;
-  d.uv = hit.uv;
-  d.instanceId = hit.instance + 1;
-  d.materialId = hit.material + 1;
+  d.depth = -transformPoint(scene_.camera().worldToCamera(), point.P).z;
+  d.normal = point.N;
+  d.position = point.P;
+  d.uv = point.uv;
+  d.instanceId = point.instance + 1;
+  d.materialId = point.material + 1;
   if (layout_.needsMotion()) {
-    d.motion = screenMotion(scene_, hit, MotionDirection::Forward);
-    d.motionBack = screenMotion(scene_, hit, MotionDirection::Backward);
+    d.motion = screenMotion(scene_, point, MotionDirection::Forward);
+    d.motionBack = screenMotion(scene_, point, MotionDirection::Backward);
   }
   return d;
 }
@@ -140,18 +160,20 @@ CryptoPixel PixelRenderer::cryptoPixel(const std::vector<SampleHit>& hits, float
   return pixel;
 }
 
-void PixelRenderer::render(int x, int y, PixelStats& stats) const {
+void PixelRenderer::finishPixel(int x, int y, const PixelRay* rays, const bool* hits,
+                                const SurfacePoint* points, PixelStats& stats) const {
   const int groups = static_cast<int>(scene_.lightGroups().size());
-  const uint32_t samples = static_cast<uint32_t>(scene_.options().samples);
+  const uint32_t samples = static_cast<uint32_t>(samples_);
+  const SampleKey pixelKey = SampleKey::forPixel(x, y);
   TermSink sum(groups), sample(groups);
   float coverage = 0.f;
-  std::vector<SampleHit> hits;
-  if (layout_.needsCrypto()) hits.reserve(samples);
+  std::vector<SampleHit> hitList;
+  if (layout_.needsCrypto()) hitList.reserve(samples);
   for (uint32_t s = 0; s < samples; ++s) {
     sample.clear();
-    const SampleHit hit = renderSample(x, y, s, sample, stats);
+    const SampleHit hit = shadeSample(pixelKey, s, rays[s], hits[s], points[s], sample);
     coverage += hit.coverage;
-    if (layout_.needsCrypto()) hits.push_back(hit);
+    if (layout_.needsCrypto()) hitList.push_back(hit);
     accumulate(sum, sample, stats);
   }
   // Average: scale every term (and group term) by 1/samples.
@@ -162,10 +184,66 @@ void PixelRenderer::render(int x, int y, PixelStats& stats) const {
   for (Term t : {Term::Diffuse, Term::Specular})
     for (int g = 0; g < groups; ++g) mean.addGroup(t, g, sum.groupTerms(t)[g] * inv);
 
-  DataSample data = layout_.needsDataRay() ? dataSample(x, y) : DataSample{};
+  const DataSample data =
+      raysPerPixel_ > samples_ ? dataSample(hits[samples_], points[samples_]) : DataSample{};
   // The film's pixel filter is a box: every sample weighs 1/samples, for beauty and ids alike.
-  const CryptoPixel crypto = layout_.needsCrypto() ? cryptoPixel(hits, inv) : CryptoPixel{};
+  const CryptoPixel crypto = layout_.needsCrypto() ? cryptoPixel(hitList, inv) : CryptoPixel{};
   film_.store(x, y, mean, coverage * inv, data, crypto);
+}
+
+void PixelRenderer::renderPixel(int x, int y, PixelStats& stats) const {
+  const size_t n = static_cast<size_t>(raysPerPixel_);
+  std::vector<PixelRay> rays(n);
+  std::vector<SurfacePoint> points(n);
+  std::unique_ptr<bool[]> hits(new bool[n]);
+  pixelRays(x, y, rays.data());
+  for (size_t first = 0; first < n; first += kPacket) {
+    const int count = static_cast<int>(std::min(n - first, size_t{kPacket}));
+    traceRays(&rays[first], count, &points[first], &hits[first]);
+  }
+  countPixelRays(1);
+  finishPixel(x, y, rays.data(), hits.get(), points.data(), stats);
+}
+
+void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
+  if (raysPerPixel_ > kPacket) {
+    for (int x = x0; x < x1; ++x) renderPixel(x, y, stats);
+    return;
+  }
+  // Groups of whole pixels at multiples of `group` across the frame: a group cut by the
+  // span's ends is traced whole (its other pixels are not shaded, nor their rays counted).
+  const int group = kPacket / raysPerPixel_;
+  const int width = scene_.options().width;
+  PixelRay rays[kPacket];
+  SurfacePoint points[kPacket];
+  bool hits[kPacket];
+  for (int gx = x0 - (x0 % group + group) % group; gx < x1; gx += group) {
+    const int begin = std::max(gx, 0), end = std::min(gx + group, width);
+    for (int x = begin; x < end; ++x) pixelRays(x, y, &rays[(x - begin) * raysPerPixel_]);
+    traceRays(rays, (end - begin) * raysPerPixel_, points, hits);
+    const int shadeBegin = std::max(begin, x0), shadeEnd = std::min(end, x1);
+    countPixelRays(shadeEnd - shadeBegin);
+    for (int x = shadeBegin; x < shadeEnd; ++x) {
+      const int at = (x - begin) * raysPerPixel_;
+      finishPixel(x, y, &rays[at], &hits[at], &points[at], stats);
+    }
+  }
+}
+
+void PixelRenderer::traceRays(const PixelRay* rays, int n, SurfacePoint* points, bool* hits) const {
+  Vec3 origins[kPacket], dirs[kPacket];
+  float times[kPacket];
+  for (int i = 0; i < n; ++i) {
+    origins[i] = rays[i].origin;
+    dirs[i] = rays[i].direction;
+    times[i] = rays[i].time;
+  }
+  scene_.intersectBatch(origins, dirs, times, n, 0.f, 0.f, points, hits);
+}
+
+void PixelRenderer::countPixelRays(int pixels) const {
+  scene_.countRays(RayKind::Camera, pixels * samples_);
+  scene_.countRays(RayKind::Data, pixels * (raysPerPixel_ - samples_));
 }
 
 }  // namespace pf

@@ -21,22 +21,49 @@ struct SampleHit {
   int instance = -1, material = -1;
 };
 
+// A ray the pixel renderer traces ahead of shading: a camera sample or a data ray.
+struct PixelRay {
+  Vec3 origin, direction;
+  float time = 0.5f;
+};
+
 class PixelRenderer {
  public:
   PixelRenderer(const RenderScene& scene, const PassLayout& layout, Film& film);
 
-  void render(int x, int y, PixelStats& stats) const;
+  // Pixels x0 <= x < x1 of row y. Their camera and data rays are traced in packets of
+  // whole pixels, grouped by absolute position, so a pixel's packet (and so its bits) is
+  // the same whatever tile or region it falls in.
+  void renderRow(int x0, int x1, int y, PixelStats& stats) const;
 
  private:
-  // Adds one camera sample's terms to `sample`; returns what it hit.
-  SampleHit renderSample(int x, int y, uint32_t s, TermSink& sample, PixelStats& stats) const;
-  DataSample dataSample(int x, int y) const;
+  // The rays of pixel (x, y) in order: its camera samples, then (when the layout needs
+  // it) the pixel-center data ray.
+  void pixelRays(int x, int y, PixelRay* out) const;
+  // Shades one traced camera sample into `sample`; returns what it hit.
+  SampleHit shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
+                        const SurfacePoint& point, TermSink& sample) const;
+  // Shades and stores pixel (x, y) from its traced rays (pixelRays() order).
+  void finishPixel(int x, int y, const PixelRay* rays, const bool* hits, const SurfacePoint* points,
+                   PixelStats& stats) const;
+  // Renders pixel (x, y) alone, its rays in packets of at most 16: pixels of more samples.
+  void renderPixel(int x, int y, PixelStats& stats) const;
+  // Traces n <= kPacket rays as one packet.
+  void traceRays(const PixelRay* rays, int n, SurfacePoint* points, bool* hits) const;
+  // Counts the camera and data rays of `pixels` pixels.
+  void countPixelRays(int pixels) const;
+
+  static constexpr int kPacket = EmbreeScene::kPacketWidth;
+  static constexpr int kPixelSamplesAtOnce = 16;  // jitter points drawn per call
+  DataSample dataSample(bool hit, const SurfacePoint& point) const;
   // The ranked Cryptomatte ids of a pixel from its samples' hits, weighted by `weight`.
   CryptoPixel cryptoPixel(const std::vector<SampleHit>& hits, float weight) const;
 
   const RenderScene& scene_;
   const PassLayout& layout_;
   Film& film_;
+  int samples_;
+  int raysPerPixel_;  // samples, plus the data ray
   // Cryptomatte ids per instance (object, asset) and per material, hashed once.
   std::vector<float> objectIds_, assetIds_, materialIds_;
 };

@@ -46,10 +46,15 @@ TEST(RenderCore, BitIdenticalForAnyThreadCountAndTileOrder) {
   EXPECT_GT(maxValue, 0.3f);
 }
 
-TEST(RenderCore, RegionEqualsTheSamePixelsOfTheFullFrame) {
-  SceneDesc d = testing::cornellTestScene(40, 30, 2);
+// Camera rays are traced in packets of whole pixels (5 pixels at 2 samples + a data ray):
+// the region's edges cut packets, which must not change a pixel. 20 samples take the
+// pixel-by-pixel path.
+class RegionSamples : public ::testing::TestWithParam<int> {};
+
+TEST_P(RegionSamples, RegionEqualsTheSamePixelsOfTheFullFrame) {
+  SceneDesc d = testing::cornellTestScene(40, 30, GetParam());
   RenderJobResult full = render(d, RenderJobOptions{std::nullopt, 2, false, false});
-  Region r{13, 7, 31, 22};  // not aligned to the 8-pixel tiles
+  Region r{13, 7, 31, 22};  // not aligned to the 8-pixel tiles, nor to the packets
   RenderJobResult part = render(d, RenderJobOptions{r, 2, false, false});
   EXPECT_EQ(part.image.dataWindow.minX, 13);
   EXPECT_EQ(part.image.dataWindow.minY, 7);
@@ -69,6 +74,8 @@ TEST(RenderCore, RegionEqualsTheSamePixelsOfTheFullFrame) {
         }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(RenderCore, RegionSamples, ::testing::Values(2, 20));
 
 TEST(RenderCore, BeautyIsExactlyTheFloatSumOfLightingPasses) {
   SceneDesc d = testing::cornellTestScene(24, 18, 3);

@@ -1,7 +1,9 @@
 // The render-ready scene: its objects, instances, materials, shaders and lights; hit attributes.
 #include "render/render_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "render/final_gather.h"
 
@@ -168,7 +170,20 @@ bool RenderScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   countRay(kind);
   RayHitRecord rec;
   if (!embree_.intersect(origin, dir, tnear, tfar, time, rec)) return false;
+  surfaceAt(rec, origin, dir, time, out);
+  return true;
+}
 
+void RenderScene::intersectBatch(const Vec3* origins, const Vec3* dirs, const float* times, int n,
+                                 float tnear, float tfar, SurfacePoint* out, bool* hit) const {
+  RayHitRecord recs[EmbreeScene::kPacketWidth];
+  embree_.intersectPacket(origins, dirs, times, n, tnear, tfar, recs, hit);
+  for (int i = 0; i < n; ++i)
+    if (hit[i]) surfaceAt(recs[i], origins[i], dirs[i], times[i], out[i]);
+}
+
+void RenderScene::surfaceAt(const RayHitRecord& rec, const Vec3& origin, const Vec3& dir,
+                            float time, SurfacePoint& out) const {
   const RenderInstance& inst = instances_[rec.instance];
   out.time = time;
   if (inst.shutter.size() > 1) {
@@ -214,7 +229,6 @@ bool RenderScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
     int slot = geom.kind == Geometry::Kind::Mesh ? geom.mesh.materialSlot(rec.prim) : -1;
     out.material = slot >= 0 ? inst.slotMaterials[slot] : inst.defaultMaterial;
   }
-  return true;
 }
 
 const RenderMaterial& RenderScene::materialAt(const SurfacePoint& p) const {
@@ -279,7 +293,16 @@ void RenderScene::anyHits(const Vec3* origins, const Vec3* dirs, int n, float tn
                           float time, RayKind kind, bool* hit) const {
   static_assert(SceneServices::kAnyHitBatch <= EmbreeScene::kPacketWidth);
   countRays(kind, n);
-  embree_.occludedPacket(origins, dirs, n, tnear, tfar, time, hit);
+  float tfars[EmbreeScene::kPacketWidth];
+  std::fill_n(tfars, n, tfar);
+  embree_.occludedPacket(origins, dirs, n, tnear, tfars, time, hit);
+}
+
+void RenderScene::occludedBatch(const Vec3* origins, const Vec3* dirs, const float* maxDistances,
+                                int n, float time, bool* hit) const {
+  static_assert(SceneServices::kAnyHitBatch <= EmbreeScene::kPacketWidth);
+  countRays(RayKind::Shadow, n);
+  embree_.occludedPacket(origins, dirs, n, 0.f, maxDistances, time, hit);
 }
 
 FinalGatherResult RenderScene::finalGather(const ShadingContext& ctx) const {

@@ -101,6 +101,11 @@ class RenderScene : public SceneServices {
   // to face it).
   bool intersect(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,
                  RayKind kind, SurfacePoint& out) const;
+  // intersect() for n <= EmbreeScene::kPacketWidth rays sharing tnear and tfar, ray i at
+  // times[i], traced as one packet: hit[i] says whether ray i hit, out[i] is its point then
+  // (the one intersect() gives, to the bit). Counts no ray: the caller counts by kind.
+  void intersectBatch(const Vec3* origins, const Vec3* dirs, const float* times, int n, float tnear,
+                      float tfar, SurfacePoint* out, bool* hit) const;
   // The material that shades a surface point (never null: a default exists).
   const RenderMaterial& materialAt(const SurfacePoint& p) const;
   // Evaluates the surface shader at ctx.hit (sets the material environment).
@@ -123,6 +128,8 @@ class RenderScene : public SceneServices {
               RayKind kind) const override;
   void anyHits(const Vec3* origins, const Vec3* dirs, int n, float tnear, float tfar, float time,
                RayKind kind, bool* hit) const override;
+  void occludedBatch(const Vec3* origins, const Vec3* dirs, const float* maxDistances, int n,
+                     float time, bool* hit) const override;
   Color environment(const ShadingContext& ctx, const Vec3& dir,
                     const Shader* shader) const override;
   const std::vector<const Light*>& lights() const override { return lightViews_; }
@@ -135,6 +142,10 @@ class RenderScene : public SceneServices {
   FinalGatherResult finalGather(const ShadingContext& ctx) const override;
 
  private:
+  // The shading point of an Embree hit of the ray (origin, dir) at `time`.
+  void surfaceAt(const RayHitRecord& rec, const Vec3& origin, const Vec3& dir, float time,
+                 SurfacePoint& out) const;
+
   OptionsDesc options_;
   Camera camera_;
   std::vector<Camera> shutterCameras_;

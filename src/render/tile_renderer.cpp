@@ -27,7 +27,7 @@ TileRenderResult renderTiles(const PixelRenderer& renderer, const Region& region
       const Region& t = tiles[i];
       PixelStats& local = stats.local();
       for (int y = t.y0; y < t.y1; ++y) {
-        for (int x = t.x0; x < t.x1; ++x) renderer.render(x, y, local);
+        renderer.renderRow(t.x0, t.x1, y, local);
         if (onPixelsDone) onPixelsDone(static_cast<size_t>(t.width()));
       }
     });

@@ -36,21 +36,33 @@ float Falloff::at(float distance) const {
   return 1.f;
 }
 
-bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, const Vec3& dir,
-                       float distance, const Color& color, LightSample& out) {
+void Light::sampleBatch(const ShadingContext& ctx, int first, int count, LightSample* out,
+                        bool* lit) const {
+  for (int k = 0; k < count; ++k) lit[k] = sample(ctx, first + k, out[k]);
+}
+
+bool unshadowedLightSample(const ShadingContext& ctx, const Vec3& dir, float distance,
+                           const Color& color, LightSample& out) {
   out.direction = dir;
   out.distance = distance;
   out.dotNL = dot(ctx.hit.N, dir);
   // Below the surface the shader skips the sample anyway: spare the shadow ray.
   if (out.dotNL <= 0.f || color.isBlack()) return false;
-  const SceneServices& scene = ctx.scene();
-  // The shortened distance keeps the light's own geometry (if any) from shadowing.
-  if (light.castsShadows && scene.shadowsEnabled() &&
-      scene.occluded(ctx.spawnOrigin(dir), dir, distance * (1.f - 1e-4f), ctx.hit.time))
-    return false;
   out.color = color;
   out.color.a = 1.f;
   return true;
+}
+
+bool castsShadowRays(const ShadingContext& ctx, const LightCommon& light) {
+  return light.castsShadows && ctx.scene().shadowsEnabled();
+}
+
+bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, const Vec3& dir,
+                       float distance, const Color& color, LightSample& out) {
+  if (!unshadowedLightSample(ctx, dir, distance, color, out)) return false;
+  return !(
+      castsShadowRays(ctx, light) &&
+      ctx.scene().occluded(ctx.spawnOrigin(dir), dir, shadowRayLength(distance), ctx.hit.time));
 }
 
 }  // namespace pf

@@ -28,6 +28,12 @@ class Light {
   // Returns false when the light cannot reach the point (behind it, outside
   // the cone, fully shadowed ...).
   virtual bool sample(const ShadingContext& ctx, int index, LightSample& out) const = 0;
+  // Samples first .. first + count - 1 (count <= kSampleBatch) into out[k], lit[k] being
+  // what sample() returns for each. Default: one by one; area lights trace the batch's
+  // shadow rays as one packet.
+  static constexpr int kSampleBatch = 16;
+  virtual void sampleBatch(const ShadingContext& ctx, int first, int count, LightSample* out,
+                           bool* lit) const;
 
   const std::string& name() const { return name_; }
   int group() const { return group_; }  // light-group index, -1 when none
@@ -70,5 +76,15 @@ struct LightCommon {
 // or blocked (when the light and the options allow shadows).
 bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, const Vec3& dir,
                        float distance, const Color& color, LightSample& out);
+// finishLightSample() without the shadow test: fills `out` and returns false when the
+// light is below the surface or black. Whether the sample still needs its shadow ray:
+// castsShadowRays(); the ray's length: shadowRayLength(out.distance).
+bool unshadowedLightSample(const ShadingContext& ctx, const Vec3& dir, float distance,
+                           const Color& color, LightSample& out);
+bool castsShadowRays(const ShadingContext& ctx, const LightCommon& light);
+// Shortened, so the light's own geometry (if any) does not shadow it.
+inline float shadowRayLength(float distance) {
+  return distance * (1.f - 1e-4f);
+}
 
 }  // namespace pf

@@ -103,6 +103,12 @@ class SceneServices {
                        float time, RayKind kind, bool* hit) const {
     for (int i = 0; i < n; ++i) hit[i] = anyHit(origins[i], dirs[i], tnear, tfar, time, kind);
   }
+  // occluded() for `n` shadow rays (at most kAnyHitBatch), ray i up to maxDistances[i], into
+  // hit[0..n): the shadow rays of one point's area-light samples, traced as one packet.
+  virtual void occludedBatch(const Vec3* origins, const Vec3* dirs, const float* maxDistances,
+                             int n, float time, bool* hit) const {
+    for (int i = 0; i < n; ++i) hit[i] = occluded(origins[i], dirs[i], maxDistances[i], time);
+  }
   // The environment along `dir`: `shader` if given, else the material's, else the scene's.
   virtual Color environment(const ShadingContext& ctx, const Vec3& dir,
                             const Shader* shader = nullptr) const = 0;

@@ -264,7 +264,8 @@ class ProgressAndGilTest(unittest.TestCase):
             time.sleep(0.1)
             rate = (count - c0) / (time.perf_counter() - t0)  # counts per second, GIL free
             t0, c0 = time.perf_counter(), count
-            passforge.render(CORNELL, resolution=(64, 48), samples=2, threads=1)
+            # Long enough (> 0.1 s) to measure on a fast machine.
+            passforge.render(CORNELL, resolution=(160, 120), samples=4, threads=1)
             seconds, during = time.perf_counter() - t0, count - c0
         finally:
             stop = True

@@ -26,6 +26,8 @@ class AreaLight : public Light {
       : common_(common), samples_(in.integer("samples")), center_(in.vector("position")) {}
   int sampleCount() const final { return samples_; }
   bool sample(const ShadingContext& ctx, int index, LightSample& out) const final;
+  void sampleBatch(const ShadingContext& ctx, int first, int count, LightSample* out,
+                   bool* lit) const final;
 
  protected:
   // A point on the light for the unit-square sample `u`, seen from `P`, with
@@ -34,6 +36,9 @@ class AreaLight : public Light {
   const Vec3& center() const { return center_; }
 
  private:
+  // The sample for the unit-square point `u` before its shadow test (unshadowedLightSample).
+  bool unshadowedSample(const ShadingContext& ctx, Vec2 u, LightSample& out) const;
+
   LightCommon common_;
   int samples_;
   Vec3 center_;
