@@ -15,6 +15,7 @@ Camera::Camera(const CameraDesc& desc, int width, int height) : width_(width), h
   cameraToWorld_ =
       desc.cameraToWorld ? *desc.cameraToWorld : lookAt(desc.eye, desc.target, desc.up);
   worldToCamera_ = cameraToWorld_.inverse();
+  position_ = transformPoint(cameraToWorld_, Vec3(0.f));
   orthographic_ = desc.projection == "orthographic";
   aspect_ = static_cast<float>(width) / static_cast<float>(height);
   halfHeight_ = orthographic_ ? desc.orthoHeight / 2.f : std::tan(desc.fovDegrees * kPi / 360.f);
@@ -39,7 +40,7 @@ CameraRay Camera::generate(float x, float y) const {
     ray.origin = transformPoint(cameraToWorld_, Vec3(sx, sy, 0.f));
     ray.direction = normalize(transformDir(cameraToWorld_, Vec3(0.f, 0.f, -1.f)));
   } else {
-    ray.origin = transformPoint(cameraToWorld_, Vec3(0.f));
+    ray.origin = position_;
     ray.direction = normalize(transformDir(cameraToWorld_, Vec3(sx, sy, -1.f)));
   }
   return ray;

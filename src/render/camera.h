@@ -27,7 +27,7 @@ class Camera {
   // World to normalized device coordinates: x, y in [-1, 1] across the frame
   // (y up), as written in the EXR worldToNDC attribute.
   const Mat4& worldToNdc() const { return worldToNdc_; }
-  Vec3 position() const { return transformPoint(cameraToWorld_, Vec3(0.f)); }
+  Vec3 position() const { return position_; }
   Vec3 forward() const { return normalize(transformDir(cameraToWorld_, Vec3(0.f, 0.f, -1.f))); }
   bool isOrthographic() const { return orthographic_; }
   // World-space width of one pixel at `distance` along a camera ray.
@@ -38,6 +38,7 @@ class Camera {
 
  private:
   Mat4 cameraToWorld_, worldToCamera_, worldToNdc_;
+  Vec3 position_;  // the eye: cameraToWorld_ applied to the origin, once
   bool orthographic_ = false;
   float halfHeight_ = 1.f;  // tan(fov/2) (perspective) or ortho half height
   float aspect_ = 1.f;

@@ -11,35 +11,6 @@
 #include "render/motion_vectors.h"
 
 namespace pf {
-namespace {
-
-// Replaces non-finite channels by 0 so no NaN/Inf reaches a pass; counts them.
-uint64_t sanitize(Color& c) {
-  uint64_t bad = 0;
-  for (int i = 0; i < 4; ++i)
-    if (!std::isfinite(c[i])) {
-      c[i] = 0.f;
-      ++bad;
-    }
-  return bad;
-}
-
-void accumulate(TermSink& into, TermSink& sample, PixelStats& stats) {
-  for (int t = 0; t < kTermCount; ++t) {
-    Color c = sample.get(static_cast<Term>(t));
-    stats.nonFiniteSamples += sanitize(c);
-    into.add(static_cast<Term>(t), c);
-  }
-  for (Term t : {Term::Diffuse, Term::Specular})
-    for (int g = 0; g < sample.lightGroupCount(); ++g) {
-      Color c = sample.groupTerms(t)[g];
-      stats.nonFiniteSamples += sanitize(c);
-      into.addGroup(t, g, c);
-    }
-}
-
-}  // namespace
-
 PixelRenderer::PixelRenderer(const RenderScene& scene, const PassLayout& layout, Film& film)
     : scene_(scene),
       layout_(layout),
@@ -81,16 +52,17 @@ void PixelRenderer::pixelRays(int x, int y, PixelRay* out) const {
 
 SampleHit PixelRenderer::shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
                                      const SurfacePoint& point, TermSink& sample) const {
-  ShadingContext ctx(scene_, pixelKey, s);
-  ctx.setTermSink(&sample);
   if (!hit) {
+    ShadingContext ctx(scene_, pixelKey, s);
+    ctx.setTermSink(&sample);
     ctx.hit.time = ray.time;
     ctx.hit.I = ray.direction;
     Color env = scene_.cameraEnvironment(ctx, ray.direction);
     sample.add(Term::Background, Color(env.r, env.g, env.b, 0.f));
     return SampleHit{};
   }
-  ctx.hit = point;
+  ShadingContext ctx(scene_, pixelKey, s, point);
+  ctx.setTermSink(&sample);
   const SampleHit result{1.f, ctx.hit.instance, ctx.hit.material};
   // The pixel's footprint on the surface, stretched at grazing angles (the
   // geometric mean of the two axes of the projected pixel).
@@ -160,35 +132,35 @@ CryptoPixel PixelRenderer::cryptoPixel(const std::vector<SampleHit>& hits, float
   return pixel;
 }
 
+PixelRenderer::Scratch::Scratch(int lightGroups) : sum(lightGroups), sample(lightGroups) {}
+
 void PixelRenderer::finishPixel(int x, int y, const PixelRay* rays, const bool* hits,
-                                const SurfacePoint* points, PixelStats& stats) const {
-  const int groups = static_cast<int>(scene_.lightGroups().size());
+                                const SurfacePoint* points, Scratch& scratch,
+                                PixelStats& stats) const {
   const uint32_t samples = static_cast<uint32_t>(samples_);
   const SampleKey pixelKey = SampleKey::forPixel(x, y);
-  TermSink sum(groups), sample(groups);
+  TermSink& sum = scratch.sum;
+  TermSink& sample = scratch.sample;
+  sum.clear();
   float coverage = 0.f;
-  std::vector<SampleHit> hitList;
-  if (layout_.needsCrypto()) hitList.reserve(samples);
+  scratch.hits.clear();
   for (uint32_t s = 0; s < samples; ++s) {
     sample.clear();
     const SampleHit hit = shadeSample(pixelKey, s, rays[s], hits[s], points[s], sample);
     coverage += hit.coverage;
-    if (layout_.needsCrypto()) hitList.push_back(hit);
-    accumulate(sum, sample, stats);
+    if (layout_.needsCrypto()) scratch.hits.push_back(hit);
+    // No NaN/Inf reaches a pass: such channels count and add 0.
+    stats.nonFiniteSamples += sum.addFinite(sample);
   }
-  // Average: scale every term (and group term) by 1/samples.
-  TermSink mean(groups);
-  float inv = 1.f / static_cast<float>(samples);
-  for (int t = 0; t < kTermCount; ++t)
-    mean.add(static_cast<Term>(t), sum.get(static_cast<Term>(t)) * inv);
-  for (Term t : {Term::Diffuse, Term::Specular})
-    for (int g = 0; g < groups; ++g) mean.addGroup(t, g, sum.groupTerms(t)[g] * inv);
+  // Average: every term (and group term) by 1/samples.
+  const float inv = 1.f / static_cast<float>(samples);
+  sum.scale(inv);
 
   const DataSample data =
       raysPerPixel_ > samples_ ? dataSample(hits[samples_], points[samples_]) : DataSample{};
   // The film's pixel filter is a box: every sample weighs 1/samples, for beauty and ids alike.
-  const CryptoPixel crypto = layout_.needsCrypto() ? cryptoPixel(hitList, inv) : CryptoPixel{};
-  film_.store(x, y, mean, coverage * inv, data, crypto);
+  const CryptoPixel crypto = layout_.needsCrypto() ? cryptoPixel(scratch.hits, inv) : CryptoPixel{};
+  film_.store(x, y, sum, coverage * inv, data, crypto);
 }
 
 void PixelRenderer::renderPixel(int x, int y, PixelStats& stats) const {
@@ -202,7 +174,8 @@ void PixelRenderer::renderPixel(int x, int y, PixelStats& stats) const {
     traceRays(&rays[first], count, &points[first], &hits[first]);
   }
   countPixelRays(1);
-  finishPixel(x, y, rays.data(), hits.get(), points.data(), stats);
+  Scratch scratch(static_cast<int>(scene_.lightGroups().size()));
+  finishPixel(x, y, rays.data(), hits.get(), points.data(), scratch, stats);
 }
 
 void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
@@ -217,6 +190,7 @@ void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
   PixelRay rays[kPacket];
   SurfacePoint points[kPacket];
   bool hits[kPacket];
+  Scratch scratch(static_cast<int>(scene_.lightGroups().size()));
   for (int gx = x0 - (x0 % group + group) % group; gx < x1; gx += group) {
     const int begin = std::max(gx, 0), end = std::min(gx + group, width);
     for (int x = begin; x < end; ++x) pixelRays(x, y, &rays[(x - begin) * raysPerPixel_]);
@@ -225,7 +199,7 @@ void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
     countPixelRays(shadeEnd - shadeBegin);
     for (int x = shadeBegin; x < shadeEnd; ++x) {
       const int at = (x - begin) * raysPerPixel_;
-      finishPixel(x, y, &rays[at], &hits[at], &points[at], stats);
+      finishPixel(x, y, &rays[at], &hits[at], &points[at], scratch, stats);
     }
   }
 }

@@ -43,9 +43,15 @@ class PixelRenderer {
   // Shades one traced camera sample into `sample`; returns what it hit.
   SampleHit shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
                         const SurfacePoint& point, TermSink& sample) const;
+  // What finishPixel() works in, made once per row rather than per pixel.
+  struct Scratch {
+    explicit Scratch(int lightGroups);
+    TermSink sum, sample;
+    std::vector<SampleHit> hits;  // per camera sample, for Cryptomatte
+  };
   // Shades and stores pixel (x, y) from its traced rays (pixelRays() order).
   void finishPixel(int x, int y, const PixelRay* rays, const bool* hits, const SurfacePoint* points,
-                   PixelStats& stats) const;
+                   Scratch& scratch, PixelStats& stats) const;
   // Renders pixel (x, y) alone, its rays in packets of at most 16: pixels of more samples.
   void renderPixel(int x, int y, PixelStats& stats) const;
   // Traces n <= kPacket rays as one packet.

@@ -16,12 +16,19 @@ const char* toString(RayKind k) {
 }
 
 Vec3 ShadingContext::spawnOrigin(const Vec3& dir) const {
+  Vec3 above, below;
+  spawnOrigins(above, below);
+  return spawnOriginFrom(above, below, dir);
+}
+
+void ShadingContext::spawnOrigins(Vec3& above, Vec3& below) const {
   // Offset along the geometric normal, scaled with the magnitude of P: the
   // hit position's float error grows with it (no acne at any scene scale).
   const Vec3& p = hit.P;
   float scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1e-2f});
   float eps = 2e-5f * scale;
-  return dot(dir, hit.Ng) >= 0.f ? p + hit.Ng * eps : p - hit.Ng * eps;
+  above = p + hit.Ng * eps;
+  below = p - hit.Ng * eps;
 }
 
 ShadingContext ShadingContext::child(uint64_t sampleId) const {

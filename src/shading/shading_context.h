@@ -139,6 +139,10 @@ class ShadingContext {
  public:
   ShadingContext(const SceneServices& scene, SampleKey pathKey, uint32_t pixelSample)
       : scene_(&scene), pathKey_(pathKey), pixelSample_(pixelSample) {}
+  // The same, shading the surface point `at`.
+  ShadingContext(const SceneServices& scene, SampleKey pathKey, uint32_t pixelSample,
+                 const SurfacePoint& at)
+      : hit(at), scene_(&scene), pathKey_(pathKey), pixelSample_(pixelSample) {}
 
   SurfacePoint hit;
   int reflectionDepth = 0;
@@ -186,6 +190,12 @@ class ShadingContext {
 
   // A ray origin just off the surface on the side `dir` leaves toward.
   Vec3 spawnOrigin(const Vec3& dir) const;
+  // The two origins spawnOrigin() picks from: off the side Ng faces, and off the other.
+  void spawnOrigins(Vec3& above, Vec3& below) const;
+  // spawnOrigin(dir) from the pair spawnOrigins() made (for many rays from one point).
+  const Vec3& spawnOriginFrom(const Vec3& above, const Vec3& below, const Vec3& dir) const {
+    return dot(dir, hit.Ng) >= 0.f ? above : below;
+  }
 
   // A child context for a secondary hit: no terms, decorrelated patterns.
   ShadingContext child(uint64_t sampleId) const;

@@ -2,7 +2,11 @@
 // passes; beauty is the sum of the lighting terms, so it cannot drift from them.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +63,11 @@ class TermSink {
   const std::vector<Color>& groupTerms(Term t) const;
   int lightGroupCount() const { return static_cast<int>(groupDiffuse_.size()); }
   void clear();
+  // Adds every term and group term of `sample` (same light groups) with each non-finite
+  // channel replaced by 0; returns how many were replaced.
+  uint64_t addFinite(const TermSink& sample);
+  // Every term and group term times k (as added to a cleared sink: -0 becomes +0).
+  void scale(float k);
 
  private:
   [[noreturn]] static void throwNoLightGroupShare(Term t);
@@ -81,6 +90,40 @@ inline void TermSink::addGroup(Term t, int group, const Color& c) {
   if (!hasLightGroupShare(t)) throwNoLightGroupShare(t);
   if (group < 0 || group >= lightGroupCount()) return;
   (t == Term::Specular ? groupSpecular_ : groupDiffuse_)[group] += c;
+}
+
+namespace detail {
+// into[i] += from[i] for n channels, a non-finite one as 0; returns how many were not finite.
+// Branch-free, so the loop vectorizes.
+inline uint64_t addFiniteChannels(float* into, const float* from, size_t n) {
+  uint64_t bad = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const float v = from[i];
+    const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();  // false for NaN
+    bad += finite ? 0u : 1u;
+    into[i] += finite ? v : 0.f;
+  }
+  return bad;
+}
+}  // namespace detail
+
+inline uint64_t TermSink::addFinite(const TermSink& sample) {
+  static_assert(sizeof(Color) == 4 * sizeof(float), "a Color is four packed floats");
+  uint64_t bad = detail::addFiniteChannels(&terms_[0].r, &sample.terms_[0].r, 4 * terms_.size());
+  const size_t groups = std::min(groupDiffuse_.size(), sample.groupDiffuse_.size());
+  if (groups > 0) {
+    bad += detail::addFiniteChannels(&groupDiffuse_[0].r, &sample.groupDiffuse_[0].r, 4 * groups);
+    bad += detail::addFiniteChannels(&groupSpecular_[0].r, &sample.groupSpecular_[0].r, 4 * groups);
+  }
+  return bad;
+}
+
+inline void TermSink::scale(float k) {
+  for (Color& c : terms_)
+    for (int i = 0; i < 4; ++i) c[i] = 0.f + c[i] * k;
+  for (std::vector<Color>* group : {&groupDiffuse_, &groupSpecular_})
+    for (Color& c : *group)
+      for (int i = 0; i < 4; ++i) c[i] = 0.f + c[i] * k;
 }
 
 inline void TermSink::clear() {

@@ -15,12 +15,13 @@ class DiscLight final : public AreaLight {
   }
 
  protected:
-  Vec3 pointOnLight(const Vec3& P, Vec2 s, float& weight) const override {
-    const Vec2 d = concentricDisc(s) * radius_;
-    const Vec3 point = center() + d.x * t_ + d.y * b_;
-    weight = flatEmitterCosine(normal_, point, P);
-    return point;
+  void pointsOnLight(const Vec3&, const Vec2* s, int count, Vec3* points) const override {
+    for (int k = 0; k < count; ++k) {
+      const Vec2 d = concentricDisc(s[k]) * radius_;
+      points[k] = center() + d.x * t_ + d.y * b_;
+    }
   }
+  const Vec3* emitterNormal() const override { return &normal_; }
 
  private:
   Vec3 normal_, t_, b_;

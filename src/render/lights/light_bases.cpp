@@ -1,30 +1,19 @@
 // Area-light sampling shared by rect, disc and sphere lights.
 #include "render/lights/light_bases.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "shading/shading_context.h"
 
 namespace pf {
 
-bool AreaLight::unshadowedSample(const ShadingContext& ctx, Vec2 u, LightSample& out) const {
-  float weight = 0.f;
-  const Vec3 point = pointOnLight(ctx.hit.P, u, weight);
-  if (weight <= 0.f) return false;
-  const Vec3 d = point - ctx.hit.P;
-  const float distance = length(d);
-  if (distance <= 0.f) return false;
-  return unshadowedLightSample(ctx, d / distance, distance,
-                               common_.color * (weight * common_.falloff.at(distance)), out);
-}
-
 bool AreaLight::sample(const ShadingContext& ctx, int index, LightSample& out) const {
-  const Vec2 u = ctx.sample2D(common_.sampleId, SamplePurpose::LightArea,
-                              static_cast<uint32_t>(index), static_cast<uint32_t>(samples_));
-  if (!unshadowedSample(ctx, u, out)) return false;
-  return !(castsShadowRays(ctx, common_) &&
-           ctx.scene().occluded(ctx.spawnOrigin(out.direction), out.direction,
-                                shadowRayLength(out.distance), ctx.hit.time));
+  bool lit = false;
+  sampleBatch(ctx, index, 1, &out, &lit);
+  return lit;
 }
 
 void AreaLight::sampleBatch(const ShadingContext& ctx, int first, int count, LightSample* out,
@@ -32,20 +21,66 @@ void AreaLight::sampleBatch(const ShadingContext& ctx, int first, int count, Lig
   static_assert(kSampleBatch <= SceneServices::kAnyHitBatch);
   if (count <= 0) return;
   if (count > kSampleBatch) throw std::logic_error("AreaLight::sampleBatch: too many samples");
+  const Vec3& P = ctx.hit.P;
   Vec2 u[kSampleBatch];
   ctx.pattern2D(common_.sampleId, SamplePurpose::LightArea, static_cast<uint32_t>(samples_))
       .at(static_cast<uint32_t>(first), count, u);
+  Vec3 points[kSampleBatch];
+  pointsOnLight(P, u, count, points);
+
+  // Distances, as Imath's length(): its exact sqrt, or lengthTiny() below 2 * FLT_MIN.
+  float dx[kSampleBatch], dy[kSampleBatch], dz[kSampleBatch], distance[kSampleBatch];
+  bool anyTiny = false;
+  for (int k = 0; k < count; ++k) {
+    dx[k] = points[k].x - P.x;
+    dy[k] = points[k].y - P.y;
+    dz[k] = points[k].z - P.z;
+    const float length2 = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
+    anyTiny |= length2 < 2.f * std::numeric_limits<float>::min();
+    distance[k] = std::sqrt(length2);
+  }
+  if (anyTiny)
+    for (int k = 0; k < count; ++k) distance[k] = Vec3(dx[k], dy[k], dz[k]).length();
+
+  // Directions, the emitter's weight and the cosine at the surface. A flat emitter's
+  // cosine toward P is -dot(n, direction): the bits of dot(n, normalize(P - point)).
+  const Vec3* n = emitterNormal();
+  const Vec3 nn = n ? *n : Vec3(0.f);
+  const Vec3& N = ctx.hit.N;
+  float weight[kSampleBatch], dotNL[kSampleBatch];
+  for (int k = 0; k < count; ++k) {
+    dx[k] = dx[k] / distance[k];
+    dy[k] = dy[k] / distance[k];
+    dz[k] = dz[k] / distance[k];
+    const float cosine = -(nn.x * dx[k] + nn.y * dy[k] + nn.z * dz[k]);
+    weight[k] = n ? std::max(0.f, cosine) : 1.f;
+    dotNL[k] = N.x * dx[k] + N.y * dy[k] + N.z * dz[k];
+  }
+
+  // The samples that reach the point, before shadows (as unshadowedLightSample()).
   const bool shadows = castsShadowRays(ctx, common_);
+  Vec3 above, below;
+  ctx.spawnOrigins(above, below);
   Vec3 origins[kSampleBatch], dirs[kSampleBatch];
   float lengths[kSampleBatch];
   int sampleOfRay[kSampleBatch];
   int rays = 0;
   for (int k = 0; k < count; ++k) {
-    lit[k] = unshadowedSample(ctx, u[k], out[k]);
-    if (!lit[k] || !shadows) continue;
-    origins[rays] = ctx.spawnOrigin(out[k].direction);
-    dirs[rays] = out[k].direction;
-    lengths[rays] = shadowRayLength(out[k].distance);
+    lit[k] = false;
+    if (weight[k] <= 0.f || distance[k] <= 0.f || dotNL[k] <= 0.f) continue;
+    const Color color = common_.color * (weight[k] * common_.falloff.at(distance[k]));
+    if (color.isBlack()) continue;
+    LightSample& s = out[k];
+    s.direction = Vec3(dx[k], dy[k], dz[k]);
+    s.distance = distance[k];
+    s.dotNL = dotNL[k];
+    s.color = color;
+    s.color.a = 1.f;
+    lit[k] = true;
+    if (!shadows) continue;
+    origins[rays] = ctx.spawnOriginFrom(above, below, s.direction);
+    dirs[rays] = s.direction;
+    lengths[rays] = shadowRayLength(distance[k]);
     sampleOfRay[rays++] = k;
   }
   if (rays == 0) return;

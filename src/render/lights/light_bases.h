@@ -26,19 +26,20 @@ class AreaLight : public Light {
       : common_(common), samples_(in.integer("samples")), center_(in.vector("position")) {}
   int sampleCount() const final { return samples_; }
   bool sample(const ShadingContext& ctx, int index, LightSample& out) const final;
+  // The points on the light from one sampler call; distances, directions and weights in
+  // vectorized loops; the lit samples' shadow rays as one packet.
   void sampleBatch(const ShadingContext& ctx, int first, int count, LightSample* out,
                    bool* lit) const final;
 
  protected:
-  // A point on the light for the unit-square sample `u`, seen from `P`, with
-  // the emitter's weight toward P (cosine for flat lights; 0 = faces away).
-  virtual Vec3 pointOnLight(const Vec3& P, Vec2 u, float& weight) const = 0;
+  // The points on the light for the unit-square samples u[0..count), seen from P.
+  virtual void pointsOnLight(const Vec3& P, const Vec2* u, int count, Vec3* points) const = 0;
+  // A one-sided flat emitter's unit normal: its samples are weighted by the cosine of
+  // the normal toward the shaded point (0 = faces away). nullptr: no weight (spheres).
+  virtual const Vec3* emitterNormal() const = 0;
   const Vec3& center() const { return center_; }
 
  private:
-  // The sample for the unit-square point `u` before its shadow test (unshadowedLightSample).
-  bool unshadowedSample(const ShadingContext& ctx, Vec2 u, LightSample& out) const;
-
   LightCommon common_;
   int samples_;
   Vec3 center_;
@@ -47,11 +48,6 @@ class AreaLight : public Light {
 // The `samples` row every area light has.
 inline ParamDecl areaSamplesParam() {
   return integerParam("samples", 1, {1, 4096}, "shadow/area samples per shaded point");
-}
-
-// The emitter cosine of a one-sided flat light with unit normal `n` at `point`, seen from P.
-inline float flatEmitterCosine(const Vec3& n, const Vec3& point, const Vec3& P) {
-  return std::max(0.f, dot(n, normalize(P - point)));
 }
 
 }  // namespace pf

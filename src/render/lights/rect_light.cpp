@@ -17,11 +17,11 @@ class RectLight final : public AreaLight {
   }
 
  protected:
-  Vec3 pointOnLight(const Vec3& P, Vec2 s, float& weight) const override {
-    const Vec3 point = center() + (s.x - 0.5f) * u_ + (s.y - 0.5f) * v_;
-    weight = flatEmitterCosine(normal_, point, P);
-    return point;
+  void pointsOnLight(const Vec3&, const Vec2* s, int count, Vec3* points) const override {
+    for (int k = 0; k < count; ++k)
+      points[k] = center() + (s[k].x - 0.5f) * u_ + (s[k].y - 0.5f) * v_;
   }
+  const Vec3* emitterNormal() const override { return &normal_; }
 
  private:
   Vec3 u_, v_, normal_;

@@ -13,8 +13,13 @@ class SphereLight final : public AreaLight {
       : AreaLight(in, common), radius_(in.scalar("radius")) {}
 
  protected:
-  Vec3 pointOnLight(const Vec3& P, Vec2 s, float& weight) const override {
-    weight = 1.f;
+  void pointsOnLight(const Vec3& P, const Vec2* s, int count, Vec3* points) const override {
+    for (int k = 0; k < count; ++k) points[k] = pointOnLight(P, s[k]);
+  }
+  const Vec3* emitterNormal() const override { return nullptr; }
+
+ private:
+  Vec3 pointOnLight(const Vec3& P, Vec2 s) const {
     const Vec3 w = center() - P;
     const float dc = length(w);
     if (dc <= radius_) return center() + radius_ * uniformSphere(s);  // inside: any point
@@ -35,7 +40,6 @@ class SphereLight final : public AreaLight {
     return P + dir * x;
   }
 
- private:
   float radius_;
 };
 
