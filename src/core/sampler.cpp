@@ -20,8 +20,8 @@ uint32_t sobolDimension1(uint32_t index) {
 
 namespace {
 
-// Integer work on eight points at once: AVX2 has the 32-bit multiplies, byte shuffles and
-// table gathers that SSE2 lacks. The loop (and point()) inlines into each, compiled for its
+// Integer work on eight points at once: AVX2 has the 32-bit multiplies and byte shuffles
+// that SSE2 lacks. The loop (and point()) inlines into each, compiled for its
 // target.
 // Integer arithmetic and the uint-to-float rounding are exact: both give the same bits.
 inline void pointsLoop(const SamplePattern2D& pattern, uint32_t first, int count, Vec2* out) {

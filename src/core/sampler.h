@@ -67,38 +67,18 @@ uint32_t sobolDimension1(uint32_t index);
 namespace detail {
 
 // sample2D needs the second dimension of the *reversed* shuffled index, reversed again:
-// reverse(sobol1(reverse(w))). That map is linear over GF(2), so it is the XOR of one table
-// entry per byte of w: four lookups instead of a loop over 32 bits.
-struct ReversedSobol1Tables {
-  uint32_t byByte[4][256];
-};
-
-constexpr ReversedSobol1Tables makeReversedSobol1Tables() {
-  uint32_t v[32] = {};
-  v[0] = 1u << 31;
-  for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
-  ReversedSobol1Tables t{};
-  for (int b = 0; b < 4; ++b)
-    for (uint32_t byte = 0; byte < 256; ++byte) {
-      uint32_t x = 0;
-      for (int i = 0; i < 8; ++i)
-        if (byte & (1u << i)) {
-          // Bit j of w is bit 31 - j of reverse(w), which selects v_{31-j}.
-          const int j = 8 * b + i;
-          uint32_t r = v[31 - j], rev = 0;
-          for (int k = 0; k < 32; ++k) rev |= ((r >> k) & 1u) << (31 - k);
-          x ^= rev;
-        }
-      t.byByte[b][byte] = x;
-    }
-  return t;
-}
-
-inline constexpr ReversedSobol1Tables kReversedSobol1 = makeReversedSobol1Tables();
-
+// reverse(sobol1(reverse(w))).
 inline uint32_t reversedSobol1OfReversed(uint32_t w) {
-  const auto& t = kReversedSobol1.byByte;
-  return t[0][w & 0xffu] ^ t[1][(w >> 8) & 0xffu] ^ t[2][(w >> 16) & 0xffu] ^ t[3][w >> 24];
+  // Bit p of the Sobol point gets index bit q iff C(31 - q, 31 - p) is odd, which by Lucas'
+  // theorem is iff q's bits are a subset of p's: a subset-XOR transform over the five bits
+  // of the position, five shift-and-XOR steps (no table lookups, so it vectorizes without
+  // gathers), then the reversal. Equal to the table form (sampler_test).
+  w ^= (w << 1) & 0xaaaaaaaau;
+  w ^= (w << 2) & 0xccccccccu;
+  w ^= (w << 4) & 0xf0f0f0f0u;
+  w ^= (w << 8) & 0xff00ff00u;
+  w ^= (w << 16) & 0xffff0000u;
+  return reverseBits32(w);
 }
 
 inline float toUnitFloat(uint32_t bits) {
