@@ -12,7 +12,9 @@ namespace {
 class LatLongEnvironment final : public Shader {
  public:
   LatLongEnvironment(std::shared_ptr<const RgbImage> image, float intensity, float rotation)
-      : map_(std::move(image)), intensity_(intensity), rotation_(rotation) {}
+      : map_(std::move(image)),
+        intensity_(intensity),
+        rotation_(LatLongRotation::fromDegrees(rotation)) {}
 
   Color eval(ShadingContext& ctx) const override {
     Color c = map_.bilinear(latLongCoordinates(ctx.hit.I, rotation_)) * intensity_;
@@ -22,16 +24,25 @@ class LatLongEnvironment final : public Shader {
 
  private:
   LatLongMap map_;
-  float intensity_, rotation_;
+  float intensity_;
+  LatLongRotation rotation_;  // its sine and cosine once, not per lookup
 };
 
 }  // namespace
 
+LatLongRotation LatLongRotation::fromDegrees(float degrees) {
+  const float a = degrees * (kPi / 180.f);
+  return LatLongRotation{std::cos(a), std::sin(a)};
+}
+
 Vec2 latLongCoordinates(const Vec3& direction, float rotationDegrees) {
+  return latLongCoordinates(direction, LatLongRotation::fromDegrees(rotationDegrees));
+}
+
+Vec2 latLongCoordinates(const Vec3& direction, const LatLongRotation& rotation) {
   Vec3 d = normalize(direction);
   // Undo the environment's rotation: look the map up along R_y(-rotation) d.
-  float a = rotationDegrees * (kPi / 180.f);
-  float ca = std::cos(a), sa = std::sin(a);
+  const float ca = rotation.cosine, sa = rotation.sine;
   float x = d.x * ca - d.z * sa;
   float z = d.x * sa + d.z * ca;
   float s = 0.5f + std::atan2(x, -z) / (2.f * kPi);

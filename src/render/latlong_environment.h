@@ -23,6 +23,12 @@ struct RgbImage;
 // Texture coordinates (s, t) (OIIO's convention, t = 0 at the top row) of a
 // world direction for an environment rotated by `rotationDegrees` about +Y.
 Vec2 latLongCoordinates(const Vec3& direction, float rotationDegrees);
+// The rotation's cosine and sine, for many lookups.
+struct LatLongRotation {
+  float cosine = 1.f, sine = 0.f;
+  static LatLongRotation fromDegrees(float degrees);
+};
+Vec2 latLongCoordinates(const Vec3& direction, const LatLongRotation& rotation);
 
 // A shader returning intensity x the filtered image along ctx.hit.I, alpha 1. `image`
 // comes from TextureCache::finestLevelRgb() and is shared, read-only.
