@@ -15,10 +15,14 @@ class DiscLight final : public AreaLight {
   }
 
  protected:
-  void pointsOnLight(const Vec3&, const Vec2* s, int count, Vec3* points) const override {
+  void pointsOnLight(const Vec3&, const Vec2* s, int count, float* x, float* y,
+                     float* z) const override {
     for (int k = 0; k < count; ++k) {
       const Vec2 d = concentricDisc(s[k]) * radius_;
-      points[k] = center() + d.x * t_ + d.y * b_;
+      const Vec3 point = center() + d.x * t_ + d.y * b_;
+      x[k] = point.x;
+      y[k] = point.y;
+      z[k] = point.z;
     }
   }
   const Vec3* emitterNormal() const override { return &normal_; }

@@ -25,18 +25,18 @@ void AreaLight::sampleBatch(const ShadingContext& ctx, int first, int count, Lig
   Vec2 u[kSampleBatch];
   ctx.pattern2D(common_.sampleId, SamplePurpose::LightArea, static_cast<uint32_t>(samples_))
       .at(static_cast<uint32_t>(first), count, u);
-  Vec3 points[kSampleBatch];
-  pointsOnLight(P, u, count, points);
+  // The points, then the vectors from P to them (in place).
+  float dx[kSampleBatch], dy[kSampleBatch], dz[kSampleBatch], distance[kSampleBatch];
+  pointsOnLight(P, u, count, dx, dy, dz);
 
   // Distances, as Imath's length(): its exact sqrt, or lengthTiny() below 2 * FLT_MIN.
-  float dx[kSampleBatch], dy[kSampleBatch], dz[kSampleBatch], distance[kSampleBatch];
-  bool anyTiny = false;
+  int anyTiny = 0;
   for (int k = 0; k < count; ++k) {
-    dx[k] = points[k].x - P.x;
-    dy[k] = points[k].y - P.y;
-    dz[k] = points[k].z - P.z;
+    dx[k] = dx[k] - P.x;
+    dy[k] = dy[k] - P.y;
+    dz[k] = dz[k] - P.z;
     const float length2 = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
-    anyTiny |= length2 < 2.f * std::numeric_limits<float>::min();
+    anyTiny |= length2 < 2.f * std::numeric_limits<float>::min() ? 1 : 0;
     distance[k] = std::sqrt(length2);
   }
   if (anyTiny)

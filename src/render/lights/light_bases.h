@@ -32,8 +32,10 @@ class AreaLight : public Light {
                    bool* lit) const final;
 
  protected:
-  // The points on the light for the unit-square samples u[0..count), seen from P.
-  virtual void pointsOnLight(const Vec3& P, const Vec2* u, int count, Vec3* points) const = 0;
+  // The points on the light for the unit-square samples u[0..count), seen from P, one
+  // coordinate per array (so the batch's loops vectorize).
+  virtual void pointsOnLight(const Vec3& P, const Vec2* u, int count, float* x, float* y,
+                             float* z) const = 0;
   // A one-sided flat emitter's unit normal: its samples are weighted by the cosine of
   // the normal toward the shaded point (0 = faces away). nullptr: no weight (spheres).
   virtual const Vec3* emitterNormal() const = 0;

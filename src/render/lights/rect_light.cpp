@@ -17,9 +17,16 @@ class RectLight final : public AreaLight {
   }
 
  protected:
-  void pointsOnLight(const Vec3&, const Vec2* s, int count, Vec3* points) const override {
-    for (int k = 0; k < count; ++k)
-      points[k] = center() + (s[k].x - 0.5f) * u_ + (s[k].y - 0.5f) * v_;
+  void pointsOnLight(const Vec3&, const Vec2* s, int count, float* x, float* y,
+                     float* z) const override {
+    // center + (s.x - 0.5) u + (s.y - 0.5) v, one coordinate at a time, in Imath's order.
+    const Vec3& c = center();
+    for (int k = 0; k < count; ++k) {
+      const float a = s[k].x - 0.5f, b = s[k].y - 0.5f;
+      x[k] = c.x + a * u_.x + b * v_.x;
+      y[k] = c.y + a * u_.y + b * v_.y;
+      z[k] = c.z + a * u_.z + b * v_.z;
+    }
   }
   const Vec3* emitterNormal() const override { return &normal_; }
 

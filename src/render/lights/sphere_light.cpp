@@ -13,8 +13,14 @@ class SphereLight final : public AreaLight {
       : AreaLight(in, common), radius_(in.scalar("radius")) {}
 
  protected:
-  void pointsOnLight(const Vec3& P, const Vec2* s, int count, Vec3* points) const override {
-    for (int k = 0; k < count; ++k) points[k] = pointOnLight(P, s[k]);
+  void pointsOnLight(const Vec3& P, const Vec2* s, int count, float* x, float* y,
+                     float* z) const override {
+    for (int k = 0; k < count; ++k) {
+      const Vec3 point = pointOnLight(P, s[k]);
+      x[k] = point.x;
+      y[k] = point.y;
+      z[k] = point.z;
+    }
   }
   const Vec3* emitterNormal() const override { return nullptr; }
 
