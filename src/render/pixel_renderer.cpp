@@ -1,4 +1,5 @@
-// Renders one pixel: camera samples through the shading network into terms.
+// Renders pixels: their camera and data rays traced in packets of whole pixels, then each
+// camera sample through the shading network into terms.
 #include "render/pixel_renderer.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "render/motion_vectors.h"
 
 namespace pf {
+
 PixelRenderer::PixelRenderer(const RenderScene& scene, const PassLayout& layout, Film& film)
     : scene_(scene),
       layout_(layout),

@@ -1,5 +1,6 @@
-// Renders one pixel: camera samples through the shading network into terms,
-// plus the pixel-center data ray. Pure function of (scene, pixel).
+// Renders pixels: camera samples through the shading network into terms, plus the
+// pixel-center data ray. A pixel is a pure function of (scene, pixel): its rays' packet
+// depends only on where it sits in the frame.
 #pragma once
 
 #include <cstdint>
