@@ -13,6 +13,23 @@
 namespace pf {
 namespace {
 
+// Lane i of a 16-ray packet: the ray (origin, dir) over (tnear, tfar) at shutter time `time`.
+void setLane(RTCRay16& rays, int i, const Vec3& origin, const Vec3& dir, float tnear, float tfar,
+             float time) {
+  rays.org_x[i] = origin.x;
+  rays.org_y[i] = origin.y;
+  rays.org_z[i] = origin.z;
+  rays.dir_x[i] = dir.x;
+  rays.dir_y[i] = dir.y;
+  rays.dir_z[i] = dir.z;
+  rays.tnear[i] = tnear;
+  rays.tfar[i] = tfar;
+  rays.time[i] = time;
+  rays.mask[i] = 0xffffffffu;
+  rays.id[i] = unsigned(i);
+  rays.flags[i] = 0;
+}
+
 void reportEmbreeError(void*, RTCError code, const char* message) {
   if (code == RTC_ERROR_NONE) return;
   fmt::print(stderr, "passforge: embree error {}: {}\n", static_cast<int>(code),
@@ -204,18 +221,7 @@ void EmbreeScene::intersectPacket(const Vec3* origins, const Vec3* dirs, const f
     // Lanes past n repeat ray 0 but are masked off.
     const int r = i < n ? i : 0;
     valid[i] = i < n ? -1 : 0;
-    rh.ray.org_x[i] = origins[r].x;
-    rh.ray.org_y[i] = origins[r].y;
-    rh.ray.org_z[i] = origins[r].z;
-    rh.ray.dir_x[i] = dirs[r].x;
-    rh.ray.dir_y[i] = dirs[r].y;
-    rh.ray.dir_z[i] = dirs[r].z;
-    rh.ray.tnear[i] = tnear;
-    rh.ray.tfar[i] = far;
-    rh.ray.time[i] = times[r];
-    rh.ray.mask[i] = 0xffffffffu;
-    rh.ray.id[i] = unsigned(i);
-    rh.ray.flags[i] = 0;
+    setLane(rh.ray, i, origins[r], dirs[r], tnear, far, times[r]);
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -263,18 +269,8 @@ void EmbreeScene::occludedPacket(const Vec3* origins, const Vec3* dirs, int n, f
     // Lanes past n repeat ray 0 but are masked off.
     const int r = i < n ? i : 0;
     valid[i] = i < n ? -1 : 0;
-    rays.org_x[i] = origins[r].x;
-    rays.org_y[i] = origins[r].y;
-    rays.org_z[i] = origins[r].z;
-    rays.dir_x[i] = dirs[r].x;
-    rays.dir_y[i] = dirs[r].y;
-    rays.dir_z[i] = dirs[r].z;
-    rays.tnear[i] = tnear;
-    rays.tfar[i] = tfars[r] > 0.f ? tfars[r] : std::numeric_limits<float>::infinity();
-    rays.time[i] = time;
-    rays.mask[i] = 0xffffffffu;
-    rays.id[i] = unsigned(i);
-    rays.flags[i] = 0;
+    setLane(rays, i, origins[r], dirs[r], tnear,
+            tfars[r] > 0.f ? tfars[r] : std::numeric_limits<float>::infinity(), time);
   }
   rtcOccluded16(valid, top_, &context, &rays);
   for (int i = 0; i < n; ++i) hit[i] = rays.tfar[i] < 0.f;
