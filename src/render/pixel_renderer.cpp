@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <memory>
 
 #include "io/cryptomatte.h"
 
@@ -134,7 +133,12 @@ CryptoPixel PixelRenderer::cryptoPixel(const std::vector<SampleHit>& hits, float
   return pixel;
 }
 
-PixelRenderer::Scratch::Scratch(int lightGroups) : sum(lightGroups), sample(lightGroups) {}
+PixelRenderer::Scratch::Scratch(int lightGroups, int raysPerPixel)
+    : sum(lightGroups),
+      sample(lightGroups),
+      rays(static_cast<size_t>(raysPerPixel)),
+      points(static_cast<size_t>(raysPerPixel)),
+      found(new bool[static_cast<size_t>(raysPerPixel)]) {}
 
 void PixelRenderer::finishPixel(int x, int y, const PixelRay* rays, const bool* hits,
                                 const SurfacePoint* points, Scratch& scratch,
@@ -165,24 +169,21 @@ void PixelRenderer::finishPixel(int x, int y, const PixelRay* rays, const bool* 
   film_.store(x, y, sum, coverage * inv, data, crypto);
 }
 
-void PixelRenderer::renderPixel(int x, int y, PixelStats& stats) const {
-  const size_t n = static_cast<size_t>(raysPerPixel_);
-  std::vector<PixelRay> rays(n);
-  std::vector<SurfacePoint> points(n);
-  std::unique_ptr<bool[]> hits(new bool[n]);
-  pixelRays(x, y, rays.data());
-  for (size_t first = 0; first < n; first += kPacket) {
-    const int count = static_cast<int>(std::min(n - first, size_t{kPacket}));
-    traceRays(&rays[first], count, &points[first], &hits[first]);
-  }
+void PixelRenderer::renderPixel(int x, int y, Scratch& scratch, PixelStats& stats) const {
+  const int n = raysPerPixel_;
+  pixelRays(x, y, scratch.rays.data());
+  for (int first = 0; first < n; first += kPacket)
+    traceRays(&scratch.rays[first], std::min(n - first, kPacket), &scratch.points[first],
+              &scratch.found[first]);
   countPixelRays(1);
-  Scratch scratch(static_cast<int>(scene_.lightGroups().size()));
-  finishPixel(x, y, rays.data(), hits.get(), points.data(), scratch, stats);
+  finishPixel(x, y, scratch.rays.data(), scratch.found.get(), scratch.points.data(), scratch,
+              stats);
 }
 
 void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
+  Scratch scratch(static_cast<int>(scene_.lightGroups().size()), raysPerPixel_);
   if (raysPerPixel_ > kPacket) {
-    for (int x = x0; x < x1; ++x) renderPixel(x, y, stats);
+    for (int x = x0; x < x1; ++x) renderPixel(x, y, scratch, stats);
     return;
   }
   // Groups of whole pixels at multiples of `group` across the frame: a group cut by the
@@ -192,7 +193,6 @@ void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
   PixelRay rays[kPacket];
   SurfacePoint points[kPacket];
   bool hits[kPacket];
-  Scratch scratch(static_cast<int>(scene_.lightGroups().size()));
   for (int gx = x0 - (x0 % group + group) % group; gx < x1; gx += group) {
     const int begin = std::max(gx, 0), end = std::min(gx + group, width);
     for (int x = begin; x < end; ++x) pixelRays(x, y, &rays[(x - begin) * raysPerPixel_]);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "render/film.h"
@@ -44,17 +45,21 @@ class PixelRenderer {
   // Shades one traced camera sample into `sample`; returns what it hit.
   SampleHit shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
                         const SurfacePoint& point, TermSink& sample) const;
-  // What finishPixel() works in, made once per row rather than per pixel.
+  // What a row's pixels are rendered in, made once per row rather than per pixel.
   struct Scratch {
-    explicit Scratch(int lightGroups);
+    Scratch(int lightGroups, int raysPerPixel);
     TermSink sum, sample;
     std::vector<SampleHit> hits;  // per camera sample, for Cryptomatte
+    // renderPixel()'s rays and what they found, raysPerPixel each.
+    std::vector<PixelRay> rays;
+    std::vector<SurfacePoint> points;
+    std::unique_ptr<bool[]> found;
   };
   // Shades and stores pixel (x, y) from its traced rays (pixelRays() order).
   void finishPixel(int x, int y, const PixelRay* rays, const bool* hits, const SurfacePoint* points,
                    Scratch& scratch, PixelStats& stats) const;
   // Renders pixel (x, y) alone, its rays in packets of at most 16: pixels of more samples.
-  void renderPixel(int x, int y, PixelStats& stats) const;
+  void renderPixel(int x, int y, Scratch& scratch, PixelStats& stats) const;
   // Traces n <= kPacket rays as one packet.
   void traceRays(const PixelRay* rays, int n, SurfacePoint* points, bool* hits) const;
   // Counts the camera and data rays of `pixels` pixels.

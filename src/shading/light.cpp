@@ -41,6 +41,10 @@ void Light::sampleBatch(const ShadingContext& ctx, int first, int count, LightSa
   for (int k = 0; k < count; ++k) lit[k] = sample(ctx, first + k, out[k]);
 }
 
+namespace {
+
+// finishLightSample() without the shadow test: fills `out` and returns false when the
+// light is below the surface or black.
 bool unshadowedLightSample(const ShadingContext& ctx, const Vec3& dir, float distance,
                            const Color& color, LightSample& out) {
   out.direction = dir;
@@ -52,6 +56,8 @@ bool unshadowedLightSample(const ShadingContext& ctx, const Vec3& dir, float dis
   out.color.a = 1.f;
   return true;
 }
+
+}  // namespace
 
 bool castsShadowRays(const ShadingContext& ctx, const LightCommon& light) {
   return light.castsShadows && ctx.scene().shadowsEnabled();

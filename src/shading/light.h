@@ -76,11 +76,8 @@ struct LightCommon {
 // or blocked (when the light and the options allow shadows).
 bool finishLightSample(const ShadingContext& ctx, const LightCommon& light, const Vec3& dir,
                        float distance, const Color& color, LightSample& out);
-// finishLightSample() without the shadow test: fills `out` and returns false when the
-// light is below the surface or black. Whether the sample still needs its shadow ray:
-// castsShadowRays(); the ray's length: shadowRayLength(out.distance).
-bool unshadowedLightSample(const ShadingContext& ctx, const Vec3& dir, float distance,
-                           const Color& color, LightSample& out);
+// Whether a light's samples at ctx test for shadows (the light and the options allow them),
+// and how far a shadow ray toward a sample at `distance` reaches.
 bool castsShadowRays(const ShadingContext& ctx, const LightCommon& light);
 // Shortened, so the light's own geometry (if any) does not shadow it.
 inline float shadowRayLength(float distance) {

@@ -57,7 +57,8 @@ void AreaLight::sampleBatch(const ShadingContext& ctx, int first, int count, Lig
     dotNL[k] = N.x * dx[k] + N.y * dy[k] + N.z * dz[k];
   }
 
-  // The samples that reach the point, before shadows (as unshadowedLightSample()).
+  // The samples that reach the point before shadows: facing it, not black (the tests
+  // finishLightSample() makes for one-sample lights).
   const bool shadows = castsShadowRays(ctx, common_);
   Vec3 above, below;
   ctx.spawnOrigins(above, below);
