@@ -1,6 +1,8 @@
 // The benchmark scenes, built as plain SceneDesc from ../shared.
 #include "bench_scenes.h"
 
+#include <sys/resource.h>
+
 namespace pf::bench {
 
 SceneDesc cornellBunny(const std::string& sharedDir, int width, int height, int samples) {
@@ -37,6 +39,15 @@ SceneDesc cornellBunny(const std::string& sharedDir, int width, int height, int 
   bunnyInst.transform = scale * translate;
   d.instances = {boxInst, bunnyInst};
   return d;
+}
+
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6;
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 }  // namespace pf::bench

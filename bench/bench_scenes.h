@@ -11,4 +11,8 @@ namespace pf::bench {
 // scaled up 4x; camera looking into the box. No lights: add them per bench.
 SceneDesc cornellBunny(const std::string& sharedDir, int width, int height, int samples);
 
+// The process's CPU time so far (user + system, all threads). On a shared machine the
+// CPU seconds of a render move less than its wall time when other tenants take cores.
+double processCpuSeconds();
+
 }  // namespace pf::bench

@@ -85,7 +85,14 @@ int main(int argc, char** argv) {
   // alternately (the machine is shared: both see the same load).
   pf::RenderJobOptions options;
   options.threads = threads;
-  double bestRender = pf::renderBuiltScene(desc, built, options).stats.renderSeconds();
+  double bestRenderCpu = 1e30;
+  auto render = [&] {
+    const double cpuBefore = pf::bench::processCpuSeconds();
+    const double seconds = pf::renderBuiltScene(desc, built, options).stats.renderSeconds();
+    bestRenderCpu = std::min(bestRenderCpu, pf::bench::processCpuSeconds() - cpuBefore);
+    return seconds;
+  };
+  double bestRender = render();
   const pf::RayCounts counts = built.scene->rayCounts();
   auto kind = [&](pf::RayKind k) { return counts[static_cast<size_t>(k)]; };
   const uint64_t camera = kind(pf::RayKind::Camera);
@@ -106,9 +113,7 @@ int main(int argc, char** argv) {
 
   double bestBare = 1e30;
   for (int i = 0; i < repeats; ++i) {
-    if (i > 0)
-      bestRender =
-          std::min(bestRender, pf::renderBuiltScene(desc, built, options).stats.renderSeconds());
+    if (i > 0) bestRender = std::min(bestRender, render());
     bestBare =
         std::min(bestBare, pf::bench::replayRays(built.scene->embree().handle(), rays, threads));
   }
@@ -122,6 +127,7 @@ int main(int argc, char** argv) {
   fmt::print("  rays per frame        {} (camera {}, reflection {}, refraction {})\n", perFrame,
              camera, reflection, refraction);
   fmt::print("  passforge render      {:.3f} s  {:.2f} Mrays/s\n", bestRender, renderMrays);
+  fmt::print("  passforge render CPU  {:.3f} s (all threads)\n", bestRenderCpu);
   fmt::print("  bare Embree replay    {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
   fmt::print("  ratio passforge/bare  {:.2f}\n", renderMrays / bareMrays);
   return 0;

@@ -24,10 +24,12 @@ int main(int argc, char** argv) {
 
   const pf::bench::RayBatches rays = pf::bench::recordFrame(*built.scene, samples, true);
   const uint64_t perFrame = pf::bench::rayCount(rays);
-  double bestRender = 1e30, bestBare = 1e30;
+  double bestRender = 1e30, bestBare = 1e30, bestRenderCpu = 1e30;
   for (int i = 0; i < repeats; ++i) {
     const pf::RayCounts before = built.scene->rayCounts();
+    const double cpuBefore = pf::bench::processCpuSeconds();
     pf::RenderJobResult r = pf::renderBuiltScene(desc, built, pf::RenderJobOptions{});
+    bestRenderCpu = std::min(bestRenderCpu, pf::bench::processCpuSeconds() - cpuBefore);
     bestRender = std::min(bestRender, r.stats.renderSeconds());
     uint64_t traced = 0;
     const pf::RayCounts after = built.scene->rayCounts();
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
       width, height, samples, threads, repeats);
   fmt::print("  rays per frame        {}\n", perFrame);
   fmt::print("  passforge render      {:.3f} s  {:.2f} Mrays/s\n", bestRender, renderMrays);
+  fmt::print("  passforge render CPU  {:.3f} s (all threads)\n", bestRenderCpu);
   fmt::print("  bare Embree replay    {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
   fmt::print("  ratio passforge/bare  {:.2f}\n", renderMrays / bareMrays);
   return 0;

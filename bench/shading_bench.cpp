@@ -61,11 +61,13 @@ int main(int argc, char** argv) {
   // The frame's rays, recorded once, untimed.
   const pf::bench::RayBatches rays = pf::bench::recordFrame(*built.scene, samples, true);
   const uint64_t bareRays = pf::bench::rayCount(rays);
-  double bestRender = 1e30, bestBare = 1e30;
+  double bestRender = 1e30, bestBare = 1e30, bestRenderCpu = 1e30;
   pf::RenderStats stats;
   for (int i = 0; i < repeats; ++i) {
     // The render's statistics count its own rays (not the recording's).
+    const double cpuBefore = pf::bench::processCpuSeconds();
     pf::RenderJobResult r = pf::renderBuiltScene(desc, built, pf::RenderJobOptions{});
+    bestRenderCpu = std::min(bestRenderCpu, pf::bench::processCpuSeconds() - cpuBefore);
     if (r.stats.renderSeconds() < bestRender) {
       bestRender = r.stats.renderSeconds();
       stats = r.stats;
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
   fmt::print("  passforge render      {:.3f} s  {:.2f} Mrays/s  {:.2f} Msamples/s shaded\n",
              bestRender, renderMrays,
              static_cast<double>(kind(pf::RayKind::Camera)) / bestRender / 1e6);
+  fmt::print("  passforge render CPU  {:.3f} s (all threads)\n", bestRenderCpu);
   fmt::print("  bare Embree replay    {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
   fmt::print("  ratio passforge/bare  {:.2f}\n", renderMrays / bareMrays);
   return 0;

@@ -45,6 +45,17 @@ inline Vec3 transformNormal(const Mat4& inverseOfM, const Vec3& n) {
               m[1][0] * n.x + m[1][1] * n.y + m[1][2] * n.z,
               m[2][0] * n.x + m[2][1] * n.y + m[2][2] * n.z);
 }
+// transformPoint(Mat4(), p) bit for bit: each coordinate plus the translation row's +0
+// (so -0 becomes +0), over w = 1. For finite p.
+inline Vec3 identityTransformPoint(const Vec3& p) {
+  return Vec3(p.x + 0.f, p.y + 0.f, p.z + 0.f);
+}
+// transformDir(Mat4(), d) and transformNormal(Mat4(), d) bit for bit: the products with the
+// zeros decide a zero coordinate's sign. For finite d.
+inline Vec3 identityTransformDir(const Vec3& d) {
+  return Vec3(d.x + d.y * 0.f + d.z * 0.f, d.x * 0.f + d.y + d.z * 0.f,
+              d.x * 0.f + d.y * 0.f + d.z);
+}
 // Two unit tangents completing n to an orthonormal frame (Duff et al. 2017).
 inline void orthonormalBasis(const Vec3& n, Vec3& t, Vec3& b) {
   float sign = std::copysign(1.f, n.z);

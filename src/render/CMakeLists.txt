@@ -49,6 +49,6 @@ pf_add_test(render_test LINKS pf_passes SOURCES
   final_gather_test.cpp
   uv_baker_test.cpp
 )
-# The area-light batch's distance/direction loops vectorize only when GCC may evaluate both
-# sides of a select and inline sqrt; neither flag changes a value.
-set_source_files_properties(lights/light_bases.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+# The area-light batch's distance/direction loops and the camera's ray batch vectorize only
+# when GCC may evaluate both sides of a select and inline sqrt; neither flag changes a value.
+set_source_files_properties(lights/light_bases.cpp camera.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")

@@ -1,6 +1,10 @@
 // Perspective and orthographic camera rays.
 #include "render/camera.h"
 
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
 namespace pf {
 
 Mat4 lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
@@ -44,6 +48,39 @@ CameraRay Camera::generate(float x, float y) const {
     ray.direction = normalize(transformDir(cameraToWorld_, Vec3(sx, sy, -1.f)));
   }
   return ray;
+}
+
+void Camera::generateBatch(const float* x, const float* y, int n, CameraRay* out) const {
+  if (n > kBatch) throw std::logic_error("Camera::generateBatch: too many rays");
+  if (orthographic_) {
+    for (int k = 0; k < n; ++k) out[k] = generate(x[k], y[k]);
+    return;
+  }
+  // generate()'s arithmetic, one operation at a time as Imath does it: the raster to the
+  // image plane, multDirMatrix() of (sx, sy, -1), then length() and the division.
+  const Mat4& m = cameraToWorld_;
+  const float w = static_cast<float>(width_), h = static_cast<float>(height_);
+  float dx[kBatch], dy[kBatch], dz[kBatch], len[kBatch];
+  int anyTiny = 0;
+  for (int k = 0; k < n; ++k) {
+    const float sx = (2.f * x[k] / w - 1.f) * halfHeight_ * aspect_;
+    const float sy = (1.f - 2.f * y[k] / h) * halfHeight_;
+    dx[k] = sx * m[0][0] + sy * m[1][0] + -1.f * m[2][0];
+    dy[k] = sx * m[0][1] + sy * m[1][1] + -1.f * m[2][1];
+    dz[k] = sx * m[0][2] + sy * m[1][2] + -1.f * m[2][2];
+    const float length2 = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
+    anyTiny |= length2 < 2.f * std::numeric_limits<float>::min() ? 1 : 0;
+    len[k] = std::sqrt(length2);
+  }
+  if (anyTiny)  // Imath's lengthTiny(), never for a sane camera
+    for (int k = 0; k < n; ++k) len[k] = Vec3(dx[k], dy[k], dz[k]).length();
+  for (int k = 0; k < n; ++k) {
+    const bool nonzero = len[k] > 0.f;  // normalize(): zero stays zero
+    dx[k] = nonzero ? dx[k] / len[k] : 0.f;
+    dy[k] = nonzero ? dy[k] / len[k] : 0.f;
+    dz[k] = nonzero ? dz[k] / len[k] : 0.f;
+  }
+  for (int k = 0; k < n; ++k) out[k] = CameraRay{position_, Vec3(dx[k], dy[k], dz[k])};
 }
 
 bool Camera::rasterOf(const Vec3& world, Vec2& raster) const {

@@ -18,6 +18,10 @@ class Camera {
 
   // (x, y) in raster pixels of the full frame, y down; pixel centers at +0.5.
   CameraRay generate(float x, float y) const;
+  // generate(x[k], y[k]) for k < n, the same bits; a perspective camera's directions in
+  // loops that vectorize.
+  void generateBatch(const float* x, const float* y, int n, CameraRay* out) const;
+  static constexpr int kBatch = 16;  // the most rays one generateBatch() call takes
   // Where a world point lands in raster pixels (y down), as generate() would aim at it;
   // false when it is behind a perspective camera.
   bool rasterOf(const Vec3& world, Vec2& raster) const;

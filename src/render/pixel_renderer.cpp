@@ -26,39 +26,49 @@ PixelRenderer::PixelRenderer(const RenderScene& scene, const PassLayout& layout,
   for (const RenderMaterial& m : scene.materials()) materialIds_.push_back(cryptomatteId(m.name));
 }
 
-void PixelRenderer::pixelRays(int x, int y, PixelRay* out) const {
+void PixelRenderer::pixelRasters(int x, int y, float* rasterX, float* rasterY, float* times) const {
   const SampleKey pixelKey = SampleKey::forPixel(x, y);
-  Vec2 jitter[kPixelSamplesAtOnce];
   const SamplePattern2D filter(pixelKey.with(SamplePurpose::PixelFilter));
+  Vec2 jitter[kPixelSamplesAtOnce];
   for (int first = 0; first < samples_; first += kPixelSamplesAtOnce) {
     const int count = std::min(kPixelSamplesAtOnce, samples_ - first);
     filter.points(static_cast<uint32_t>(first), count, jitter);
     for (int k = 0; k < count; ++k) {
       const uint32_t s = static_cast<uint32_t>(first + k);
       // Over the shutter, stratified across the pixel's samples like the jitter.
-      const float time =
+      times[s] =
           scene_.motionBlurred() ? sample1D(pixelKey.with(SamplePurpose::ShutterTime), s) : 0.5f;
-      const CameraRay ray = scene_.cameraRay(static_cast<float>(x) + jitter[k].x,
-                                             static_cast<float>(y) + jitter[k].y, time);
-      out[s] = PixelRay{ray.origin, ray.direction, time};
+      rasterX[s] = static_cast<float>(x) + jitter[k].x;
+      rasterY[s] = static_cast<float>(y) + jitter[k].y;
     }
   }
   if (raysPerPixel_ > samples_) {
-    // The middle of the shutter, so ids, depth and positions are of one instant.
-    const CameraRay c =
-        scene_.cameraRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, 0.5f);
-    out[samples_] = PixelRay{c.origin, c.direction, 0.5f};
+    // The middle of the pixel and of the shutter, so ids, depth and positions are of one
+    // instant.
+    times[samples_] = 0.5f;
+    rasterX[samples_] = static_cast<float>(x) + 0.5f;
+    rasterY[samples_] = static_cast<float>(y) + 0.5f;
+  }
+}
+
+void PixelRenderer::raysThrough(const float* rasterX, const float* rasterY, const float* times,
+                                int n, PixelRay* out) const {
+  CameraRay rays[Camera::kBatch];
+  for (int first = 0; first < n; first += Camera::kBatch) {
+    const int count = std::min(Camera::kBatch, n - first);
+    scene_.cameraRays(rasterX + first, rasterY + first, times + first, count, rays);
+    for (int k = 0; k < count; ++k)
+      out[first + k] = PixelRay{rays[k].origin, rays[k].direction, times[first + k]};
   }
 }
 
 SampleHit PixelRenderer::shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
                                      const SurfacePoint& point, TermSink& sample) const {
   if (!hit) {
-    ShadingContext ctx(scene_, pixelKey, s);
-    ctx.setTermSink(&sample);
+    ShadingContext ctx(scene_, pixelKey, s);  // no term sink: the environment writes none
     ctx.hit.time = ray.time;
     ctx.hit.I = ray.direction;
-    Color env = scene_.cameraEnvironment(ctx, ray.direction);
+    const Color env = scene_.cameraEnvironmentAt(ctx);
     sample.add(Term::Background, Color(env.r, env.g, env.b, 0.f));
     return SampleHit{};
   }
@@ -136,6 +146,9 @@ CryptoPixel PixelRenderer::cryptoPixel(const std::vector<SampleHit>& hits, float
 PixelRenderer::Scratch::Scratch(int lightGroups, int raysPerPixel)
     : sum(lightGroups),
       sample(lightGroups),
+      rasterX(static_cast<size_t>(raysPerPixel)),
+      rasterY(static_cast<size_t>(raysPerPixel)),
+      times(static_cast<size_t>(raysPerPixel)),
       rays(static_cast<size_t>(raysPerPixel)),
       points(static_cast<size_t>(raysPerPixel)),
       found(new bool[static_cast<size_t>(raysPerPixel)]) {}
@@ -171,7 +184,9 @@ void PixelRenderer::finishPixel(int x, int y, const PixelRay* rays, const bool* 
 
 void PixelRenderer::renderPixel(int x, int y, Scratch& scratch, PixelStats& stats) const {
   const int n = raysPerPixel_;
-  pixelRays(x, y, scratch.rays.data());
+  pixelRasters(x, y, scratch.rasterX.data(), scratch.rasterY.data(), scratch.times.data());
+  raysThrough(scratch.rasterX.data(), scratch.rasterY.data(), scratch.times.data(), n,
+              scratch.rays.data());
   for (int first = 0; first < n; first += kPacket)
     traceRays(&scratch.rays[first], std::min(n - first, kPacket), &scratch.points[first],
               &scratch.found[first]);
@@ -190,13 +205,19 @@ void PixelRenderer::renderRow(int x0, int x1, int y, PixelStats& stats) const {
   // span's ends is traced whole (its other pixels are not shaded, nor their rays counted).
   const int group = kPacket / raysPerPixel_;
   const int width = scene_.options().width;
+  float rasterX[kPacket], rasterY[kPacket], times[kPacket];
   PixelRay rays[kPacket];
   SurfacePoint points[kPacket];
   bool hits[kPacket];
   for (int gx = x0 - (x0 % group + group) % group; gx < x1; gx += group) {
     const int begin = std::max(gx, 0), end = std::min(gx + group, width);
-    for (int x = begin; x < end; ++x) pixelRays(x, y, &rays[(x - begin) * raysPerPixel_]);
-    traceRays(rays, (end - begin) * raysPerPixel_, points, hits);
+    for (int x = begin; x < end; ++x) {
+      const int at = (x - begin) * raysPerPixel_;
+      pixelRasters(x, y, &rasterX[at], &rasterY[at], &times[at]);
+    }
+    const int n = (end - begin) * raysPerPixel_;
+    raysThrough(rasterX, rasterY, times, n, rays);
+    traceRays(rays, n, points, hits);
     const int shadeBegin = std::max(begin, x0), shadeEnd = std::min(end, x1);
     countPixelRays(shadeEnd - shadeBegin);
     for (int x = shadeBegin; x < shadeEnd; ++x) {

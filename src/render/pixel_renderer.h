@@ -39,9 +39,13 @@ class PixelRenderer {
   void renderRow(int x0, int x1, int y, PixelStats& stats) const;
 
  private:
-  // The rays of pixel (x, y) in order: its camera samples, then (when the layout needs
-  // it) the pixel-center data ray.
-  void pixelRays(int x, int y, PixelRay* out) const;
+  // Where the rays of pixel (x, y) cross the raster and when over the shutter, in order:
+  // its camera samples, then (when the layout needs it) the pixel-center data ray;
+  // raysPerPixel_ of each.
+  void pixelRasters(int x, int y, float* rasterX, float* rasterY, float* times) const;
+  // The camera rays through n raster positions at their times, Camera::kBatch at a time.
+  void raysThrough(const float* rasterX, const float* rasterY, const float* times, int n,
+                   PixelRay* out) const;
   // Shades one traced camera sample into `sample`; returns what it hit.
   SampleHit shadeSample(SampleKey pixelKey, uint32_t s, const PixelRay& ray, bool hit,
                         const SurfacePoint& point, TermSink& sample) const;
@@ -51,11 +55,12 @@ class PixelRenderer {
     TermSink sum, sample;
     std::vector<SampleHit> hits;  // per camera sample, for Cryptomatte
     // renderPixel()'s rays and what they found, raysPerPixel each.
+    std::vector<float> rasterX, rasterY, times;
     std::vector<PixelRay> rays;
     std::vector<SurfacePoint> points;
     std::unique_ptr<bool[]> found;
   };
-  // Shades and stores pixel (x, y) from its traced rays (pixelRays() order).
+  // Shades and stores pixel (x, y) from its traced rays (pixelRasters() order).
   void finishPixel(int x, int y, const PixelRay* rays, const bool* hits, const SurfacePoint* points,
                    Scratch& scratch, PixelStats& stats) const;
   // Renders pixel (x, y) alone, its rays in packets of at most 16: pixels of more samples.

@@ -94,8 +94,17 @@ int RenderScene::addObject(std::unique_ptr<Geometry> geometry) {
   return id;
 }
 
+namespace {
+
+bool isStillAtIdentity(const RenderInstance& inst) {
+  return inst.shutter.size() <= 1 && inst.objectToWorld == Mat4() && inst.worldToObject == Mat4();
+}
+
+}  // namespace
+
 int RenderScene::addInstance(RenderInstance instance) {
   instance.worldToObject = instance.objectToWorld.inverse();
+  instance.stillAtIdentity = isStillAtIdentity(instance);
   embree_.addInstance(
       instance.object,
       instance.shutter.size() > 1 ? instance.shutter : std::vector<Mat4>{instance.objectToWorld},
@@ -115,6 +124,7 @@ void RenderScene::setInstanceMotion(int index, std::vector<Mat4> shutter, Mat4 a
   inst.worldToObject = atDataTime.inverse();
   inst.next = next;
   inst.previous = previous;
+  inst.stillAtIdentity = isStillAtIdentity(inst);
   embree_.setInstanceTransforms(
       index, inst.shutter.size() > 1 ? inst.shutter : std::vector<Mat4>{inst.objectToWorld});
 }
@@ -125,6 +135,15 @@ void RenderScene::setCamera(Camera camera, std::vector<Camera> shutter, std::opt
   shutterCameras_ = std::move(shutter);
   nextCamera_ = std::move(next);
   previousCamera_ = std::move(previous);
+}
+
+void RenderScene::cameraRays(const float* x, const float* y, const float* times, int n,
+                             CameraRay* out) const {
+  if (shutterCameras_.size() < 2) {
+    camera_.generateBatch(x, y, n, out);
+    return;
+  }
+  for (int k = 0; k < n; ++k) out[k] = cameraRay(x[k], y[k], times[k]);
 }
 
 CameraRay RenderScene::cameraRay(float x, float y, float time) const {
@@ -204,11 +223,20 @@ void RenderScene::surfaceAt(const RayHitRecord& rec, const Vec3& origin, const V
     triangleAttributes(geom.mesh, rec.prim, rec.u, rec.v, Pobj, Ns, uv, dPdu, dPdv);
   }
 
-  out.P = transformPoint(out.objectToWorld, Pobj);
-  out.Ng = normalize(transformNormal(out.worldToObject, rec.NgObject));
-  out.N = Ns.length2() > 0.f ? normalize(transformNormal(out.worldToObject, Ns)) : out.Ng;
-  out.dPdu = transformDir(out.objectToWorld, dPdu);
-  out.dPdv = transformDir(out.objectToWorld, dPdv);
+  if (inst.stillAtIdentity) {
+    // The products with the identity, bit for bit, without the matrices.
+    out.P = identityTransformPoint(Pobj);
+    out.Ng = normalize(identityTransformDir(rec.NgObject));
+    out.N = Ns.length2() > 0.f ? normalize(identityTransformDir(Ns)) : out.Ng;
+    out.dPdu = identityTransformDir(dPdu);
+    out.dPdv = identityTransformDir(dPdv);
+  } else {
+    out.P = transformPoint(out.objectToWorld, Pobj);
+    out.Ng = normalize(transformNormal(out.worldToObject, rec.NgObject));
+    out.N = Ns.length2() > 0.f ? normalize(transformNormal(out.worldToObject, Ns)) : out.Ng;
+    out.dPdu = transformDir(out.objectToWorld, dPdu);
+    out.dPdv = transformDir(out.objectToWorld, dPdv);
+  }
   out.uv = uv;
   out.I = dir;
   out.t = rec.t;
@@ -240,6 +268,11 @@ Color RenderScene::shadeSurface(ShadingContext& ctx, bool* writesTerms) const {
   ctx.materialEnvironment = m.environment;
   if (writesTerms) *writesTerms = m.surface->writesLightingTerms();
   return m.surface->eval(ctx);
+}
+
+Color RenderScene::cameraEnvironmentAt(ShadingContext& ctx) const {
+  if (!cameraEnvironment_) return Color(0.f, 0.f, 0.f, 0.f);
+  return cameraEnvironment_->eval(ctx);
 }
 
 Color RenderScene::cameraEnvironment(const ShadingContext& ctx, const Vec3& dir) const {

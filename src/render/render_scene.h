@@ -46,6 +46,9 @@ struct RenderInstance {
   int label = 0;
   std::vector<int> lights;  // empty = every light
   bool keyed = false;       // its transform is keyed in the shot (FrameMotion::keyedInstances)
+  // Still (no shutter steps) at the identity, as most flattened meshes are: its hits skip
+  // the matrix products (RenderScene keeps it current).
+  bool stillAtIdentity = false;
 };
 
 using RayCounts = std::array<uint64_t, static_cast<size_t>(RayKind::Count)>;
@@ -88,6 +91,8 @@ class RenderScene : public SceneServices {
   // A camera ray through raster (x, y) at shutter time `time` (0..1): between the shutter's
   // cameras as Embree is between an instance's time steps.
   CameraRay cameraRay(float x, float y, float time) const;
+  // cameraRay(x[k], y[k], times[k]) for k < n <= Camera::kBatch, the same bits.
+  void cameraRays(const float* x, const float* y, const float* times, int n, CameraRay* out) const;
   bool motionBlurred() const { return !shutterCameras_.empty() || movingInstances_ > 0; }
   const std::vector<std::string>& lightGroups() const { return lightGroups_; }
   const std::vector<RenderInstance>& instances() const { return instances_; }
@@ -111,6 +116,9 @@ class RenderScene : public SceneServices {
   // Evaluates the surface shader at ctx.hit (sets the material environment).
   Color shadeSurface(ShadingContext& ctx, bool* writesTerms = nullptr) const;
   Color cameraEnvironment(const ShadingContext& ctx, const Vec3& dir) const;
+  // The same for a context made for it: ctx.hit.I is the direction and ctx has no term
+  // sink (a camera ray's miss), so nothing is copied.
+  Color cameraEnvironmentAt(ShadingContext& ctx) const;
 
   RayCounts rayCounts() const;
   void countRay(RayKind kind) const { ++rayCounters_.local()[static_cast<size_t>(kind)]; }

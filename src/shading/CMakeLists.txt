@@ -7,3 +7,4 @@ pf_add_room(shading ROOMS io core SOURCES
   reference_docs.cpp
   shading_context.cpp
 )
+pf_add_test(shading_test LINKS pf_shading SOURCES terms_test.cpp)

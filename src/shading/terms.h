@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -51,9 +52,15 @@ class TermSink {
   explicit TermSink(int lightGroupCount = 0)
       : groupDiffuse_(lightGroupCount), groupSpecular_(lightGroupCount) {}
 
-  void add(Term t, const Color& c) { terms_[static_cast<int>(t)] += c; }
+  void add(Term t, const Color& c) {
+    terms_[static_cast<int>(t)] += c;
+    written_ |= bitOf(t);
+  }
   // Utility terms hold one value per hit: the last shader that computed it wins.
-  void set(Term t, const Color& c) { terms_[static_cast<int>(t)] = c; }
+  void set(Term t, const Color& c) {
+    terms_[static_cast<int>(t)] = c;
+    written_ |= bitOf(t);
+  }
   // Per-light-group share of the diffuse/specular terms (group < 0: none).
   // Any other term throws std::logic_error: it has no light-group passes.
   void addGroup(Term t, int group, const Color& c);
@@ -71,8 +78,13 @@ class TermSink {
 
  private:
   [[noreturn]] static void throwNoLightGroupShare(Term t);
+  static uint32_t bitOf(Term t) { return 1u << static_cast<int>(t); }
 
   std::array<Color, kTermCount> terms_{};
+  // The terms add()/set() wrote since the last clear(); every other term is +0, so a
+  // sample's clear() and addFinite() skip them (adding +0 changes no sum: a sum starts at
+  // +0 and never becomes -0).
+  uint32_t written_ = 0;
   std::vector<Color> groupDiffuse_, groupSpecular_;
 };
 
@@ -105,11 +117,39 @@ inline uint64_t addFiniteChannels(float* into, const float* from, size_t n) {
   }
   return bad;
 }
+
+// addFiniteChannels(&into.r, &from.r, 4) in four-lane vector operations (GCC and Clang
+// vector extensions): the same sums, the same count.
+inline uint64_t addFiniteColor(Color& into, const Color& from) {
+  using Floats = float __attribute__((vector_size(16)));
+  using Ints = int32_t __attribute__((vector_size(16)));
+  Floats sum, value;
+  Ints bits;
+  std::memcpy(&sum, &into.r, sizeof sum);  // a Color is four packed floats
+  std::memcpy(&value, &from.r, sizeof value);
+  std::memcpy(&bits, &from.r, sizeof bits);
+  // |v| <= FLT_MAX: the magnitude's bits below infinity's (NaN's are above): -1 or 0.
+  const Ints finite = (bits & 0x7fffffff) < 0x7f800000;
+  Ints kept;
+  std::memcpy(&kept, &value, sizeof kept);
+  kept &= finite;  // a non-finite channel becomes +0
+  Floats add;
+  std::memcpy(&add, &kept, sizeof add);
+  sum += add;
+  std::memcpy(&into.r, &sum, sizeof sum);
+  return static_cast<uint64_t>(4 + finite[0] + finite[1] + finite[2] + finite[3]);
+}
 }  // namespace detail
 
 inline uint64_t TermSink::addFinite(const TermSink& sample) {
   static_assert(sizeof(Color) == 4 * sizeof(float), "a Color is four packed floats");
-  uint64_t bad = detail::addFiniteChannels(&terms_[0].r, &sample.terms_[0].r, 4 * terms_.size());
+  static_assert(kTermCount <= 32, "written_ has a bit per term");
+  uint64_t bad = 0;
+  for (uint32_t left = sample.written_; left != 0; left &= left - 1) {
+    const int t = __builtin_ctz(left);
+    bad += detail::addFiniteColor(terms_[t], sample.terms_[t]);
+  }
+  written_ |= sample.written_;
   const size_t groups = std::min(groupDiffuse_.size(), sample.groupDiffuse_.size());
   if (groups > 0) {
     bad += detail::addFiniteChannels(&groupDiffuse_[0].r, &sample.groupDiffuse_[0].r, 4 * groups);
@@ -127,7 +167,8 @@ inline void TermSink::scale(float k) {
 }
 
 inline void TermSink::clear() {
-  terms_.fill(Color());
+  for (uint32_t left = written_; left != 0; left &= left - 1) terms_[__builtin_ctz(left)] = Color();
+  written_ = 0;
   for (Color& c : groupDiffuse_) c = Color();
   for (Color& c : groupSpecular_) c = Color();
 }

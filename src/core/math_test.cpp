@@ -1,0 +1,56 @@
+#include "core/math.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace pf {
+namespace {
+
+uint32_t bitsOf(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
+
+void expectSameBits(const Vec3& a, const Vec3& b, const Vec3& input) {
+  EXPECT_EQ(bitsOf(a.x), bitsOf(b.x)) << input.x << " " << input.y << " " << input.z;
+  EXPECT_EQ(bitsOf(a.y), bitsOf(b.y)) << input.x << " " << input.y << " " << input.z;
+  EXPECT_EQ(bitsOf(a.z), bitsOf(b.z)) << input.x << " " << input.y << " " << input.z;
+}
+
+// Coordinates that test the signs of zero: +-0, denormal, tiny, ordinary and large values.
+std::vector<Vec3> awkwardVectors() {
+  const float values[] = {0.f,   -0.f, 1.f,   -1.f,   1e-45f, -1e-45f,
+                          1e-38f, 0.3f, -2.5f, 1e30f, -1e30f};
+  std::vector<Vec3> out;
+  for (float x : values)
+    for (float y : values)
+      for (float z : values) out.emplace_back(x, y, z);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-100.f, 100.f);
+  for (int i = 0; i < 10000; ++i) out.emplace_back(u(rng), u(rng), u(rng));
+  return out;
+}
+
+TEST(IdentityTransforms, AreTheMatrixProductsBitForBit) {
+  const Mat4 identity;
+  for (const Vec3& v : awkwardVectors()) {
+    expectSameBits(identityTransformPoint(v), transformPoint(identity, v), v);
+    expectSameBits(identityTransformDir(v), transformDir(identity, v), v);
+    expectSameBits(identityTransformDir(v), transformNormal(identity, v), v);
+  }
+}
+
+TEST(IdentityTransforms, SignOfZeroAsTheProducts) {
+  // The point product adds the translation row's +0; the direction product only zeros.
+  EXPECT_EQ(bitsOf(identityTransformPoint(Vec3(-0.f, -0.f, -0.f)).x), bitsOf(0.f));
+  EXPECT_EQ(bitsOf(identityTransformDir(Vec3(-0.f, -1.f, -2.f)).x), bitsOf(-0.f));
+  EXPECT_EQ(bitsOf(identityTransformDir(Vec3(-0.f, 1.f, -2.f)).x), bitsOf(0.f));
+}
+
+}  // namespace
+}  // namespace pf
