@@ -14,20 +14,33 @@ namespace pf {
 namespace {
 
 // Lane i of a 16-ray packet: the ray (origin, dir) over (tnear, tfar) at shutter time `time`.
-void setLane(RTCRay16& rays, int i, const Vec3& origin, const Vec3& dir, float tnear, float tfar,
-             float time) {
-  rays.org_x[i] = origin.x;
-  rays.org_y[i] = origin.y;
-  rays.org_z[i] = origin.z;
-  rays.dir_x[i] = dir.x;
-  rays.dir_y[i] = dir.y;
-  rays.dir_z[i] = dir.z;
-  rays.tnear[i] = tnear;
-  rays.tfar[i] = tfar;
-  rays.time[i] = time;
-  rays.mask[i] = 0xffffffffu;
-  rays.id[i] = unsigned(i);
-  rays.flags[i] = 0;
+// A packet's lanes from n <= 16 rays: lanes past n repeat ray 0 (and are masked off by the
+// caller's valid mask). The fields all lanes share go in loops of their own, which
+// vectorize; only the origins and directions are copied lane by lane.
+void setRayLanes(RTCRay16& rays, const Vec3* origins, const Vec3* dirs, int n) {
+  for (int i = 0; i < 16; ++i) {
+    const int r = i < n ? i : 0;
+    rays.org_x[i] = origins[r].x;
+    rays.org_y[i] = origins[r].y;
+    rays.org_z[i] = origins[r].z;
+    rays.dir_x[i] = dirs[r].x;
+    rays.dir_y[i] = dirs[r].y;
+    rays.dir_z[i] = dirs[r].z;
+  }
+}
+
+void setSharedLanes(RTCRay16& rays, int* valid, int n, float tnear) {
+  for (int i = 0; i < 16; ++i) {
+    valid[i] = i < n ? -1 : 0;
+    rays.tnear[i] = tnear;
+    rays.mask[i] = 0xffffffffu;
+    rays.id[i] = static_cast<unsigned>(i);
+    rays.flags[i] = 0;
+  }
+}
+
+float boundedOrInfinite(float tfar) {
+  return tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
 }
 
 void reportEmbreeError(void*, RTCError code, const char* message) {
@@ -175,7 +188,7 @@ bool EmbreeScene::intersect(const Vec3& origin, const Vec3& dir, float tnear, fl
   rh.ray.dir_y = dir.y;
   rh.ray.dir_z = dir.z;
   rh.ray.tnear = tnear;
-  rh.ray.tfar = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
+  rh.ray.tfar = boundedOrInfinite(tfar);
   rh.ray.time = time;
   rh.ray.mask = 0xffffffffu;
   rh.ray.id = 0;
@@ -216,12 +229,12 @@ void EmbreeScene::intersectPacket(const Vec3* origins, const Vec3* dirs, const f
   rtcInitIntersectContext(&context);
   alignas(64) int valid[kPacketWidth];
   alignas(64) RTCRayHit16 rh;
-  const float far = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
+  setRayLanes(rh.ray, origins, dirs, n);
+  setSharedLanes(rh.ray, valid, n, tnear);
+  const float far = boundedOrInfinite(tfar);
   for (int i = 0; i < kPacketWidth; ++i) {
-    // Lanes past n repeat ray 0 but are masked off.
-    const int r = i < n ? i : 0;
-    valid[i] = i < n ? -1 : 0;
-    setLane(rh.ray, i, origins[r], dirs[r], tnear, far, times[r]);
+    rh.ray.tfar[i] = far;
+    rh.ray.time[i] = times[i < n ? i : 0];
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -247,7 +260,7 @@ bool EmbreeScene::occluded(const Vec3& origin, const Vec3& dir, float tnear, flo
   ray.dir_y = dir.y;
   ray.dir_z = dir.z;
   ray.tnear = tnear;
-  ray.tfar = tfar > 0.f ? tfar : std::numeric_limits<float>::infinity();
+  ray.tfar = boundedOrInfinite(tfar);
   ray.time = time;
   ray.mask = 0xffffffffu;
   ray.id = 0;
@@ -265,12 +278,11 @@ void EmbreeScene::occludedPacket(const Vec3* origins, const Vec3* dirs, int n, f
   rtcInitIntersectContext(&context);
   alignas(64) int valid[kPacketWidth];
   alignas(64) RTCRay16 rays;
+  setRayLanes(rays, origins, dirs, n);
+  setSharedLanes(rays, valid, n, tnear);
   for (int i = 0; i < kPacketWidth; ++i) {
-    // Lanes past n repeat ray 0 but are masked off.
-    const int r = i < n ? i : 0;
-    valid[i] = i < n ? -1 : 0;
-    setLane(rays, i, origins[r], dirs[r], tnear,
-            tfars[r] > 0.f ? tfars[r] : std::numeric_limits<float>::infinity(), time);
+    rays.tfar[i] = boundedOrInfinite(tfars[i < n ? i : 0]);
+    rays.time[i] = time;
   }
   rtcOccluded16(valid, top_, &context, &rays);
   for (int i = 0; i < n; ++i) hit[i] = rays.tfar[i] < 0.f;

@@ -36,6 +36,20 @@ float Falloff::at(float distance) const {
   return 1.f;
 }
 
+void Falloff::atEach(const float* distance, int count, float* out) const {
+  switch (mode_) {
+    case Mode::None:
+      for (int k = 0; k < count; ++k) out[k] = 1.f;
+      return;
+    case Mode::InverseSquare:
+      for (int k = 0; k < count; ++k) out[k] = 1.f / std::max(distance[k] * distance[k], 1e-12f);
+      return;
+    case Mode::Linear:
+      for (int k = 0; k < count; ++k) out[k] = at(distance[k]);
+      return;
+  }
+}
+
 void Light::sampleBatch(const ShadingContext& ctx, int first, int count, LightSample* out,
                         bool* lit) const {
   for (int k = 0; k < count; ++k) lit[k] = sample(ctx, first + k, out[k]);

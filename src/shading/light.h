@@ -57,6 +57,8 @@ class Falloff {
   // From the `falloff` rows (falloffParams()); None for a type without them.
   static Falloff fromInputs(const LightInputs& inputs);
   float at(float distance) const;
+  // at(distance[k]) into out[k] for k < count, the same bits, in one loop per mode.
+  void atEach(const float* distance, int count, float* out) const;
   Mode mode() const { return mode_; }
 
  private:

@@ -42,18 +42,20 @@ void AreaLight::sampleBatch(const ShadingContext& ctx, int first, int count, Lig
   if (anyTiny)
     for (int k = 0; k < count; ++k) distance[k] = Vec3(dx[k], dy[k], dz[k]).length();
 
-  // Directions, the emitter's weight and the cosine at the surface. A flat emitter's
-  // cosine toward P is -dot(n, direction): the bits of dot(n, normalize(P - point)).
+  // Directions, the emitter's weight times the falloff, and the cosine at the surface. A flat
+  // emitter's cosine toward P is -dot(n, direction): the bits of dot(n, normalize(P - point)).
   const Vec3* n = emitterNormal();
   const Vec3 nn = n ? *n : Vec3(0.f);
   const Vec3& N = ctx.hit.N;
-  float weight[kSampleBatch], dotNL[kSampleBatch];
+  float scale[kSampleBatch], dotNL[kSampleBatch];  // scale: the emitter's weight * falloff
+  common_.falloff.atEach(distance, count, scale);
   for (int k = 0; k < count; ++k) {
     dx[k] = dx[k] / distance[k];
     dy[k] = dy[k] / distance[k];
     dz[k] = dz[k] / distance[k];
     const float cosine = -(nn.x * dx[k] + nn.y * dy[k] + nn.z * dz[k]);
-    weight[k] = n ? std::max(0.f, cosine) : 1.f;
+    const float weight = n ? std::max(0.f, cosine) : 1.f;
+    scale[k] = weight > 0.f ? weight * scale[k] : 0.f;
     dotNL[k] = N.x * dx[k] + N.y * dy[k] + N.z * dz[k];
   }
 
@@ -68,8 +70,8 @@ void AreaLight::sampleBatch(const ShadingContext& ctx, int first, int count, Lig
   int rays = 0;
   for (int k = 0; k < count; ++k) {
     lit[k] = false;
-    if (weight[k] <= 0.f || distance[k] <= 0.f || dotNL[k] <= 0.f) continue;
-    const Color color = common_.color * (weight[k] * common_.falloff.at(distance[k]));
+    if (scale[k] <= 0.f || distance[k] <= 0.f || dotNL[k] <= 0.f) continue;
+    const Color color = common_.color * scale[k];
     if (color.isBlack()) continue;
     LightSample& s = out[k];
     s.direction = Vec3(dx[k], dy[k], dz[k]);
