@@ -7,14 +7,12 @@
 #include <random>
 #include <vector>
 
+#include "support/float_bits.h"
+
 namespace pf {
 namespace {
 
-uint32_t bitsOf(float f) {
-  uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
+using pf::testing::bitsOf;
 
 void expectSameBits(const Vec3& a, const Vec3& b, const Vec3& input) {
   EXPECT_EQ(bitsOf(a.x), bitsOf(b.x)) << input.x << " " << input.y << " " << input.z;

@@ -6,14 +6,12 @@
 #include <cmath>
 #include <cstring>
 
+#include "support/float_bits.h"
+
 namespace pf {
 namespace {
 
-uint32_t bitsOf(float f) {
-  uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
+using pf::testing::bitsOf;
 
 TEST(Cryptomatte, MurmurHashMatchesKnownValues) {
   EXPECT_EQ(murmurHash3_32(""), 0u);

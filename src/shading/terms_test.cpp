@@ -6,17 +6,15 @@
 #include <cstring>
 #include <limits>
 
+#include "support/float_bits.h"
+
 namespace pf {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kMax = std::numeric_limits<float>::max();
 
-uint32_t bitsOf(float f) {
-  uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
+using pf::testing::bitsOf;
 
 TEST(TermSink, AddFiniteReplacesEveryNonFiniteChannelByZeroAndCountsIt) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
