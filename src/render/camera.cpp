@@ -37,16 +37,15 @@ Camera::Camera(const CameraDesc& desc, int width, int height) : width_(width), h
 }
 
 CameraRay Camera::generate(float x, float y) const {
+  CameraRay ray;
+  if (!orthographic_) {
+    generateBatch(&x, &y, 1, &ray);  // one arithmetic for one ray and for many
+    return ray;
+  }
   float sx = (2.f * x / static_cast<float>(width_) - 1.f) * halfHeight_ * aspect_;
   float sy = (1.f - 2.f * y / static_cast<float>(height_)) * halfHeight_;
-  CameraRay ray;
-  if (orthographic_) {
-    ray.origin = transformPoint(cameraToWorld_, Vec3(sx, sy, 0.f));
-    ray.direction = normalize(transformDir(cameraToWorld_, Vec3(0.f, 0.f, -1.f)));
-  } else {
-    ray.origin = position_;
-    ray.direction = normalize(transformDir(cameraToWorld_, Vec3(sx, sy, -1.f)));
-  }
+  ray.origin = transformPoint(cameraToWorld_, Vec3(sx, sy, 0.f));
+  ray.direction = normalize(transformDir(cameraToWorld_, Vec3(0.f, 0.f, -1.f)));
   return ray;
 }
 
@@ -56,8 +55,8 @@ void Camera::generateBatch(const float* x, const float* y, int n, CameraRay* out
     for (int k = 0; k < n; ++k) out[k] = generate(x[k], y[k]);
     return;
   }
-  // generate()'s arithmetic, one operation at a time as Imath does it: the raster to the
-  // image plane, multDirMatrix() of (sx, sy, -1), then length() and the division.
+  // The raster to the image plane, then Imath's multDirMatrix() of (sx, sy, -1), length()
+  // and the division, one operation at a time as Imath does them (normalize()'s bits).
   const Mat4& m = cameraToWorld_;
   const float w = static_cast<float>(width_), h = static_cast<float>(height_);
   float dx[kBatch], dy[kBatch], dz[kBatch], len[kBatch];

@@ -13,7 +13,6 @@
 namespace pf {
 namespace {
 
-// Lane i of a 16-ray packet: the ray (origin, dir) over (tnear, tfar) at shutter time `time`.
 // A packet's lanes from n <= 16 rays: lanes past n repeat ray 0 (and are masked off by the
 // caller's valid mask). The fields all lanes share go in loops of their own, which
 // vectorize; only the origins and directions are copied lane by lane.

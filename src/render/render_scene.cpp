@@ -280,7 +280,7 @@ Color RenderScene::cameraEnvironment(const ShadingContext& ctx, const Vec3& dir)
   ShadingContext envCtx = ctx;
   envCtx.hit.I = dir;
   envCtx.setTermSink(nullptr);
-  return cameraEnvironment_->eval(envCtx);
+  return cameraEnvironmentAt(envCtx);
 }
 
 TraceResult RenderScene::trace(const ShadingContext& from, const Vec3& dir, RayKind kind,

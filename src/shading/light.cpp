@@ -8,6 +8,14 @@
 
 namespace pf {
 
+namespace {
+
+float inverseSquare(float distance) {
+  return 1.f / std::max(distance * distance, 1e-12f);
+}
+
+}  // namespace
+
 Falloff Falloff::fromInputs(const LightInputs& inputs) {
   Falloff f;
   if (!inputs.declares("falloff")) return f;
@@ -27,7 +35,7 @@ float Falloff::at(float distance) const {
     case Mode::None:
       return 1.f;
     case Mode::InverseSquare:
-      return 1.f / std::max(distance * distance, 1e-12f);
+      return inverseSquare(distance);
     case Mode::Linear:
       if (distance <= start_) return 1.f;
       if (distance >= stop_) return 0.f;
@@ -42,7 +50,7 @@ void Falloff::atEach(const float* distance, int count, float* out) const {
       for (int k = 0; k < count; ++k) out[k] = 1.f;
       return;
     case Mode::InverseSquare:
-      for (int k = 0; k < count; ++k) out[k] = 1.f / std::max(distance[k] * distance[k], 1e-12f);
+      for (int k = 0; k < count; ++k) out[k] = inverseSquare(distance[k]);
       return;
     case Mode::Linear:
       for (int k = 0; k < count; ++k) out[k] = at(distance[k]);
