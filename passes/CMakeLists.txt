@@ -19,10 +19,11 @@ pf_add_room(passes ROOMS render scene shading io core SOURCES
   mib_fg_occlusion.cpp
   mib_bent_normal_env.cpp
 )
-# The occlusion probes' direction loop vectorizes only when the compiler may evaluate both
-# sides of a select and call sqrt without errno; neither changes a value (no FP traps are
-# enabled, errno is never read). core/CMakeLists.txt does the same for the warps.
-set_source_files_properties(mib_amb_occlusion.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+# The occlusion probes' direction loop and the glossy disc offsets vectorize only when the
+# compiler may evaluate both sides of a select and call sqrt without errno; neither changes
+# a value (no FP traps are enabled, errno is never read). core/CMakeLists.txt does the same
+# for the warps.
+set_source_files_properties(mib_amb_occlusion.cpp glossy_sampling.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 pf_add_test(passes_test LINKS pf_passes SOURCES
   emitter_test.cpp
   illumination_test.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/hash.h"
+#include "core/polynomial_trig.h"
 #include "core/sampler.h"
 
 namespace pf {
@@ -16,6 +17,14 @@ Vec3 tangentPart(const Vec3& n, const Vec3& v) {
   if (len <= 0.f) return Vec3(0.f);
   Vec3 t = v - n * dot(n, v);
   return length(t) > 1e-4f * len ? normalize(t) : Vec3(0.f);
+}
+
+// glossyDiscOffset, inline so that a batch's loop vectorizes.
+inline Vec2 discOffset(Vec2 sample) {
+  float s, c;
+  sinCosOfTurns(sample.x, s, c);  // of the angle 2 pi a
+  const float radius = std::sqrt(sample.y);
+  return Vec2(s * radius, c * radius);
 }
 
 Color rgbOnly(const Color& c) {
@@ -70,9 +79,22 @@ TangentFrame glossyFrame(const SurfacePoint& hit, bool anisotropic, const Vec3& 
 }
 
 Vec2 glossyDiscOffset(Vec2 sample) {
-  float angle = 2.f * kPi * sample.x;
-  float radius = std::sqrt(sample.y);
-  return Vec2(std::sin(angle) * radius, std::cos(angle) * radius);
+  return discOffset(sample);
+}
+
+void glossyDiscOffsets(const ShadingContext& ctx, uint64_t nodeId, GlossyPattern pattern,
+                       uint32_t first, int count, uint32_t n, Vec2* out) {
+  if (pattern == GlossyPattern::Qmc) {
+    const ShaderPattern2D points = ctx.pattern2D(nodeId, SamplePurpose::Glossy, n);
+    if (count == 1)
+      out[0] = points.at(first);  // a nested shader's one sample: no vector loop
+    else
+      points.at(first, count, out);
+  } else {
+    for (int k = 0; k < count; ++k)
+      out[k] = glossySample(ctx, nodeId, pattern, first + static_cast<uint32_t>(k), n);
+  }
+  for (int k = 0; k < count; ++k) out[k] = discOffset(out[k]);
 }
 
 Vec3 perturbNormal(const Vec3& N, const TangentFrame& frame, Vec2 offset, float uSpread,
@@ -132,6 +154,20 @@ Color evalWithoutTerms(const Shader* shader, const ShadingContext& ctx) {
   ShadingContext quiet = ctx;
   quiet.setTermSink(nullptr);
   return shader->eval(quiet);
+}
+
+void traceGlossyRays(ShadingContext& ctx, const GlossyRays& rays, const Vec3* dirs, int n,
+                     const uint64_t* sampleIds, TraceResult* out) {
+  TermSink* const terms = ctx.termSink();
+  const bool inside = ctx.insideGlossySamples;
+  const Shader* const environment = ctx.materialEnvironment;
+  ctx.setTermSink(nullptr);
+  ctx.insideGlossySamples = inside || rays.nestedTakeOne;
+  if (rays.missEnvironment) ctx.materialEnvironment = rays.missEnvironment;
+  ctx.scene().traceBatch(ctx, dirs, n, rays.kind, rays.maxDistance, sampleIds, out);
+  ctx.setTermSink(terms);
+  ctx.insideGlossySamples = inside;
+  ctx.materialEnvironment = environment;
 }
 
 uint64_t glossyTraceId(uint64_t nodeId, uint32_t i) {

@@ -42,8 +42,14 @@ struct TangentFrame {
 TangentFrame glossyFrame(const SurfacePoint& hit, bool anisotropic, const Vec3& uAxis,
                          const Vec3& vAxis);
 
-// (du, dv) for a 2D sample (a, r): angle 2 pi a, radius sqrt(r) (uniform on the disc).
+// (du, dv) for a 2D sample (a, r): angle 2 pi a, radius sqrt(r) (uniform on the disc); the
+// sine and cosine within a few ulps of libm's (core/polynomial_trig.h), inline.
 Vec2 glossyDiscOffset(Vec2 sample);
+
+// glossyDiscOffset(glossySample(ctx, nodeId, pattern, first + k, n)) for k < count, the
+// pattern's points drawn in one call.
+void glossyDiscOffsets(const ShadingContext& ctx, uint64_t nodeId, GlossyPattern pattern,
+                       uint32_t first, int count, uint32_t n, Vec2* out);
 
 // normalize(N + du * uSpread * u + dv * vSpread * v).
 Vec3 perturbNormal(const Vec3& N, const TangentFrame& frame, Vec2 offset, float uSpread,
@@ -79,6 +85,20 @@ inline Color rgbProduct(const Color& a, const Color& b) {
 Color evalMaterialLayer(const Shader* shader, ShadingContext& ctx);
 // Evaluates a shader whose result the caller accounts for (no terms written).
 Color evalWithoutTerms(const Shader* shader, const ShadingContext& ctx);
+
+// How a glossy shader's rays leave its point: their hits write no terms (the shader adds
+// what they bring to its own pass), glossy shaders they meet take one sample when
+// `nestedTakeOne`, and their misses see `missEnvironment` when set (else the material's).
+struct GlossyRays {
+  RayKind kind;
+  float maxDistance;  // <= 0: unbounded
+  bool nestedTakeOne;
+  const Shader* missEnvironment;
+};
+// SceneServices::traceBatch from `ctx` set up as `rays` says, restored afterwards: the
+// same as tracing from a modified copy, without copying the context per shading point.
+void traceGlossyRays(ShadingContext& ctx, const GlossyRays& rays, const Vec3* dirs, int n,
+                     const uint64_t* sampleIds, TraceResult* out);
 
 // A trace key for sample i of a node (decorrelates the child hits' patterns).
 uint64_t glossyTraceId(uint64_t nodeId, uint32_t i);

@@ -55,54 +55,70 @@ class MibGlossyReflection final : public Shader {
     const float dispersion = setup.dispersion;
     const Shader* environment = environment_.link;  // else the material's, else the camera's
 
-    // The context the rays start from: misses see this shader's environment
-    // (or nothing, when it is looked up once afterwards); nested glossy
-    // shaders take one sample.
-    ShadingContext from = ctx;
-    from.setTermSink(nullptr);
-    from.insideGlossySamples = ctx.insideGlossySamples || s.count > 1;
-    if (singleEnvSample_)
-      from.materialEnvironment = &noEnvironment_;
-    else if (environment)
-      from.materialEnvironment = environment;
+    // The rays' misses see this shader's environment (or nothing, when it is looked up
+    // once afterwards); glossy shaders they hit take one sample.
+    const GlossyRays rays{RayKind::Reflection, maxDistance, s.count > 1,
+                          singleEnvSample_ ? &noEnvironment_ : environment};
 
     const Vec3 mirror = reflect(hit.I, hit.N);
     const uint32_t n = static_cast<uint32_t>(s.count);
+    constexpr int kBatch = SceneServices::kTraceBatch;
     Color work, envSum, envWeight;
     int counted = 0;
     bool mirrorUsed = false;
-    for (uint32_t i = 0; i < n; ++i) {
-      Vec2 offset(0.f, 0.f);
-      Vec3 normal = hit.N;
-      if (!s.mirror) {
-        offset = glossyDiscOffset(glossySample(ctx, nodeId(), pattern_, i, n));
-        normal = perturbNormal(hit.N, frame, offset, s.uSpread, s.vSpread);
+    // Up to kBatch samples at a time: their rays first, traced as one packet, then their
+    // results added in sample order.
+    for (uint32_t first = 0; first < n; first += kBatch) {
+      const int count = static_cast<int>(std::min<uint32_t>(kBatch, n - first));
+      Vec2 offsets[kBatch];
+      if (s.mirror)
+        std::fill_n(offsets, count, Vec2(0.f, 0.f));
+      else
+        glossyDiscOffsets(ctx, nodeId(), pattern_, first, count, n, offsets);
+      Vec3 dirs[kBatch];
+      uint64_t ids[kBatch];
+      float weights[kBatch];
+      Vec2 rayOffsets[kBatch];
+      int traced = 0;
+      for (int k = 0; k < count; ++k) {
+        const Vec2 offset = offsets[k];
+        const Vec3 normal =
+            s.mirror ? hit.N : perturbNormal(hit.N, frame, offset, s.uSpread, s.vSpread);
+        Vec3 d = reflect(hit.I, normal);
+        float cosIn = dot(hit.I, normal);
+        if (dot(d, hit.Ng) < 0.f) {  // below the surface: once the mirror ray, then skipped
+          if (mirrorUsed) continue;
+          mirrorUsed = true;
+          d = mirror;
+          cosIn = hit.dotNd;
+        }
+        ++counted;
+        dirs[traced] = d;
+        ids[traced] = glossyTraceId(nodeId(), first + static_cast<uint32_t>(k));
+        weights[traced] = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
+        rayOffsets[traced] = offset;
+        ++traced;
       }
-      Vec3 d = reflect(hit.I, normal);
-      float cosIn = dot(hit.I, normal);
-      if (dot(d, hit.Ng) < 0.f) {  // below the surface: once the mirror ray, then skipped
-        if (mirrorUsed) continue;
-        mirrorUsed = true;
-        d = mirror;
-        cosIn = hit.dotNd;
+      TraceResult results[kBatch];
+      traceGlossyRays(ctx, rays, dirs, traced, ids, results);
+      for (int r = 0; r < traced; ++r) {
+        const TraceResult& tr = results[r];
+        const float w = weights[r];
+        const Color tint = glossy_.tint(dispersion, rayOffsets[r]);
+        float envShare = w;
+        if (tr.hit) {
+          const float f =
+              maxDistance > 0.f ? glossyDistanceFade(tr.distance, maxDistance, falloff) : 1.f;
+          work += rgbProduct(tint, tr.color) * (f * w);
+          envShare = (1.f - f) * w;
+          if (envShare > 0.f && !singleEnvSample_)
+            envSum +=
+                rgbProduct(tint, ctx.scene().environment(ctx, dirs[r], environment)) * envShare;
+        } else if (!singleEnvSample_) {
+          envSum += rgbProduct(tint, tr.color) * w;  // the environment along d
+        }
+        if (singleEnvSample_) envWeight += tint * envShare;
       }
-      ++counted;
-      const float w = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
-      const Color tint = glossy_.tint(dispersion, offset);
-      const TraceResult tr =
-          ctx.scene().trace(from, d, RayKind::Reflection, maxDistance, glossyTraceId(nodeId(), i));
-      float envShare = w;
-      if (tr.hit) {
-        const float f =
-            maxDistance > 0.f ? glossyDistanceFade(tr.distance, maxDistance, falloff) : 1.f;
-        work += rgbProduct(tint, tr.color) * (f * w);
-        envShare = (1.f - f) * w;
-        if (envShare > 0.f && !singleEnvSample_)
-          envSum += rgbProduct(tint, ctx.scene().environment(ctx, d, environment)) * envShare;
-      } else if (!singleEnvSample_) {
-        envSum += rgbProduct(tint, tr.color) * w;  // the environment along d
-      }
-      if (singleEnvSample_) envWeight += tint * envShare;
     }
     if (counted == 0) return Color(0.f, 0.f, 0.f, 0.f);
     const float inv = 1.f / static_cast<float>(counted);

@@ -63,50 +63,71 @@ class MibGlossyRefraction final : public Shader {
     const float edgeFactor = setup.edgeFactor;
     const float dispersion = setup.dispersion;
 
-    ShadingContext from = ctx;
-    from.setTermSink(nullptr);
-    from.insideGlossySamples = ctx.insideGlossySamples || s.count > 1;
+    const GlossyRays rays{RayKind::Refraction, maxDistance, s.count > 1, nullptr};
 
     const uint32_t n = static_cast<uint32_t>(s.count);
+    constexpr int kBatch = SceneServices::kTraceBatch;
     Color work;
     float deep = 0.f;
     int counted = 0;
     bool straightUsed = false;
-    for (uint32_t i = 0; i < n; ++i) {
-      Vec2 offset(0.f, 0.f);
-      if (!s.mirror) offset = glossyDiscOffset(glossySample(ctx, nodeId(), pattern_, i, n));
-      Vec3 d;
-      float cosIn = hit.dotNd;
-      if (perturbDirection) {
-        d = normalize(hit.I + offset.x * s.uSpread * frame.u + offset.y * s.vSpread * frame.v);
-      } else {
-        Vec3 normal = perturbNormal(hit.N, frame, offset, s.uSpread, s.vSpread);
-        cosIn = dot(hit.I, normal);
-        if (!refractDirection(hit.I, normal, eta, d)) continue;  // total internal reflection
+    // Up to kBatch samples at a time: their rays first, traced as one packet, then their
+    // results added in sample order.
+    for (uint32_t first = 0; first < n; first += kBatch) {
+      const int count = static_cast<int>(std::min<uint32_t>(kBatch, n - first));
+      Vec2 offsets[kBatch];
+      if (s.mirror)
+        std::fill_n(offsets, count, Vec2(0.f, 0.f));
+      else
+        glossyDiscOffsets(ctx, nodeId(), pattern_, first, count, n, offsets);
+      Vec3 dirs[kBatch];
+      uint64_t ids[kBatch];
+      float weights[kBatch];
+      Vec2 rayOffsets[kBatch];
+      int traced = 0;
+      for (int k = 0; k < count; ++k) {
+        const Vec2 offset = offsets[k];
+        Vec3 d;
+        float cosIn = hit.dotNd;
+        if (perturbDirection) {
+          d = normalize(hit.I + offset.x * s.uSpread * frame.u + offset.y * s.vSpread * frame.v);
+        } else {
+          Vec3 normal = perturbNormal(hit.N, frame, offset, s.uSpread, s.vSpread);
+          cosIn = dot(hit.I, normal);
+          if (!refractDirection(hit.I, normal, eta, d)) continue;  // total internal reflection
+        }
+        if (dot(d, hit.Ng) >= 0.f) {  // not through the surface: once the unperturbed ray
+          if (straightUsed) continue;
+          straightUsed = true;
+          cosIn = hit.dotNd;
+          if (perturbDirection)
+            d = hit.I;
+          else if (!refractDirection(hit.I, hit.N, eta, d))
+            continue;
+        }
+        ++counted;
+        dirs[traced] = d;
+        ids[traced] = glossyTraceId(nodeId(), first + static_cast<uint32_t>(k));
+        weights[traced] = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
+        rayOffsets[traced] = offset;
+        ++traced;
       }
-      if (dot(d, hit.Ng) >= 0.f) {  // not through the surface: once the unperturbed ray
-        if (straightUsed) continue;
-        straightUsed = true;
-        cosIn = hit.dotNd;
-        if (perturbDirection)
-          d = hit.I;
-        else if (!refractDirection(hit.I, hit.N, eta, d))
-          continue;
-      }
-      ++counted;
-      const float w = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
-      const Color tint = glossy_.tint(dispersion, offset);
-      const TraceResult tr =
-          ctx.scene().trace(from, d, RayKind::Refraction, maxDistance, glossyTraceId(nodeId(), i));
-      if (tr.hit) {
-        const float f =
-            maxDistance > 0.f ? glossyDistanceFade(tr.distance, maxDistance, falloff) : 1.f;
-        work += rgbProduct(tint, tr.color) * (f * w);
-        deep += 1.f - f;
-      } else if (maxDistance > 0.f) {
-        deep += 1.f;  // nothing within reach: the deep material
-      } else {
-        work += rgbProduct(tint, tr.color) * w;  // the environment
+      TraceResult results[kBatch];
+      traceGlossyRays(ctx, rays, dirs, traced, ids, results);
+      for (int r = 0; r < traced; ++r) {
+        const TraceResult& tr = results[r];
+        const float w = weights[r];
+        const Color tint = glossy_.tint(dispersion, rayOffsets[r]);
+        if (tr.hit) {
+          const float f =
+              maxDistance > 0.f ? glossyDistanceFade(tr.distance, maxDistance, falloff) : 1.f;
+          work += rgbProduct(tint, tr.color) * (f * w);
+          deep += 1.f - f;
+        } else if (maxDistance > 0.f) {
+          deep += 1.f;  // nothing within reach: the deep material
+        } else {
+          work += rgbProduct(tint, tr.color) * w;  // the environment
+        }
       }
     }
     if (counted == 0) return Color(0.f, 0.f, 0.f, 0.f);

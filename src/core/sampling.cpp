@@ -1,18 +1,11 @@
 // Warps from the unit square to directions, discs and spheres.
 #include "core/sampling.h"
 
+#include "core/polynomial_trig.h"
+
 namespace pf {
 
 namespace {
-
-// sin and cos of an angle in [-pi/4, pi/4], by Cephes' single-precision polynomials (within
-// about an ulp of libm's): no range reduction and no call, so a batch's loop vectorizes.
-inline void sinCosQuarterTurn(float x, float& s, float& c) {
-  const float z = x * x;
-  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * x + x;
-  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
-      0.5f * z + 1.f;
-}
 
 // The concentric map (Shirley and Chiu) of u, away from its centre, without branches: the
 // radius is the major coordinate and the angle is phi = (pi/4) (minor / major) from the

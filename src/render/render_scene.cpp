@@ -285,18 +285,69 @@ Color RenderScene::cameraEnvironment(const ShadingContext& ctx, const Vec3& dir)
 
 TraceResult RenderScene::trace(const ShadingContext& from, const Vec3& dir, RayKind kind,
                                float maxDistance, uint64_t sampleId) const {
-  ShadingContext c = from.child(sampleId);
-  if (kind == RayKind::Reflection) ++c.reflectionDepth;
-  if (kind == RayKind::Refraction) ++c.refractionDepth;
+  const int reflectionDepth = from.reflectionDepth + (kind == RayKind::Reflection ? 1 : 0);
+  const int refractionDepth = from.refractionDepth + (kind == RayKind::Refraction ? 1 : 0);
   // Past the trace depth the environment ends the recursion.
-  if (c.reflectionDepth > options_.maxReflectionDepth ||
-      c.refractionDepth > options_.maxRefractionDepth)
+  if (reflectionDepth > options_.maxReflectionDepth ||
+      refractionDepth > options_.maxRefractionDepth)
     return TraceResult{false, 0.f, environment(from, dir, nullptr)};
 
-  if (!intersect(from.spawnOrigin(dir), dir, 0.f, maxDistance, from.hit.time, kind, c.hit))
+  const Vec3 origin = from.spawnOrigin(dir);
+  countRay(kind);
+  RayHitRecord rec;
+  if (!embree_.intersect(origin, dir, 0.f, maxDistance, from.hit.time, rec))
     return TraceResult{false, 0.f, environment(from, dir, nullptr)};
-  Color color = shadeSurface(c);
+  // The child context only for a hit: a miss needs none.
+  ShadingContext c = from.child(sampleId);
+  c.reflectionDepth = reflectionDepth;
+  c.refractionDepth = refractionDepth;
+  surfaceAt(rec, origin, dir, from.hit.time, c.hit);
+  const Color color = shadeSurface(c);
   return TraceResult{true, c.hit.t, color};
+}
+
+void RenderScene::traceBatch(const ShadingContext& from, const Vec3* dirs, int n, RayKind kind,
+                             float maxDistance, const uint64_t* sampleIds, TraceResult* out) const {
+  static_assert(SceneServices::kTraceBatch <= EmbreeScene::kPacketWidth);
+  // One by one: a single ray (a packet of one lane costs more), and refraction rays, whose
+  // packet hits inside closed meshes can differ from rtcIntersect1's in the last bits (seen
+  // on examples/frosted-glass.json) and which are few.
+  if (n == 1 || kind == RayKind::Refraction) {
+    for (int i = 0; i < n; ++i) out[i] = trace(from, dirs[i], kind, maxDistance, sampleIds[i]);
+    return;
+  }
+  const int reflectionDepth = from.reflectionDepth + (kind == RayKind::Reflection ? 1 : 0);
+  const int refractionDepth = from.refractionDepth + (kind == RayKind::Refraction ? 1 : 0);
+  if (reflectionDepth > options_.maxReflectionDepth ||
+      refractionDepth > options_.maxRefractionDepth) {
+    for (int i = 0; i < n; ++i)
+      out[i] = TraceResult{false, 0.f, environment(from, dirs[i], nullptr)};
+    return;
+  }
+  Vec3 above, below;
+  from.spawnOrigins(above, below);
+  Vec3 origins[EmbreeScene::kPacketWidth];
+  float times[EmbreeScene::kPacketWidth];
+  for (int i = 0; i < n; ++i) {
+    origins[i] = from.spawnOriginFrom(above, below, dirs[i]);
+    times[i] = from.hit.time;
+  }
+  countRays(kind, n);
+  RayHitRecord recs[EmbreeScene::kPacketWidth];
+  bool hit[EmbreeScene::kPacketWidth];
+  embree_.intersectPacket(origins, dirs, times, n, 0.f, maxDistance, recs, hit);
+  for (int i = 0; i < n; ++i) {
+    if (!hit[i]) {
+      out[i] = TraceResult{false, 0.f, environment(from, dirs[i], nullptr)};
+      continue;
+    }
+    ShadingContext c = from.child(sampleIds[i]);
+    c.reflectionDepth = reflectionDepth;
+    c.refractionDepth = refractionDepth;
+    surfaceAt(recs[i], origins[i], dirs[i], times[i], c.hit);
+    const Color color = shadeSurface(c);
+    out[i] = TraceResult{true, c.hit.t, color};
+  }
 }
 
 bool RenderScene::probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,

@@ -129,6 +129,8 @@ class RenderScene : public SceneServices {
   // --- SceneServices ---
   TraceResult trace(const ShadingContext& from, const Vec3& dir, RayKind kind, float maxDistance,
                     uint64_t sampleId) const override;
+  void traceBatch(const ShadingContext& from, const Vec3* dirs, int n, RayKind kind,
+                  float maxDistance, const uint64_t* sampleIds, TraceResult* out) const override;
   bool probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time, RayKind kind,
              ProbeHit& out) const override;
   bool occluded(const Vec3& origin, const Vec3& dir, float maxDistance, float time) const override;

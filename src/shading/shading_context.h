@@ -109,6 +109,14 @@ class SceneServices {
                              int n, float time, bool* hit) const {
     for (int i = 0; i < n; ++i) hit[i] = occluded(origins[i], dirs[i], maxDistances[i], time);
   }
+  // trace() for `n` rays (at most kTraceBatch) leaving ctx's point alike (one kind and
+  // reach), ray i along dirs[i] with sampleIds[i], into out[0..n): a glossy shader's
+  // samples, traced as one packet and then shaded in order.
+  static constexpr int kTraceBatch = 16;
+  virtual void traceBatch(const ShadingContext& from, const Vec3* dirs, int n, RayKind kind,
+                          float maxDistance, const uint64_t* sampleIds, TraceResult* out) const {
+    for (int i = 0; i < n; ++i) out[i] = trace(from, dirs[i], kind, maxDistance, sampleIds[i]);
+  }
   // The environment along `dir`: `shader` if given, else the material's, else the scene's.
   virtual Color environment(const ShadingContext& ctx, const Vec3& dir,
                             const Shader* shader = nullptr) const = 0;
