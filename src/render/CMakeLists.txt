@@ -48,6 +48,7 @@ pf_add_test(render_test LINKS pf_passes SOURCES
   lights/lights_test.cpp
   final_gather_test.cpp
   uv_baker_test.cpp
+  trace_batch_test.cpp
 )
 # The area-light batch's distance/direction loops and the camera's ray batch vectorize only
 # when GCC may evaluate both sides of a select and inline sqrt; neither flag changes a value.
