@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "core/color.h"
@@ -95,6 +96,19 @@ struct GlossyRays {
   bool nestedTakeOne;
   const Shader* missEnvironment;
 };
+// Room for a batch's trace results, not cleared first: traceBatch() writes each result
+// before it is read, and the one-sample glossy shaders met at secondary hits would otherwise
+// clear 16 results (384 bytes) per hit. TraceResult is trivially copyable and destructible.
+class TraceResultSlots {
+ public:
+  TraceResult* data() { return reinterpret_cast<TraceResult*>(bytes_); }
+
+ private:
+  alignas(TraceResult) unsigned char bytes_[sizeof(TraceResult) * SceneServices::kTraceBatch];
+};
+static_assert(std::is_trivially_copyable_v<TraceResult> &&
+              std::is_trivially_destructible_v<TraceResult>);
+
 // SceneServices::traceBatch from `ctx` set up as `rays` says, restored afterwards: the
 // same as tracing from a modified copy, without copying the context per shading point.
 void traceGlossyRays(ShadingContext& ctx, const GlossyRays& rays, const Vec3* dirs, int n,

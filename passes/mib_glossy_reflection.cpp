@@ -99,7 +99,8 @@ class MibGlossyReflection final : public Shader {
         rayOffsets[traced] = offset;
         ++traced;
       }
-      TraceResult results[kBatch];
+      TraceResultSlots slots;
+      TraceResult* const results = slots.data();
       traceGlossyRays(ctx, rays, dirs, traced, ids, results);
       for (int r = 0; r < traced; ++r) {
         const TraceResult& tr = results[r];
