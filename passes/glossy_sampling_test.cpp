@@ -101,5 +101,71 @@ TEST(GlossySampling, SpectrumInterpolatesAndDefaultsToTheRainbow) {
   EXPECT_FLOAT_EQ(glossyEdgeWeight(0.f, 5.f, 0.2f, 1.f), 1.f);
 }
 
+TEST(GlossySampling, BatchedDiscOffsetsAreTheOnesOfEachSample) {
+  testing::MockScene scene;
+  ShadingContext ctx(scene, SampleKey::forPixel(3, 4), 2);
+  for (GlossyPattern pattern : {GlossyPattern::Qmc, GlossyPattern::Independent}) {
+    for (int count : {1, 5, 16}) {
+      Vec2 batch[16];
+      glossyDiscOffsets(ctx, 77, pattern, 3, count, 32, batch);
+      for (int k = 0; k < count; ++k) {
+        const Vec2 one =
+            glossyDiscOffset(glossySample(ctx, 77, pattern, 3 + static_cast<uint32_t>(k), 32));
+        EXPECT_EQ(batch[k], one) << k;
+        EXPECT_LE(batch[k].length(), 1.f + 1e-6f);
+      }
+    }
+  }
+}
+
+// Records the context each trace() leaves from.
+class TraceStateRecorder : public testing::MockScene {
+ public:
+  struct State {
+    bool termSink, insideGlossySamples;
+    const Shader* materialEnvironment;
+    uint64_t sampleId;
+  };
+  mutable std::vector<State> states;
+  TraceResult trace(const ShadingContext& from, const Vec3&, RayKind, float,
+                    uint64_t sampleId) const override {
+    states.push_back(
+        {from.termSink() != nullptr, from.insideGlossySamples, from.materialEnvironment, sampleId});
+    return {};
+  }
+};
+
+TEST(GlossySampling, RaysLeaveWithoutTermsAndTheContextIsRestored) {
+  TraceStateRecorder scene;
+  TermSink terms(0);
+  testing::ConstantShader materialEnv(Color(1.f, 0.f, 0.f)), missEnv(Color(0.f, 1.f, 0.f));
+  ShadingContext ctx(scene, SampleKey::forPixel(1, 1), 0);
+  ctx.setTermSink(&terms);
+  ctx.materialEnvironment = &materialEnv;
+  const Vec3 dirs[3] = {Vec3(0, 0, 1), Vec3(0, 1, 0), Vec3(1, 0, 0)};
+  const uint64_t ids[3] = {11, 12, 13};
+  TraceResult out[3];
+
+  traceGlossyRays(ctx, GlossyRays{RayKind::Reflection, 0.f, true, &missEnv}, dirs, 3, ids, out);
+  ASSERT_EQ(scene.states.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_FALSE(scene.states[i].termSink);
+    EXPECT_TRUE(scene.states[i].insideGlossySamples);
+    EXPECT_EQ(scene.states[i].materialEnvironment, &missEnv);
+    EXPECT_EQ(scene.states[i].sampleId, ids[i]);
+  }
+  EXPECT_EQ(ctx.termSink(), &terms);
+  EXPECT_FALSE(ctx.insideGlossySamples);
+  EXPECT_EQ(ctx.materialEnvironment, &materialEnv);
+
+  // No miss environment of its own: the material's stays; one sample: not nested.
+  scene.states.clear();
+  traceGlossyRays(ctx, GlossyRays{RayKind::Refraction, 0.f, false, nullptr}, dirs, 1, ids, out);
+  ASSERT_EQ(scene.states.size(), 1u);
+  EXPECT_FALSE(scene.states[0].insideGlossySamples);
+  EXPECT_EQ(scene.states[0].materialEnvironment, &materialEnv);
+  EXPECT_EQ(ctx.termSink(), &terms);
+}
+
 }  // namespace
 }  // namespace pf
