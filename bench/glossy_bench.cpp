@@ -111,11 +111,13 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  double bestBare = 1e30;
+  double bestBare = 1e30, bestHitPoints = 1e30;
   for (int i = 0; i < repeats; ++i) {
     if (i > 0) bestRender = std::min(bestRender, render());
     bestBare =
         std::min(bestBare, pf::bench::replayRays(built.scene->embree().handle(), rays, threads));
+    bestHitPoints =
+        std::min(bestHitPoints, pf::bench::replayRaysWithHitPoints(*built.scene, rays, threads));
   }
 
   const double renderMrays = static_cast<double>(perFrame) / bestRender / 1e6;
@@ -130,5 +132,8 @@ int main(int argc, char** argv) {
   fmt::print("  passforge render CPU  {:.3f} s (all threads)\n", bestRenderCpu);
   fmt::print("  bare Embree replay    {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
   fmt::print("  ratio passforge/bare  {:.2f}\n", renderMrays / bareMrays);
+  fmt::print(
+      "  replay + hit points   {:.3f} s  (the ratio with shaders that cost nothing: {:.2f})\n",
+      bestHitPoints, bestBare / bestHitPoints);
   return 0;
 }

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
 
   const pf::bench::RayBatches rays = pf::bench::recordFrame(*built.scene, samples, true);
   const uint64_t perFrame = pf::bench::rayCount(rays);
-  double bestRender = 1e30, bestBare = 1e30, bestRenderCpu = 1e30;
+  double bestRender = 1e30, bestBare = 1e30, bestRenderCpu = 1e30, bestHitPoints = 1e30;
   for (int i = 0; i < repeats; ++i) {
     const pf::RayCounts before = built.scene->rayCounts();
     const double cpuBefore = pf::bench::processCpuSeconds();
@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
     }
     bestBare =
         std::min(bestBare, pf::bench::replayRays(built.scene->embree().handle(), rays, threads));
+    bestHitPoints =
+        std::min(bestHitPoints, pf::bench::replayRaysWithHitPoints(*built.scene, rays, threads));
   }
   double renderMrays = static_cast<double>(perFrame) / bestRender / 1e6;
   double bareMrays = static_cast<double>(perFrame) / bestBare / 1e6;
@@ -52,5 +54,8 @@ int main(int argc, char** argv) {
   fmt::print("  passforge render CPU  {:.3f} s (all threads)\n", bestRenderCpu);
   fmt::print("  bare Embree replay    {:.3f} s  {:.2f} Mrays/s\n", bestBare, bareMrays);
   fmt::print("  ratio passforge/bare  {:.2f}\n", renderMrays / bareMrays);
+  fmt::print(
+      "  replay + hit points   {:.3f} s  (the ratio with shaders that cost nothing: {:.2f})\n",
+      bestHitPoints, bestBare / bestHitPoints);
   return 0;
 }

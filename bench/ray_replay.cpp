@@ -128,6 +128,26 @@ double replayRays(RTCScene scene, const RayBatches& batches, int threads) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double replayRaysWithHitPoints(const RenderScene& scene, const RayBatches& batches, int threads) {
+  const EmbreeScene& embree = scene.embree();
+  const auto start = std::chrono::steady_clock::now();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(size_t{0}, batches.size(), [&](size_t b) {
+      SurfacePoint point;
+      RayHitRecord hit;
+      for (const RecordedRay& r : batches[b]) {
+        const Vec3 origin(r.org[0], r.org[1], r.org[2]), dir(r.dir[0], r.dir[1], r.dir[2]);
+        if (r.anyHit)
+          embree.occluded(origin, dir, r.tnear, r.tfar, r.time);
+        else if (embree.intersect(origin, dir, r.tnear, r.tfar, r.time, hit))
+          scene.surfaceAt(hit, origin, dir, r.time, point);
+      }
+    });
+  });
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 uint64_t rayCount(const RayBatches& batches) {
   uint64_t n = 0;
   for (const auto& b : batches) n += b.size();

@@ -60,6 +60,11 @@ RayBatches recordFrame(const RenderScene& scene, int samples, bool dataRays);
 
 // Replays every batch with bare Embree calls on `threads` threads; returns the seconds.
 double replayRays(RTCScene scene, const RayBatches& batches, int threads);
+// The same rays one by one, each closest hit then made a shading point
+// (RenderScene::surfaceAt), nothing shaded or counted: not a baseline (it runs passforge's
+// code), but the ceiling of the ratio for a renderer that makes a shading point of every
+// hit, however cheap its camera, shaders and film. Returns the seconds.
+double replayRaysWithHitPoints(const RenderScene& scene, const RayBatches& batches, int threads);
 uint64_t rayCount(const RayBatches& batches);
 
 }  // namespace pf::bench

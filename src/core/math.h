@@ -28,6 +28,11 @@ inline Vec3 normalize(const Vec3& v) {
   float l = v.length();
   return l > 0.f ? v / l : Vec3(0.f);
 }
+// to = from, as 16 floats in one block copy (Imath's operator= copies element by element,
+// which GCC does not merge): for the matrices every hit point carries.
+inline void copyMatrix(const Mat4& from, Mat4& to) {
+  std::copy_n(&from.x[0][0], 16, &to.x[0][0]);
+}
 inline Vec3 transformPoint(const Mat4& m, const Vec3& p) {
   Vec3 r;
   m.multVecMatrix(p, r);

@@ -50,5 +50,16 @@ TEST(IdentityTransforms, SignOfZeroAsTheProducts) {
   EXPECT_EQ(bitsOf(identityTransformDir(Vec3(-0.f, 1.f, -2.f)).x), bitsOf(0.f));
 }
 
+TEST(CopyMatrix, CopiesEverySixteenFloats) {
+  Mat4 from;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) from[i][j] = static_cast<float>(i * 4 + j) - 7.5f;
+  from[2][3] = -0.f;
+  Mat4 to;
+  copyMatrix(from, to);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(bitsOf(to[i][j]), bitsOf(from[i][j])) << i << j;
+}
+
 }  // namespace
 }  // namespace pf

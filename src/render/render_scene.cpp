@@ -209,8 +209,8 @@ void RenderScene::surfaceAt(const RayHitRecord& rec, const Vec3& origin, const V
     out.objectToWorld = interpolateSteps(inst.shutter, time);
     out.worldToObject = out.objectToWorld.inverse();
   } else {
-    out.objectToWorld = inst.objectToWorld;
-    out.worldToObject = inst.worldToObject;
+    copyMatrix(inst.objectToWorld, out.objectToWorld);
+    copyMatrix(inst.worldToObject, out.worldToObject);
   }
   const Geometry& geom = *objects_[inst.object];
   Vec3 Pobj, Ns, dPdu, dPdv;

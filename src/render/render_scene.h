@@ -111,6 +111,10 @@ class RenderScene : public SceneServices {
   // (the one intersect() gives, to the bit). Counts no ray: the caller counts by kind.
   void intersectBatch(const Vec3* origins, const Vec3* dirs, const float* times, int n, float tnear,
                       float tfar, SurfacePoint* out, bool* hit) const;
+  // The shading point of an Embree hit of the ray (origin, dir) at `time` (what intersect()
+  // makes of a hit; public for the benches, which time it alone).
+  void surfaceAt(const RayHitRecord& rec, const Vec3& origin, const Vec3& dir, float time,
+                 SurfacePoint& out) const;
   // The material that shades a surface point (never null: a default exists).
   const RenderMaterial& materialAt(const SurfacePoint& p) const;
   // Evaluates the surface shader at ctx.hit (sets the material environment).
@@ -152,10 +156,6 @@ class RenderScene : public SceneServices {
   FinalGatherResult finalGather(const ShadingContext& ctx) const override;
 
  private:
-  // The shading point of an Embree hit of the ray (origin, dir) at `time`.
-  void surfaceAt(const RayHitRecord& rec, const Vec3& origin, const Vec3& dir, float time,
-                 SurfacePoint& out) const;
-
   OptionsDesc options_;
   Camera camera_;
   std::vector<Camera> shutterCameras_;
