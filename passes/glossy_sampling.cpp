@@ -156,6 +156,17 @@ Color evalWithoutTerms(const Shader* shader, const ShadingContext& ctx) {
   return shader->eval(quiet);
 }
 
+void GlossyBatch::begin(const ShadingContext& ctx, uint64_t nodeId, GlossyPattern pattern,
+                        const GlossySampling& sampling, uint32_t firstSample, uint32_t n) {
+  first = firstSample;
+  count = static_cast<int>(std::min<uint32_t>(kSize, n - firstSample));
+  rays = 0;
+  if (sampling.mirror)
+    std::fill_n(offsets, count, Vec2(0.f, 0.f));
+  else
+    glossyDiscOffsets(ctx, nodeId, pattern, first, count, n, offsets);
+}
+
 void traceGlossyRays(ShadingContext& ctx, const GlossyRays& rays, const Vec3* dirs, int n,
                      const uint64_t* sampleIds, TraceResult* out) {
   TermSink* const terms = ctx.termSink();

@@ -114,6 +114,39 @@ static_assert(std::is_trivially_copyable_v<TraceResult> &&
 void traceGlossyRays(ShadingContext& ctx, const GlossyRays& rays, const Vec3* dirs, int n,
                      const uint64_t* sampleIds, TraceResult* out);
 
+// Up to kSize of a glossy shader's samples at a time: their disc offsets, then the rays
+// the shader keeps (each with its trace key, weight and offset), traced as one batch, then
+// their results in sample order. Nothing is cleared between batches: begin() and addRay()
+// write what trace() and the shader read.
+struct GlossyBatch {
+  static constexpr int kSize = SceneServices::kTraceBatch;
+
+  // Samples [first, first + count) of n: their offsets (zero for a mirror), no rays yet.
+  void begin(const ShadingContext& ctx, uint64_t nodeId, GlossyPattern pattern,
+             const GlossySampling& sampling, uint32_t first, uint32_t n);
+  void addRay(const Vec3& dir, uint64_t sampleId, float weight, Vec2 offset) {
+    dirs[rays] = dir;
+    ids[rays] = sampleId;
+    weights[rays] = weight;
+    rayOffsets[rays] = offset;
+    ++rays;
+  }
+  void trace(ShadingContext& ctx, const GlossyRays& how) {
+    traceGlossyRays(ctx, how, dirs, rays, ids, slots.data());
+  }
+  const TraceResult& result(int r) { return slots.data()[r]; }
+
+  uint32_t first;
+  int count;
+  Vec2 offsets[kSize];  // of the batch's samples
+  int rays;
+  Vec3 dirs[kSize];
+  uint64_t ids[kSize];
+  float weights[kSize];
+  Vec2 rayOffsets[kSize];  // the offset each ray's sample drew
+  TraceResultSlots slots;
+};
+
 // A trace key for sample i of a node (decorrelates the child hits' patterns).
 uint64_t glossyTraceId(uint64_t nodeId, uint32_t i);
 

@@ -66,27 +66,17 @@ class MibGlossyRefraction final : public Shader {
     const GlossyRays rays{RayKind::Refraction, maxDistance, s.count > 1, nullptr};
 
     const uint32_t n = static_cast<uint32_t>(s.count);
-    constexpr int kBatch = SceneServices::kTraceBatch;
     Color work;
     float deep = 0.f;
     int counted = 0;
     bool straightUsed = false;
-    // Up to kBatch samples at a time: their rays first, traced as one packet, then their
-    // results added in sample order.
-    for (uint32_t first = 0; first < n; first += kBatch) {
-      const int count = static_cast<int>(std::min<uint32_t>(kBatch, n - first));
-      Vec2 offsets[kBatch];
-      if (s.mirror)
-        std::fill_n(offsets, count, Vec2(0.f, 0.f));
-      else
-        glossyDiscOffsets(ctx, nodeId(), pattern_, first, count, n, offsets);
-      Vec3 dirs[kBatch];
-      uint64_t ids[kBatch];
-      float weights[kBatch];
-      Vec2 rayOffsets[kBatch];
-      int traced = 0;
-      for (int k = 0; k < count; ++k) {
-        const Vec2 offset = offsets[k];
+    // The samples in batches: their rays first, traced together, then their results added
+    // in sample order.
+    GlossyBatch batch;
+    for (uint32_t first = 0; first < n; first += GlossyBatch::kSize) {
+      batch.begin(ctx, nodeId(), pattern_, s, first, n);
+      for (int k = 0; k < batch.count; ++k) {
+        const Vec2 offset = batch.offsets[k];
         Vec3 d;
         float cosIn = hit.dotNd;
         if (perturbDirection) {
@@ -106,19 +96,14 @@ class MibGlossyRefraction final : public Shader {
             continue;
         }
         ++counted;
-        dirs[traced] = d;
-        ids[traced] = glossyTraceId(nodeId(), first + static_cast<uint32_t>(k));
-        weights[traced] = glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight);
-        rayOffsets[traced] = offset;
-        ++traced;
+        batch.addRay(d, glossyTraceId(nodeId(), first + static_cast<uint32_t>(k)),
+                     glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight), offset);
       }
-      TraceResultSlots slots;
-      TraceResult* const results = slots.data();
-      traceGlossyRays(ctx, rays, dirs, traced, ids, results);
-      for (int r = 0; r < traced; ++r) {
-        const TraceResult& tr = results[r];
-        const float w = weights[r];
-        const Color tint = glossy_.tint(dispersion, rayOffsets[r]);
+      batch.trace(ctx, rays);
+      for (int r = 0; r < batch.rays; ++r) {
+        const TraceResult& tr = batch.result(r);
+        const float w = batch.weights[r];
+        const Color tint = glossy_.tint(dispersion, batch.rayOffsets[r]);
         if (tr.hit) {
           const float f =
               maxDistance > 0.f ? glossyDistanceFade(tr.distance, maxDistance, falloff) : 1.f;
