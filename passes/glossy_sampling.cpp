@@ -160,7 +160,7 @@ void GlossyBatch::begin(const ShadingContext& ctx, uint64_t nodeId, GlossyPatter
                         const GlossySampling& sampling, uint32_t firstSample, uint32_t n) {
   first = firstSample;
   count = static_cast<int>(std::min<uint32_t>(kSize, n - firstSample));
-  rays = 0;
+  rayCount = 0;
   if (sampling.mirror)
     std::fill_n(offsets, count, Vec2(0.f, 0.f));
   else

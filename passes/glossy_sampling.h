@@ -125,21 +125,21 @@ struct GlossyBatch {
   void begin(const ShadingContext& ctx, uint64_t nodeId, GlossyPattern pattern,
              const GlossySampling& sampling, uint32_t first, uint32_t n);
   void addRay(const Vec3& dir, uint64_t sampleId, float weight, Vec2 offset) {
-    dirs[rays] = dir;
-    ids[rays] = sampleId;
-    weights[rays] = weight;
-    rayOffsets[rays] = offset;
-    ++rays;
+    dirs[rayCount] = dir;
+    ids[rayCount] = sampleId;
+    weights[rayCount] = weight;
+    rayOffsets[rayCount] = offset;
+    ++rayCount;
   }
   void trace(ShadingContext& ctx, const GlossyRays& how) {
-    traceGlossyRays(ctx, how, dirs, rays, ids, slots.data());
+    traceGlossyRays(ctx, how, dirs, rayCount, ids, slots.data());
   }
   const TraceResult& result(int r) { return slots.data()[r]; }
 
   uint32_t first;
   int count;
   Vec2 offsets[kSize];  // of the batch's samples
-  int rays;
+  int rayCount;
   Vec3 dirs[kSize];
   uint64_t ids[kSize];
   float weights[kSize];

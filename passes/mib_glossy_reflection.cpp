@@ -82,12 +82,12 @@ class MibGlossyReflection final : public Shader {
           d = mirror;
           cosIn = hit.dotNd;
         }
-        ++counted;
         batch.addRay(d, glossyTraceId(nodeId(), first + static_cast<uint32_t>(k)),
                      glossyEdgeWeight(cosIn, edgeFactor, baseWeight, edgeWeight), offset);
       }
       batch.trace(ctx, rays);
-      for (int r = 0; r < batch.rays; ++r) {
+      counted += batch.rayCount;
+      for (int r = 0; r < batch.rayCount; ++r) {
         const TraceResult& tr = batch.result(r);
         const float w = batch.weights[r];
         const Color tint = glossy_.tint(dispersion, batch.rayOffsets[r]);

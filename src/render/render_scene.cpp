@@ -283,27 +283,36 @@ Color RenderScene::cameraEnvironment(const ShadingContext& ctx, const Vec3& dir)
   return cameraEnvironmentAt(envCtx);
 }
 
+bool RenderScene::depthsWithin(const ShadingContext& from, RayKind kind, TraceDepths& out) const {
+  out.reflection = from.reflectionDepth + (kind == RayKind::Reflection ? 1 : 0);
+  out.refraction = from.refractionDepth + (kind == RayKind::Refraction ? 1 : 0);
+  return out.reflection <= options_.maxReflectionDepth &&
+         out.refraction <= options_.maxRefractionDepth;
+}
+
+TraceResult RenderScene::shadeHit(const ShadingContext& from, const TraceDepths& depths,
+                                  uint64_t sampleId, const RayHitRecord& rec, const Vec3& origin,
+                                  const Vec3& dir) const {
+  ShadingContext c = from.child(sampleId);
+  c.reflectionDepth = depths.reflection;
+  c.refractionDepth = depths.refraction;
+  surfaceAt(rec, origin, dir, from.hit.time, c.hit);
+  const Color color = shadeSurface(c);
+  return TraceResult{true, c.hit.t, color};
+}
+
 TraceResult RenderScene::trace(const ShadingContext& from, const Vec3& dir, RayKind kind,
                                float maxDistance, uint64_t sampleId) const {
-  const int reflectionDepth = from.reflectionDepth + (kind == RayKind::Reflection ? 1 : 0);
-  const int refractionDepth = from.refractionDepth + (kind == RayKind::Refraction ? 1 : 0);
   // Past the trace depth the environment ends the recursion.
-  if (reflectionDepth > options_.maxReflectionDepth ||
-      refractionDepth > options_.maxRefractionDepth)
+  TraceDepths depths;
+  if (!depthsWithin(from, kind, depths))
     return TraceResult{false, 0.f, environment(from, dir, nullptr)};
-
   const Vec3 origin = from.spawnOrigin(dir);
   countRay(kind);
   RayHitRecord rec;
   if (!embree_.intersect(origin, dir, 0.f, maxDistance, from.hit.time, rec))
     return TraceResult{false, 0.f, environment(from, dir, nullptr)};
-  // The child context only for a hit: a miss needs none.
-  ShadingContext c = from.child(sampleId);
-  c.reflectionDepth = reflectionDepth;
-  c.refractionDepth = refractionDepth;
-  surfaceAt(rec, origin, dir, from.hit.time, c.hit);
-  const Color color = shadeSurface(c);
-  return TraceResult{true, c.hit.t, color};
+  return shadeHit(from, depths, sampleId, rec, origin, dir);
 }
 
 void RenderScene::traceBatch(const ShadingContext& from, const Vec3* dirs, int n, RayKind kind,
@@ -312,16 +321,9 @@ void RenderScene::traceBatch(const ShadingContext& from, const Vec3* dirs, int n
   // One by one: a single ray (a packet of one lane costs more), and refraction rays, whose
   // packet hits inside closed meshes can differ from rtcIntersect1's in the last bits (seen
   // on examples/frosted-glass.json) and which are few.
-  if (n == 1 || kind == RayKind::Refraction) {
+  TraceDepths depths;
+  if (n == 1 || kind == RayKind::Refraction || !depthsWithin(from, kind, depths)) {
     for (int i = 0; i < n; ++i) out[i] = trace(from, dirs[i], kind, maxDistance, sampleIds[i]);
-    return;
-  }
-  const int reflectionDepth = from.reflectionDepth + (kind == RayKind::Reflection ? 1 : 0);
-  const int refractionDepth = from.refractionDepth + (kind == RayKind::Refraction ? 1 : 0);
-  if (reflectionDepth > options_.maxReflectionDepth ||
-      refractionDepth > options_.maxRefractionDepth) {
-    for (int i = 0; i < n; ++i)
-      out[i] = TraceResult{false, 0.f, environment(from, dirs[i], nullptr)};
     return;
   }
   Vec3 above, below;
@@ -336,18 +338,9 @@ void RenderScene::traceBatch(const ShadingContext& from, const Vec3* dirs, int n
   RayHitRecord recs[EmbreeScene::kPacketWidth];
   bool hit[EmbreeScene::kPacketWidth];
   embree_.intersectPacket(origins, dirs, times, n, 0.f, maxDistance, recs, hit);
-  for (int i = 0; i < n; ++i) {
-    if (!hit[i]) {
-      out[i] = TraceResult{false, 0.f, environment(from, dirs[i], nullptr)};
-      continue;
-    }
-    ShadingContext c = from.child(sampleIds[i]);
-    c.reflectionDepth = reflectionDepth;
-    c.refractionDepth = refractionDepth;
-    surfaceAt(recs[i], origins[i], dirs[i], times[i], c.hit);
-    const Color color = shadeSurface(c);
-    out[i] = TraceResult{true, c.hit.t, color};
-  }
+  for (int i = 0; i < n; ++i)
+    out[i] = hit[i] ? shadeHit(from, depths, sampleIds[i], recs[i], origins[i], dirs[i])
+                    : TraceResult{false, 0.f, environment(from, dirs[i], nullptr)};
 }
 
 bool RenderScene::probe(const Vec3& origin, const Vec3& dir, float tnear, float tfar, float time,

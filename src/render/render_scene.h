@@ -156,6 +156,17 @@ class RenderScene : public SceneServices {
   FinalGatherResult finalGather(const ShadingContext& ctx) const override;
 
  private:
+  // The reflection and refraction depths of a ray.
+  struct TraceDepths {
+    int reflection = 0, refraction = 0;
+  };
+  // The depths of a ray of `kind` leaving from's point into `out`; false past the trace
+  // depth (the ray is not traced: the environment ends the recursion).
+  bool depthsWithin(const ShadingContext& from, RayKind kind, TraceDepths& out) const;
+  // Shades the hit `rec` of the ray (origin, dir) from `from` with a child context.
+  TraceResult shadeHit(const ShadingContext& from, const TraceDepths& depths, uint64_t sampleId,
+                       const RayHitRecord& rec, const Vec3& origin, const Vec3& dir) const;
+
   OptionsDesc options_;
   Camera camera_;
   std::vector<Camera> shutterCameras_;
