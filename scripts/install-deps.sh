@@ -21,8 +21,10 @@ base=(
   libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3-imath fonts-dejavu-core
 )
+# libclang-rt-14-dev: clang-14's sanitizer runtimes (libclang_rt.asan*.a), which the sanitized
+# replays link; clang-14 only recommends it, and --no-install-recommends leaves it out.
 test_build=(libgtest-dev libgmock-dev libbenchmark-dev openimageio-tools opencolorio-tools time
-            pybind11-dev python3-dev python3-numpy clang-14)
+            pybind11-dev python3-dev python3-numpy clang-14 libclang-rt-14-dev)
 test_tools=(blender chromium slurm-wlm munge)
 
 case "${1:-}" in

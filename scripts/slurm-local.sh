@@ -99,6 +99,21 @@ KillWait=5
 NodeName=$NODE NodeAddr=127.0.0.1 ${hw:-CPUs=$(nproc) }RealMemory=$mem State=UNKNOWN
 PartitionName=local Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
+  write_cgroup_conf
+}
+
+# Slurm 22.05's slurmd loads a cgroup plugin at start whatever ProctrackType and TaskPlugin
+# say, and its autodetection fails where no cgroup filesystem is mounted (containers,
+# chroots): "No filesystem mounted on /sys/fs/cgroup", "Unable to initialize cgroup plugin".
+# There, name the v1 plugin instead of autodetecting: its init touches no filesystem, and
+# with proctrack/linuxproc and task/none (above) nothing later asks it for a cgroup.
+cgroup_mounted() { [ -e /sys/fs/cgroup/cgroup.controllers ] || [ -d /sys/fs/cgroup/systemd ]; }
+write_cgroup_conf() {
+  rm -f "$DIR/cgroup.conf"
+  cgroup_mounted && return 0
+  echo "slurm-local: no cgroup filesystem on /sys/fs/cgroup; running without cgroups" \
+    "(proctrack/linuxproc, task/none, CgroupPlugin=cgroup/v1 unused)" >&2
+  echo "CgroupPlugin=cgroup/v1" >"$DIR/cgroup.conf"
 }
 
 # wait_idle CTLD_PID SLURMD_PID: on failure, show why and stop both.

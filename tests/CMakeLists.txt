@@ -133,6 +133,15 @@ add_test(NAME farm_on_slurm
 set_tests_properties(farm_on_slurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 500
                      RUN_SERIAL TRUE)
 
+# scripts/slurm-local.sh where no cgroup filesystem is mounted (containers, chroots): it
+# falls back to running without cgroups, and a batch job runs. Skipped, with the reason,
+# where Slurm or a private mount namespace is not available.
+add_test(NAME slurm_local_without_cgroups
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_without_cgroups_test.sh
+          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/slurm-no-cgroups)
+set_tests_properties(slurm_local_without_cgroups PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
+                     TIMEOUT 240 RUN_SERIAL TRUE)
+
 # The HTML report of a failing diff in headless Chromium (docs/diff.md "HTML report"): no
 # console errors or failed loads, every thumbnail decodes, a screenshot in
 # test-out/html-report/report.png; damaged copies must fail. Skipped, with the reason,
