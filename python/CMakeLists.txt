@@ -19,6 +19,8 @@ pybind11_add_module(passforge_python MODULE NO_EXTRAS
   module.cpp
   errors.cpp
   convert.cpp
+  arguments.cpp
+  results.cpp
   progress.cpp
   render_binding.cpp
   exr_binding.cpp
@@ -54,4 +56,10 @@ if(PASSFORGE_BUILD_TESTS)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(python_api python_example_regrade PROPERTIES
     ENVIRONMENT "${pf_python_env}" TIMEOUT 900)
+  # 8 threads rendering, reading and diffing for 60 s: no deadlock, no exception, VmRSS flat.
+  add_test(NAME python_threads_soak
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/python/threads_soak.py 60 8
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(python_threads_soak PROPERTIES
+    ENVIRONMENT "${pf_python_env}" TIMEOUT 180 LABELS python-soak)
 endif()

@@ -1,60 +1,39 @@
 // passforge.comp(): `passforge comp` on an EXR with a recipe file or dict (comp/comp_runner.h).
-#include <fmt/core.h>
 #include <pybind11/stl.h>
 
-#include <optional>
+#include <utility>
 
 #include "comp/comp_runner.h"
+#include "python/arguments.h"
 #include "python/bindings.h"
-#include "python/convert.h"
 #include "python/progress.h"
+#include "python/results.h"
 
 namespace pf::python {
 namespace {
 
-// {"diffuse": 1, "key": (1, 0.9, 0.8)} as --gain PASS=STOPS / PASS=R,G,B.
-std::vector<std::string> gainOptions(const py::object& gains) {
-  std::vector<std::string> out;
-  if (gains.is_none()) return out;
-  if (!py::isinstance<py::dict>(gains))
-    throw py::type_error("gains must be a dict {pass: stops or (r, g, b)}");
-  for (const auto& [key, value] : gains.cast<py::dict>()) {
-    std::string option = py::str(key).cast<std::string>() + "=";
-    if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value)) {
-      std::string sep;
-      for (py::handle v : value.cast<py::sequence>()) {
-        option += sep + fmt::format("{}", v.cast<double>());
-        sep = ",";
-      }
-    } else {
-      option += fmt::format("{}", value.cast<double>());
-    }
-    out.push_back(option);
-  }
-  return out;
-}
-
 py::dict comp(const py::object& input, const py::object& output, const py::object& recipe,
-              const py::object& gains, const std::string& display, const std::string& view,
-              const py::object& ocio, int bits, int threads, bool force,
-              const py::object& progress) {
+              const py::object& gains, const py::object& display, const py::object& view,
+              const py::object& ocio, const py::object& bits, const py::object& threads,
+              const py::object& force, const py::object& progress) {
+  CompArguments a =
+      compArguments(input, output, recipe, gains, display, view, ocio, bits, threads, force);
   CompOptions options;
-  options.input = pathOf(input);
-  options.output = pathOf(output);
-  if (py::isinstance<py::dict>(recipe)) {
-    options.recipeText = jsonText(recipe);
+  options.input = std::move(a.input);
+  options.output = std::move(a.output);
+  options.recipeFile = std::move(a.recipeFile);
+  if (!a.recipeText.empty()) {
+    options.recipeText = std::move(a.recipeText);
     options.recipeName = "<recipe dict>";
-  } else if (!recipe.is_none()) {
-    options.recipeFile = pathOf(recipe);
   }
-  options.gains = gainOptions(gains);
-  options.display = display;
-  options.view = view;
-  if (!ocio.is_none()) options.colorConfig = pathOf(ocio);
-  options.bits = bits;
-  options.threads = threads;
-  options.force = force;
-  PythonProgress reporter(progress);
+  options.gains = std::move(a.gains);
+  options.display = std::move(a.display);
+  options.view = std::move(a.view);
+  options.colorConfig = std::move(a.colorConfig);
+  options.bits = a.bits;
+  options.threads = a.threads;
+  options.force = a.force;
+  PythonProgress reporter(progressArgument(progress));
   options.onProgress = reporter.callback();
 
   CompReport report;
@@ -64,7 +43,7 @@ py::dict comp(const py::object& input, const py::object& output, const py::objec
   }
   reporter.rethrow();
   py::dict d;
-  d["output"] = options.output;
+  d["output"] = pathToPython(options.output);
   d["width"] = report.width;
   d["height"] = report.height;
   d["channels"] = py::cast(report.channels);
@@ -79,9 +58,10 @@ py::dict comp(const py::object& input, const py::object& output, const py::objec
 
 void bindComp(py::module_& m) {
   m.def("comp", &comp, py::arg("input"), py::arg("output"), py::arg("recipe") = py::none(),
-        py::kw_only(), py::arg("gains") = py::none(), py::arg("display") = "", py::arg("view") = "",
-        py::arg("ocio") = py::none(), py::arg("bits") = 0, py::arg("threads") = 0,
-        py::arg("force") = false, py::arg("progress") = py::none(),
+        py::kw_only(), py::arg("gains") = py::none(), py::arg("display") = py::str(""),
+        py::arg("view") = py::str(""), py::arg("ocio") = py::none(), py::arg("bits") = py::int_(0),
+        py::arg("threads") = py::int_(0), py::arg("force") = py::bool_(false),
+        py::arg("progress") = py::none(),
         R"(Recombines the passes of an EXR with a recipe, as `passforge comp` does
 (docs/compositing.md), and writes `output` (.exr, or .png/.jpg/.tif through the OCIO view).
 

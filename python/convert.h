@@ -1,44 +1,62 @@
-// Library values to Python objects and back: JSON documents, paths, images as numpy arrays.
+// Python arguments to C++ values, checked. Every argument of every function of the module
+// goes through one of these (python/arguments.cpp): a value of the wrong type, out of range or
+// not representable is a pf::InputError (passforge.InputError) that names the argument (and
+// the key or index inside it), the accepted form and the value it got, cut to a few dozen
+// characters. Never pybind11's "Unable to cast ..." nor a raw Python TypeError. A Python
+// exception that is no fault of the value (KeyboardInterrupt, MemoryError) passes through.
+// With the GIL held.
 #pragma once
 
-#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
 
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/box2i.h"
-#include "io/exr_reader.h"
-#include "io/image_types.h"
-#include "python/bindings.h"
-
 namespace pf::python {
 
-// A JSON document as Python objects (dict, list, str, int, float, bool, None), through its
-// text and json.loads; invalid UTF-8 in strings becomes U+FFFD, as the CLI prints it.
-py::object toPython(const nlohmann::json& value);
-py::object toPython(const nlohmann::ordered_json& value);
+namespace py = pybind11;
 
-// A Python value as JSON text (json.dumps; numpy scalars and arrays through .tolist()),
-// indented so that line:column in errors point at something readable.
-std::string jsonText(py::handle value, bool indent = true);
+// A value as it is shown in messages: a bounded repr (reprlib: at most 40 characters of a
+// string, 4 items of a container, 3 levels) and its type, e.g. "(1.5, 2.5) (tuple)". Never
+// raises, in bounded time whatever the value (a 10**100000 int, a 100000-deep list).
+std::string shownValue(py::handle value);
 
-// str or os.PathLike -> str.
-std::string pathOf(py::handle path);
+// `name: expected FORM, got VALUE (TYPE)`.
+[[noreturn]] void failArgument(const std::string& name, const std::string& form, py::handle value);
 
-// {"x", "y", "width", "height"}, as `passforge info --json` writes windows.
-py::dict windowToPython(const Box2i& window);
+// An int (or a numpy integer, or anything with __index__, but not a bool) in [min, max].
+// `form` for the message; "": "an integer from MIN to MAX".
+long long integerArgument(py::handle value, const std::string& name, long long min, long long max,
+                          const std::string& form = "");
+// A real number (int, float, numpy integer or floating scalar; not a bool), finite.
+double numberArgument(py::handle value, const std::string& name, const std::string& form);
+// True or False (or numpy.bool_).
+bool flagArgument(py::handle value, const std::string& name);
+// A str that is valid Unicode (no lone surrogates), as UTF-8.
+std::string textArgument(py::handle value, const std::string& name);
+// str, bytes or os.PathLike, as the file system's bytes (os.fsencode: a str's surrogate
+// escapes become the bytes they stand for); not empty, no NUL byte.
+std::string pathArgument(py::handle value, const std::string& name);
+std::optional<std::string> optionalPath(py::handle value, const std::string& name);  // None
+// A list or tuple of str (not one str, whose characters would be taken as names).
+std::vector<std::string> textListArgument(py::handle value, const std::string& name);
+// A dict as JSON text for the library's parsers (json.dumps, indented by 2 so that
+// line:column in their errors point at something readable; numpy scalars and arrays through
+// .tolist()). Keys must be str; NaN and infinities are refused here, since JSON has none.
+std::string jsonArgument(py::handle value, const std::string& name, bool indent = true);
+// Any value as one line of JSON (a --set value), the same way.
+std::string jsonValueArgument(py::handle value, const std::string& name);
+// The items of a list, a tuple or a 1-d numpy array (through .tolist()); none for anything
+// else (a str, a dict, a set, an array of other dimensions).
+std::optional<std::vector<py::object>> sequenceItems(py::handle value);
+// A callable, or None (an empty object).
+py::object callableArgument(py::handle value, const std::string& name, const std::string& form);
 
-// Header attributes as plain values: str, int, float, 4x4 nested lists (matrices, row by
-// row), (numerator, denominator) tuples (rationals).
-py::dict metadataToPython(const ImageMetadata& metadata);
+// `name[KEY]` for a message about an item of a dict.
+std::string itemName(const std::string& name, py::handle key);
 
-// An H x W x C float32 array that takes over `pixels` (no copy).
-py::array pixelsToNumpy(std::vector<float>&& pixels, int height, int width, int channels);
-
-// {"name", "class", "channels": [short names], "types": ["half" | "float" per channel]}.
-py::dict layerToPython(const std::string& name, PassClass passClass,
-                       const std::vector<std::string>& channels,
-                       const std::vector<PixelType>& types);
+// Whether `value` is a dict (a scene, recipe or thresholds given inline rather than a file).
+bool isDict(py::handle value);
 
 }  // namespace pf::python

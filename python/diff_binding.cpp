@@ -4,27 +4,27 @@
 #include "diff/diff_engine.h"
 #include "diff/json_report.h"
 #include "diff/thresholds.h"
+#include "python/arguments.h"
 #include "python/bindings.h"
-#include "python/convert.h"
 #include "python/progress.h"
+#include "python/results.h"
 
 namespace pf::python {
 namespace {
 
 py::object diff(const py::object& reference, const py::object& actual, const py::object& thresholds,
-                bool warn, const py::object& progress) {
+                const py::object& warn, const py::object& progress) {
+  const DiffArguments a = diffArguments(reference, actual, thresholds, warn);
   DiffOptions options;
-  options.referencePath = pathOf(reference);
-  options.newPath = pathOf(actual);
-  std::string configText, configPath;
-  if (py::isinstance<py::dict>(thresholds)) {
-    configText = jsonText(thresholds);
+  options.referencePath = a.reference;
+  options.newPath = a.actual;
+  const std::string& configText = a.thresholdsText;
+  const std::string& configPath = a.thresholdsFile;
+  if (!configText.empty())
     options.thresholdsSource = "<thresholds dict>";
-  } else if (!thresholds.is_none()) {
-    configPath = pathOf(thresholds);
+  else if (!configPath.empty())
     options.thresholdsSource = configPath;
-  }
-  PythonProgress reporter(progress);
+  PythonProgress reporter(progressArgument(progress));
   options.onProgress = reporter.callback();
 
   nlohmann::ordered_json report;
@@ -37,7 +37,7 @@ py::object diff(const py::object& reference, const py::object& actual, const py:
     const DiffOutputs d = runDiff(options, limits);
     // The CLI reports an unreadable input and exits 4; here that is an exception.
     if (!d.result.readable) throw RuntimeError(d.result.error);
-    report = diffReportJson(d.result, warn);
+    report = diffReportJson(d.result, a.warn);
   }
   reporter.rethrow();
   return toPython(report);
@@ -47,7 +47,7 @@ py::object diff(const py::object& reference, const py::object& actual, const py:
 
 void bindDiff(py::module_& m) {
   m.def("diff", &diff, py::arg("reference"), py::arg("new"), py::arg("thresholds") = py::none(),
-        py::kw_only(), py::arg("warn") = false, py::arg("progress") = py::none(),
+        py::kw_only(), py::arg("warn") = py::bool_(false), py::arg("progress") = py::none(),
         R"(Compares two EXRs pass by pass with per-class thresholds, as `passforge diff` does
 (docs/diff.md).
 

@@ -4,6 +4,7 @@
 // RuntimeError). Both derive from passforge.Error.
 #include "core/error.h"
 #include "python/bindings.h"
+#include "python/results.h"
 
 namespace pf::python {
 namespace {
@@ -18,13 +19,21 @@ PyObject* newException(const char* name, const char* doc, py::handle bases) {
   return type;
 }
 
+// A message as str: bytes that are not UTF-8 (a file name from os.fsencode, a Latin-1 value)
+// become U+FFFD, as the CLI prints them, instead of a UnicodeDecodeError in place of the error.
+py::str text(const std::string& message) {
+  PyObject* s = PyUnicode_DecodeUTF8(message.data(), Py_ssize_t(message.size()), "replace");
+  if (!s) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(s);
+}
+
 void raiseInputError(const InputError& e) {
-  py::object error = py::reinterpret_borrow<py::object>(gInputError)(e.what());
+  py::object error = py::reinterpret_borrow<py::object>(gInputError)(text(e.what()));
   const SourceLocation& where = e.where();
-  error.attr("message") = e.message();
-  error.attr("file") = where.file.empty() ? py::object(py::none()) : py::str(where.file);
+  error.attr("message") = text(e.message());
+  error.attr("file") = where.file.empty() ? py::object(py::none()) : pathToPython(where.file);
   error.attr("json_path") =
-      where.jsonPath.empty() ? py::object(py::none()) : py::str(where.jsonPath);
+      where.jsonPath.empty() ? py::object(py::none()) : py::object(text(where.jsonPath));
   error.attr("line") = where.line > 0 ? py::object(py::int_(where.line)) : py::object(py::none());
   error.attr("column") =
       where.line > 0 ? py::object(py::int_(where.column)) : py::object(py::none());
@@ -57,7 +66,7 @@ void bindErrors(py::module_& m) {
     } catch (const InputError& e) {
       raiseInputError(e);
     } catch (const RuntimeError& e) {
-      PyErr_SetString(gRenderError, e.what());
+      PyErr_SetObject(gRenderError, text(e.what()).ptr());
     }
   });
 }

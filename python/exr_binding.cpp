@@ -2,14 +2,17 @@
 // description `passforge info --json` prints (io/exr_reader.h, io/exr_describe.h).
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <map>
 #include <memory>
-#include <optional>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "io/exr_describe.h"
 #include "io/exr_reader.h"
+#include "python/arguments.h"
 #include "python/bindings.h"
-#include "python/convert.h"
+#include "python/results.h"
 
 namespace pf::python {
 namespace {
@@ -29,37 +32,88 @@ py::dict metadataOf(const PartInfo& part) {
   return d;
 }
 
-py::dict read(const py::object& path, std::optional<std::vector<std::string>> only) {
-  const std::string file = pathOf(path);
+// The layers asked for, in that order: a bare name is the default view's, "diffuse (right)"
+// a view's. One lookup table, not a search of every layer per name.
+std::vector<const LayerInfo*> selectLayers(const ExrFile& exr, const std::string& file,
+                                           const std::vector<std::string>& names) {
+  // As ExrFile::findLayer: a bare name is the default view's layer, else the one in no view.
+  const std::string defaultView = exr.views().empty() ? "" : exr.views().front();
+  std::unordered_map<std::string, const LayerInfo*> byName, inNoView, byLabel;
+  for (const LayerInfo& l : exr.layers()) {
+    if (l.view == defaultView) byName.emplace(l.name, &l);
+    if (l.view.empty()) inNoView.emplace(l.name, &l);
+    if (!l.view.empty()) byLabel.emplace(layerLabel(l), &l);
+  }
+  auto lookUp = [](const auto& table, const std::string& key) -> const LayerInfo* {
+    auto it = table.find(key);
+    return it == table.end() ? nullptr : it->second;
+  };
+  std::vector<const LayerInfo*> layers;
+  for (const std::string& name : names) {
+    const LayerInfo* layer = lookUp(byName, name);
+    if (!layer) layer = lookUp(inNoView, name);
+    if (!layer) layer = lookUp(byLabel, name);
+    if (!layer) {
+      std::string known;
+      for (const LayerInfo& l : exr.layers()) known += (known.empty() ? "" : ", ") + layerLabel(l);
+      throw InputError("'" + file + "' has no layer '" + name + "' (it has " + known + ")");
+    }
+    layers.push_back(layer);
+  }
+  return layers;
+}
+
+// The pixels of `layers`, one H x W x C buffer each. The layers of one part are read together,
+// in strips: each read decodes the part's chunks once for all of its layers, where one read
+// per layer decoded every chunk once per layer (quadratic in the layers of a part).
+std::vector<std::vector<float>> readLayers(const ExrFile& exr,
+                                           const std::vector<const LayerInfo*>& layers) {
+  constexpr size_t kStripValues = size_t(1) << 22;  // floats read at once (16 MB)
+  std::vector<std::vector<float>> pixels(layers.size());
+  std::map<int, std::vector<size_t>> byPart;  // layer indices by the part of their channels
+  for (size_t i = 0; i < layers.size(); ++i) byPart[layers[i]->channels.front().part].push_back(i);
+  for (const auto& [part, indices] : byPart) {
+    const Box2i& window = exr.parts()[size_t(part)].dataWindow;
+    const size_t width = size_t(window.width()), height = size_t(window.height());
+    std::vector<const ChannelInfo*> channels;
+    for (size_t i : indices) {
+      for (const ChannelInfo& c : layers[i]->channels) channels.push_back(&c);
+      pixels[i].resize(width * height * layers[i]->channels.size());
+    }
+    const size_t rowValues = std::max<size_t>(1, width * channels.size());
+    const size_t stripRows = std::max<size_t>(1, kStripValues / rowValues);
+    std::vector<float> strip;
+    for (size_t y0 = 0; y0 < height; y0 += stripRows) {
+      const size_t y1 = std::min(height, y0 + stripRows);
+      exr.readChannels(channels, int(y0), int(y1), strip);
+      // Each pixel of the strip holds every layer's channels one after another.
+      size_t first = 0;  // of the layer's channels in a strip pixel
+      for (size_t i : indices) {
+        const size_t count = layers[i]->channels.size();
+        float* out = pixels[i].data() + y0 * width * count;
+        for (size_t p = 0; p < (y1 - y0) * width; ++p)
+          std::copy_n(&strip[p * channels.size() + first], count, out + p * count);
+        first += count;
+      }
+    }
+  }
+  return pixels;
+}
+
+py::dict read(const py::object& path, const py::object& only) {
+  const ReadArguments a = readArguments(path, only);
   std::unique_ptr<ExrFile> exr;
   std::vector<const LayerInfo*> layers;
   std::vector<std::vector<float>> pixels;
   {
     py::gil_scoped_release release;
-    exr = openInput(file);
-    if (only) {
-      for (const std::string& name : *only) {
-        const LayerInfo* layer = exr->findLayer(name);  // a bare name: the default view
-        for (const LayerInfo& l : exr->layers())
-          if (!layer && !l.view.empty() && layerLabel(l) == name) layer = &l;  // "diffuse (right)"
-        if (!layer) {
-          std::string known;
-          for (const LayerInfo& l : exr->layers())
-            known += (known.empty() ? "" : ", ") + layerLabel(l);
-          throw InputError("'" + file + "' has no layer '" + name + "' (it has " + known + ")");
-        }
-        layers.push_back(layer);
-      }
+    exr = openInput(a.path);
+    if (a.layers) {
+      layers = selectLayers(*exr, a.path, *a.layers);
     } else {
       for (const LayerInfo& layer : exr->layers()) layers.push_back(&layer);
     }
-    for (const LayerInfo* layer : layers) {
-      std::vector<const ChannelInfo*> channels;
-      for (const ChannelInfo& c : layer->channels) channels.push_back(&c);
-      const Box2i& window = exr->parts()[size_t(layer->channels.front().part)].dataWindow;
-      pixels.emplace_back();
-      exr->readChannels(channels, 0, window.height(), pixels.back());
-    }
+    pixels = readLayers(*exr, layers);
   }
   py::dict passes;
   py::list layerList;
@@ -81,7 +135,7 @@ py::dict read(const py::object& path, std::optional<std::vector<std::string>> on
   }
   const PartInfo& first = exr->parts().front();
   py::dict d;
-  d["file"] = file;
+  d["file"] = pathToPython(a.path);
   d["passes"] = passes;
   d["layers"] = layerList;
   d["metadata"] = metadataOf(first);
@@ -91,7 +145,7 @@ py::dict read(const py::object& path, std::optional<std::vector<std::string>> on
 }
 
 py::object info(const py::object& path) {
-  const std::string file = pathOf(path);
+  const std::string file = infoArguments(path);
   nlohmann::json description;
   {
     py::gil_scoped_release release;

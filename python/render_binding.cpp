@@ -5,9 +5,10 @@
 #include <optional>
 #include <utility>
 
+#include "python/arguments.h"
 #include "python/bindings.h"
-#include "python/convert.h"
 #include "python/progress.h"
+#include "python/results.h"
 #include "render/shot_render.h"
 #include "shading/light_type.h"
 #include "shading/shader.h"
@@ -15,25 +16,6 @@
 
 namespace pf::python {
 namespace {
-
-// The `set` mapping as --set KEY=VALUE overrides: VALUE is the JSON of the Python value.
-std::vector<std::string> setOverrides(const py::object& set) {
-  std::vector<std::string> overrides;
-  if (set.is_none()) return overrides;
-  if (!py::isinstance<py::dict>(set))
-    throw py::type_error("set must be a dict mapping scene keys (\"options.samples\") to values");
-  for (const auto& [key, value] : set.cast<py::dict>())
-    overrides.push_back(py::str(key).cast<std::string>() + "=" + jsonText(value, false));
-  return overrides;
-}
-
-// "WxH", or a (width, height) pair.
-std::string resolutionText(const py::object& resolution) {
-  if (resolution.is_none()) return "";
-  if (py::isinstance<py::str>(resolution)) return resolution.cast<std::string>();
-  const auto size = resolution.cast<std::pair<long long, long long>>();
-  return std::to_string(size.first) + "x" + std::to_string(size.second);
-}
 
 py::dict statsToPython(const RenderStats& stats) {
   py::dict phases, rays;
@@ -76,44 +58,42 @@ py::dict frameToPython(RenderedFrame& frame, bool written) {
   d["stats"] = statsToPython(frame.result.stats);
   d["warnings"] = py::cast(frame.result.warnings);
   d["droppedBlackPasses"] = py::cast(frame.result.droppedBlackPasses);
-  d["output"] = written ? py::object(py::str(frame.outputs.exr)) : py::object(py::none());
+  d["output"] = written ? py::object(pathToPython(frame.outputs.exr)) : py::object(py::none());
   d["preview"] = written && !frame.outputs.preview.empty()
-                     ? py::object(py::str(frame.outputs.preview))
+                     ? py::object(pathToPython(frame.outputs.preview))
                      : py::object(py::none());
   return d;
 }
 
 py::dict render(const py::object& scene, const py::object& output, const py::object& preview,
-                std::optional<int> samples, const py::object& resolution, int threads,
-                std::optional<int> frame, std::optional<std::vector<int>> region,
-                const py::object& set, const py::object& baseDir, const py::object& progress) {
+                const py::object& samples, const py::object& resolution, const py::object& threads,
+                const py::object& frame, const py::object& region, const py::object& set,
+                const py::object& baseDir, const py::object& progress) {
+  const RenderArguments a = renderArguments(scene, output, preview, samples, resolution, threads,
+                                            frame, region, set, baseDir);
   const std::vector<std::string> overrides =
-      renderOptionOverrides(setOverrides(set), samples.value_or(0), resolutionText(resolution));
-  const bool fromDict = py::isinstance<py::dict>(scene);
-  const std::string scenePath = fromDict ? "" : pathOf(scene);
-  const std::string sceneText = fromDict ? jsonText(scene) : "";
-  const std::string directory = baseDir.is_none() ? "" : pathOf(baseDir);
-  if (region && region->size() != 4) throw py::value_error("region must be (x0, y0, x1, y1)");
-
+      renderOptionOverrides(a.overrides, a.samples, a.resolution);
   ShotRenderSettings settings;
-  settings.write = !output.is_none();
+  settings.write = a.output.has_value();
   if (settings.write) {
-    settings.output = pathOf(output);
-    settings.preview = preview.is_none() ? "none" : pathOf(preview);
+    settings.output = *a.output;
+    settings.preview = a.preview.value_or("none");
   }
-  settings.threads = threads;
-  if (region) settings.region = Region{(*region)[0], (*region)[1], (*region)[2], (*region)[3]};
-  PythonProgress reporter(progress);
+  settings.threads = a.threads;
+  if (a.region)
+    settings.region = Region{(*a.region)[0], (*a.region)[1], (*a.region)[2], (*a.region)[3]};
+  PythonProgress reporter(progressArgument(progress));
   settings.onProgress = reporter.callback();
 
   RenderedFrame rendered;
   {
     py::gil_scoped_release release;
-    const SceneFile file = fromDict ? SceneFile(sceneText, "<scene dict>", directory, overrides,
-                                                builtinShaders(), builtinLights())
-                                    : loadRenderScene(scenePath, overrides);
+    const SceneFile file = a.scenePath.empty()
+                               ? SceneFile(a.sceneText, "<scene dict>", a.baseDir, overrides,
+                                           builtinShaders(), builtinLights())
+                               : loadRenderScene(a.scenePath, overrides);
     ShotRender shot(std::move(settings));
-    rendered = shot.render(file, frame.value_or(file.stillFrame()), false, false);
+    rendered = shot.render(file, a.frame.value_or(file.stillFrame()), false, false);
     if (!rendered.outputs.exr.empty()) shot.write(rendered);
   }
   reporter.rethrow();
@@ -127,8 +107,8 @@ py::dict render(const py::object& scene, const py::object& output, const py::obj
 void bindRender(py::module_& m) {
   m.def("render", &render, py::arg("scene"), py::kw_only(), py::arg("output") = py::none(),
         py::arg("preview") = py::none(), py::arg("samples") = py::none(),
-        py::arg("resolution") = py::none(), py::arg("threads") = 0, py::arg("frame") = py::none(),
-        py::arg("region") = py::none(), py::arg("set") = py::none(),
+        py::arg("resolution") = py::none(), py::arg("threads") = py::int_(0),
+        py::arg("frame") = py::none(), py::arg("region") = py::none(), py::arg("set") = py::none(),
         py::arg("base_dir") = py::none(), py::arg("progress") = py::none(),
         R"(Renders one frame of a scene, as `passforge render` does, to numpy arrays.
 
@@ -138,7 +118,7 @@ output      write the multilayer EXR here (default: nothing is written)
 preview     also write this preview image (.png/.jpg/.tif; only with output)
 samples     --samples: options.samples
 resolution  --resolution: "WxH" or (width, height)
-threads     --threads (0: every core)
+threads     --threads: 0 (every core) to 1024
 frame       --frame (default: the scene's still frame, options.frames.start)
 region      --region: (x0, y0, x1, y1)
 set         --set: {"options.shadows": False, "shaders.floor.params.exponent": 40}; values
@@ -148,7 +128,8 @@ progress    called as progress(done, total) in pixels while rendering
 Returns a dict: passes {name: H x W x C float32 array}, layers [{name, class, channels,
 types}], metadata {attribute: value}, dataWindow, displayWindow, frame, stats, warnings,
 droppedBlackPasses, output, preview. The GIL is released while rendering.
-Raises passforge.InputError (bad scene or arguments), passforge.RenderError (I/O).)");
+Raises passforge.InputError (bad scene or arguments, each named with the form it accepts),
+passforge.RenderError (I/O).)");
 }
 
 }  // namespace pf::python

@@ -8,6 +8,7 @@
 #include "cmd/render_run.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
+#include "core/thread_count.h"
 #include "render/shot_render.h"
 #include "scene/scene_file.h"
 
@@ -126,7 +127,7 @@ CommandAction setupRenderCommand(CLI::App& sub) {
                  "Preview image (.png/.jpg/.tif; 'none' to skip; default: the EXR name with "
                  ".png); frames as in -o");
   sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, kMaxThreads));
   sub.add_option("--region", args->region,
                  "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (the EXR data window); "
                  "the pixels equal those of the full frame")

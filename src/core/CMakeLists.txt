@@ -13,6 +13,7 @@ pf_add_room(core SOURCES
   progress.cpp
   sampler.cpp
   sampling.cpp
+  thread_count.cpp
 )
 # The batch warp's loops vectorize only when the compiler may evaluate both sides of a
 # select and call sqrt without errno. Neither changes a value: no FP traps are enabled and
@@ -21,4 +22,4 @@ set_source_files_properties(sampling.cpp PROPERTIES COMPILE_OPTIONS "-fno-trappi
 pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp sampling_test.cpp json_source_test.cpp box2i_test.cpp
   keyframe_curve_test.cpp frame_pattern_test.cpp
   atomic_output_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp limits_test.cpp progress_test.cpp math_test.cpp
-  polynomial_trig_test.cpp)
+  polynomial_trig_test.cpp thread_count_test.cpp)

@@ -7,6 +7,7 @@ PASSFORGE_BIN at the passforge binary.
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -274,6 +275,211 @@ class ProgressAndGilTest(unittest.TestCase):
         # counter would get at most one switch interval (5 ms) of the whole render.
         self.assertGreater(seconds, 0.1)
         self.assertGreater(during, 0.1 * rate * seconds, (during, rate, seconds))
+
+
+class ArgumentTest(unittest.TestCase):
+    """Every argument of every function is converted with checks (python/convert.h): a bad
+    one raises passforge.InputError naming it and the form it accepts (issue #31)."""
+
+    @classmethod
+    def setUpClass(cls):
+        OUT.mkdir(parents=True, exist_ok=True)
+        cls.exr = str(OUT / "arguments.exr")
+        passforge.render(CORNELL, output=cls.exr, resolution=(8, 6), samples=1)
+
+    def assert_argument_error(self, call, *needles):
+        with self.assertRaises(passforge.InputError) as caught:
+            call()
+        message = str(caught.exception)
+        self.assertNotIn("Unable to cast", message)
+        self.assertNotIn("PYBIND11", message)
+        for needle in needles:
+            self.assertIn(needle, message)
+        return message
+
+    def test_threads_past_the_cli_cap_raise_naming_the_argument(self):
+        out = OUT / "threads-100000.exr"
+        message = self.assert_argument_error(
+            lambda: passforge.render(CORNELL, output=out, threads=100000, **SMALL), "threads")
+        self.assertEqual(message, "threads must be from 0 (every core) to 1024, not 100000")
+        self.assertFalse(out.exists())
+        # The same rule as `passforge render --threads` (src/core/thread_count.h).
+        run = cli("render", CORNELL, "--threads", "1025", "-o", OUT / "never.exr")
+        self.assertEqual(run.returncode, 2, run.stderr)
+        self.assertIn("1025", run.stderr)
+        self.assert_argument_error(lambda: passforge.render(CORNELL, threads=-1), "threads")
+        self.assert_argument_error(lambda: passforge.render(CORNELL, threads=2**64), "threads",
+                                   "from 0 (every core) to 1024")
+        self.assert_argument_error(
+            lambda: passforge.comp(self.exr, OUT / "c.exr", threads=100000), "threads", "1024")
+        self.assertFalse((OUT / "c.exr").exists())
+        self.assertEqual(passforge.render(CORNELL, threads=np.int64(1), resolution=(4, 4),
+                                          samples=1)["stats"]["threads"], 1)
+
+    def test_the_issues_values_raise_with_the_accepted_form(self):
+        self.assert_argument_error(lambda: passforge.render(CORNELL, resolution=(1.5, 2.5)),
+                                   "resolution: expected \"WxH\" or (width, height)",
+                                   "(1.5, 2.5) (tuple)")
+        self.assert_argument_error(lambda: passforge.render(CORNELL, resolution=(2**64, 2)),
+                                   "resolution: expected", "18446744073709551616")
+        self.assert_argument_error(
+            lambda: passforge.comp(self.exr, OUT / "g.exr", gains={"diffuse": "x"}),
+            "gains['diffuse']: expected stops (a finite number) or linear (r, g, b) factors",
+            "'x' (str)")
+        self.assertFalse((OUT / "g.exr").exists())
+
+    def test_every_argument_of_every_function_is_checked(self):
+        exr, out = self.exr, OUT / "never.exr"
+        cases = [
+            # (call, the name in the message)
+            (lambda: passforge.render(object()), "scene"),
+            (lambda: passforge.render(CORNELL, output=3), "output"),
+            (lambda: passforge.render(CORNELL, output=out, preview=[]), "preview"),
+            (lambda: passforge.render(CORNELL, samples=1.0), "samples"),
+            (lambda: passforge.render(CORNELL, samples=True), "samples"),
+            (lambda: passforge.render(CORNELL, resolution=(1, 2, 3)), "resolution"),
+            (lambda: passforge.render(CORNELL, resolution="\ud800"), "resolution"),
+            (lambda: passforge.render(CORNELL, threads="2"), "threads"),
+            (lambda: passforge.render(CORNELL, frame=2**40), "frame"),
+            (lambda: passforge.render(CORNELL, region=(0, 0, 4)), "region"),
+            (lambda: passforge.render(CORNELL, region=(0, 0, 4, "x")), "region"),
+            (lambda: passforge.render(CORNELL, set=[("options.samples", 1)]), "set"),
+            (lambda: passforge.render(CORNELL, set={1: 2}), "set key"),
+            (lambda: passforge.render(CORNELL, set={"a=b": 2}), "set key"),
+            (lambda: passforge.render(CORNELL, set={"options.samples": object()}),
+             "set['options.samples']: cannot be written as JSON"),
+            (lambda: passforge.render(CORNELL, set={"options.samples": float("nan")}),
+             "set['options.samples']"),
+            (lambda: passforge.render({"options": {"x": {1, 2}}}), "scene: cannot be written"),
+            (lambda: passforge.render(CORNELL, base_dir=b"a\0b"), "base_dir"),
+            (lambda: passforge.render(CORNELL, progress=3), "progress"),
+            (lambda: passforge.read(None), "path"),
+            (lambda: passforge.read(exr, layers="diffuse"), "layers"),
+            (lambda: passforge.read(exr, layers=["diffuse", 3]), "layers[1]"),
+            (lambda: passforge.info(""), "path"),
+            (lambda: passforge.comp(1, out), "input"),
+            (lambda: passforge.comp(exr, None), "output"),
+            (lambda: passforge.comp(exr, out, recipe=5), "recipe"),
+            (lambda: passforge.comp(exr, out, gains=[("diffuse", 1)]), "gains"),
+            (lambda: passforge.comp(exr, out, gains={"diffuse": (1, 2)}), "gains['diffuse']"),
+            (lambda: passforge.comp(exr, out, gains={"diffuse": float("inf")}),
+             "gains['diffuse']"),
+            (lambda: passforge.comp(exr, out, gains={"diffuse": 2**2000}), "gains['diffuse']"),
+            (lambda: passforge.comp(exr, out, gains={b"diffuse": 1}), "gains key"),
+            (lambda: passforge.comp(exr, out, display=None), "display"),
+            (lambda: passforge.comp(exr, out, view=1), "view"),
+            (lambda: passforge.comp(exr, out, ocio=1.5), "ocio"),
+            (lambda: passforge.comp(exr, out, bits="8"), "bits"),
+            (lambda: passforge.comp(exr, out, force=1), "force"),
+            (lambda: passforge.comp(exr, out, progress="x"), "progress"),
+            (lambda: passforge.diff([], exr), "reference"),
+            (lambda: passforge.diff(exr, {}), "new"),
+            (lambda: passforge.diff(exr, exr, thresholds=1), "thresholds"),
+            (lambda: passforge.diff(exr, exr, thresholds={"a": [1j]}), "thresholds"),
+            (lambda: passforge.diff(exr, exr, warn="yes"), "warn"),
+            (lambda: passforge.diff(exr, exr, progress=1), "progress"),
+        ]
+        for call, name in cases:
+            with self.subTest(name=name):
+                message = self.assert_argument_error(call, name)
+                self.assertLess(len(message), 300, message)
+        self.assertFalse(out.exists())
+
+    def test_values_numpy_and_path_likes_give_are_accepted(self):
+        gain = np.array([1.0, 0.5, 0.25], dtype=np.float32)
+        out = OUT / "numpy-args.exr"
+        passforge.comp(Path(self.exr), out, gains={"diffuse": gain, "indirect": np.float64(1)},
+                       threads=np.int64(1), force=np.bool_(False))
+        self.assertTrue(out.exists())
+        result = passforge.render(CORNELL, resolution=np.array([8, 6]), samples=np.int32(1),
+                                  region=[0, 0, 4, 3], threads=1)
+        self.assertEqual(result["dataWindow"], {"x": 0, "y": 0, "width": 4, "height": 3})
+        self.assertEqual(passforge.read(os.fsencode(self.exr))["file"], self.exr)
+
+    def test_a_value_shown_in_a_message_is_cut(self):
+        message = self.assert_argument_error(
+            lambda: passforge.render(CORNELL, threads=10**100000), "threads")
+        self.assertLess(len(message), 200, message)
+        deep = []
+        for _ in range(100000):
+            deep = [deep]
+        message = self.assert_argument_error(lambda: passforge.render(CORNELL, region=deep),
+                                             "region")
+        self.assertLess(len(message), 200, message)
+        message = self.assert_argument_error(
+            lambda: passforge.render({"options": deep}), "scene: cannot be written as JSON")
+
+
+class ThreadsBeforeNumpyTest(unittest.TestCase):
+    def test_first_renders_from_threads_before_numpy_is_imported_do_not_hang(self):
+        # Before the fix: the second thread blocked on pybind11's numpy-API static holding the
+        # GIL while the first, inside that static's `import numpy`, waited for the GIL.
+        script = r"""
+import sys, threading
+assert "numpy" not in sys.modules
+import passforge
+errors = []
+def render():
+    try:
+        passforge.render(sys.argv[1], resolution=(8, 6), samples=1, threads=1)
+    except BaseException as e:
+        errors.append(e)
+def import_numpy():
+    import numpy
+threads = [threading.Thread(target=render) for _ in range(3)]
+threads.append(threading.Thread(target=import_numpy))
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+assert not errors, errors
+print("all threads finished")
+"""
+        for attempt in range(3):  # the hang needed the threads to meet; give them chances
+            run = subprocess.run([sys.executable, "-c", script, CORNELL], capture_output=True,
+                                 text=True, timeout=60)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertEqual(run.stdout.strip(), "all threads finished")
+
+
+class ReadManyLayersTest(unittest.TestCase):
+    """read() reads the layers of a part together: near-linear in the number of layers
+    (it was quadratic: 23 s for 3,000 layers)."""
+
+    @staticmethod
+    def many_layers(count):
+        path = OUT / f"layers-{count}.exr"
+        if not path.exists():
+            OUT.mkdir(parents=True, exist_ok=True)
+            # Batches of at most 1020 channels (oiiotool --create makes at most 1024), each
+            # named on its own (one argument may not exceed 128 KiB), appended.
+            names = [f"layer{i}.{c}" for i in range(count) for c in "RGB"]
+            args = ["oiiotool"]
+            for first in range(0, len(names), 1020):
+                batch = names[first:first + 1020]
+                args += ["--create", "4x4", str(len(batch)), "--chnames", ",".join(batch)]
+                if first:
+                    args.append("--chappend")
+            args += ["-d", "half", "--compression", "zip", "-o", str(path)]
+            subprocess.run(args, check=True, capture_output=True)
+        return str(path)
+
+    def test_10000_layers_read_in_seconds(self):
+        path = self.many_layers(10000)
+        start = time.perf_counter()
+        read = passforge.read(path)
+        seconds = time.perf_counter() - start
+        self.assertEqual(len(read["passes"]), 10000)
+        self.assertEqual(read["passes"]["layer9999"].shape, (4, 4, 3))
+        # One read per layer took 29 s here (0.9 s at 1,000 layers, 3.4 s at 3,000).
+        self.assertLess(seconds, 10)
+        names = [f"layer{i}" for i in range(9999, -1, -1)]
+        start = time.perf_counter()
+        only = passforge.read(path, layers=names)
+        self.assertLess(time.perf_counter() - start, 10)
+        self.assertEqual(list(only["passes"]), names)
+        for name in ("layer0", "layer5000", "layer9999"):
+            np.testing.assert_array_equal(only["passes"][name], read["passes"][name])
 
 
 class DocTest(unittest.TestCase):

@@ -12,6 +12,7 @@
 #include <map>
 #include <numeric>
 #include <string_view>
+#include <unordered_map>
 
 #include "io/exr_metadata_params.h"
 
@@ -247,13 +248,19 @@ bool readChannels(const exr_attr_chlist_t& list, ExrPartHeader& part, std::strin
     ch.suffix = dot == std::string_view::npos ? ch.name : ch.name.substr(dot + 1);
     ch.type = entry.pixel_type == EXR_PIXEL_HALF ? PixelType::Half : PixelType::Float;
   }
-  auto has = [&](std::string_view layer, std::string_view suffix) {
-    return std::any_of(channels.begin(), channels.end(), [&](const SortedChannel& ch) {
-      return ch.layer == layer && OIIO::Strutil::iequals(ch.suffix, suffix);
-    });
-  };
+  // Which of X, Y, Z each layer has, in one pass: asked per channel of the whole list, this
+  // was quadratic in the channels (6 s to open a file of 10,000 three-channel layers).
+  enum : unsigned { kX = 1, kY = 2, kZ = 4 };
+  std::unordered_map<std::string_view, unsigned> axes;
+  for (const SortedChannel& ch : channels) {
+    unsigned& flags = axes[ch.layer];
+    if (OIIO::Strutil::iequals(ch.suffix, "X")) flags |= kX;
+    if (OIIO::Strutil::iequals(ch.suffix, "Y")) flags |= kY;
+    if (OIIO::Strutil::iequals(ch.suffix, "Z")) flags |= kZ;
+  }
   for (SortedChannel& ch : channels) {
-    const bool position = has(ch.layer, "X") && (has(ch.layer, "Y") || has(ch.layer, "Z"));
+    const unsigned flags = axes[ch.layer];
+    const bool position = (flags & kX) && (flags & (kY | kZ));
     ch.special = specialIndex(ch.suffix, position);
   }
   std::sort(channels.begin(), channels.end(), [](const SortedChannel& a, const SortedChannel& b) {
