@@ -37,3 +37,41 @@ foreach(i RANGE 0 ${last} 2)
       TIMEOUT 300)  # a reproducer of a hang fails by timeout
   endif()
 endforeach()
+
+# fuzz_python: the Python module's argument conversion (python/arguments.cpp, convert.cpp) with
+# the interpreter embedded (pybind11/embed.h), for PASSFORGE_PYTHON as the module is built;
+# numpy is needed at run time. Built whether or not the module is (the sanitized builds have
+# PASSFORGE_BUILD_PYTHON=OFF: an ASan extension cannot load into the plain interpreter, but
+# an ASan executable embedding it can). Skipped with a message without pybind11, the
+# interpreter's development files or numpy.
+set(PASSFORGE_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python interpreter the module is built for and tested with")
+if(NOT TARGET pybind11::embed)
+  set(Python_EXECUTABLE ${PASSFORGE_PYTHON})
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(TARGET pybind11::embed)
+  execute_process(COMMAND ${PASSFORGE_PYTHON} -c "import numpy"
+                  RESULT_VARIABLE pf_fuzz_numpy_missing OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(NOT TARGET pybind11::embed OR pf_fuzz_numpy_missing)
+  message(STATUS "fuzz_python is not built: it needs pybind11-dev, python3-dev and python3-numpy "
+                 "for ${PASSFORGE_PYTHON}")
+  return()
+endif()
+add_executable(fuzz_python python_fuzz.cpp ${CMAKE_SOURCE_DIR}/python/convert.cpp
+               ${CMAKE_SOURCE_DIR}/python/arguments.cpp)
+target_link_libraries(fuzz_python PRIVATE pf_core pybind11::embed)
+target_include_directories(fuzz_python PRIVATE ${CMAKE_SOURCE_DIR})
+set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/python)
+if(PASSFORGE_FUZZ)
+  target_link_options(fuzz_python PRIVATE -fsanitize=fuzzer)
+else()
+  target_sources(fuzz_python PRIVATE replay_main.cpp)
+  add_test(NAME fuzz_replay_python COMMAND fuzz_python ${corpus}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fuzz_replay_python PROPERTIES
+    PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs without a crash" LABELS fuzz-replay
+    TIMEOUT 300)
+endif()

@@ -168,5 +168,9 @@ exported = os.path.join(root, "build", "test-out", "gltf-blender", "cornell.glb"
 if os.path.exists(exported):
     put(d, "blender-cornell.glb", open(exported, "rb").read())
 
+# fuzz_python's inputs are its own byte language, not files: python_seeds.py spells them.
+subprocess.run([sys.executable, os.path.join(root, "fuzz", "python_seeds.py")], check=True,
+               stdout=subprocess.DEVNULL)
+
 for t in sorted(os.listdir(corpus)):
     print(t, len(os.listdir(os.path.join(corpus, t))))
