@@ -51,7 +51,7 @@ def main():
                 frame = passforge.render(CORNELL, resolution=(8, 6), samples=1, threads=1,
                                          progress=lambda done, total: None)
                 assert frame["passes"]["beauty"].shape == (6, 8, 4)
-                assert len(passforge.read(a)["passes"]) == len(frame["passes"])
+                assert passforge.read(a)["passes"]["beauty"].shape == (12, 16, 4)
                 assert passforge.diff(a, b)["status"] == "fail"
                 assert passforge.diff(a, a)["status"] == "pass"
                 rounds[index] += 1
@@ -82,9 +82,11 @@ def main():
     failures = []
     if errors:
         failures.append(f"exceptions: {errors[:3]}")
-    hung = [i for i, t in enumerate(threads) if t.is_alive() or not finished[i]]
-    if hung and not errors:
-        failures.append(f"threads {hung} did not finish (deadlock?)")
+    hung = [i for i, t in enumerate(threads) if t.is_alive()]
+    if hung:
+        failures.append(f"threads {hung} still running a minute after the stop (deadlock?)")
+    if not errors and not all(finished):
+        failures.append(f"threads {[i for i, f in enumerate(finished) if not f]} did not finish")
     if min(rounds) == 0:
         failures.append(f"a thread did no round: {rounds}")
     if end > warm * 1.10:
