@@ -86,7 +86,10 @@ foreach(case
     render_exr_named_png render_output_fifo render_output_directory
     render_writes_through_a_symlink comp_output_is_the_input comp_output_is_the_input_with_force
     comp_output_fifo diff_outputs_checked_before_comparing diff_outputs_that_are_inputs
-    bake_output_not_exr)
+    bake_output_not_exr gltf_base_color_of_strings gltf_negative_byte_offsets
+    gltf_scene_index_out_of_range gltf_version_not_2
+    gltf_absurd_aspect_ratio_renders_small_with_a_warning gltf_errors_point_into_the_gltf
+    gltf_data_uri_5mib_message_is_short)
   add_test(NAME hostile_${case}
     COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
             -DWORK=${CMAKE_BINARY_DIR}/test-out/hostile/${case} -DCASE=${case}

@@ -267,6 +267,100 @@ elseif(CASE STREQUAL "bake_output_not_exr")
       bake "${SOURCE}/examples/bake-bent-normals.json" --instance floor --resolution 8
       -o "${W}/floor.png")
   expect_absent("${W}/floor.png")
+# --- glTF (issue #31, round two): errors name the glTF value, in the user's file -------
+elseif(CASE MATCHES "^gltf_")
+  # One triangle, its buffer a data URI; each case sets values with string(JSON SET), which
+  # writes the file indented, so line numbers mean something.
+  set(GLTF [=[{"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 36,
+      "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+    "meshes": [{"name": "tri", "primitives": [{"attributes": {"POSITION": 0}}]}],
+    "nodes": [{"name": "tri", "mesh": 0}],
+    "scenes": [{"nodes": [0]}], "scene": 0}]=])
+  # gltf_refused(NAME REGEX [KEY... VALUE]): NAME.gltf, with KEY... set to the JSON VALUE, is
+  # refused with exit 2, a message matching REGEX, and no output.
+  function(gltf_refused name regex)
+    set(doc "${GLTF}")
+    if(ARGN)
+      string(JSON doc SET "${GLTF}" ${ARGN})
+    endif()
+    file(WRITE "${W}/${name}.gltf" "${doc}")
+    run(2 "${regex}" render "${W}/${name}.gltf" ${SMALL} -o "${OUT}")
+    expect_absent("${OUT}")
+  endfunction()
+  set(AT "/[a-z0-9-]+\\.gltf:[0-9]+:[0-9]+: at")  # /file:line:column: at
+  if(CASE STREQUAL "gltf_base_color_of_strings")
+    string(JSON m SET "{}" pbrMetallicRoughness [=[{"baseColorFactor": ["a", null, {}, []]}]=])
+    string(JSON GLTF SET "${GLTF}" materials "[${m}]")
+    string(JSON GLTF SET "${GLTF}" meshes 0 primitives 0 material 0)
+    gltf_refused(basecolor "${AT} /materials/0/pbrMetallicRoughness/baseColorFactor/0: invalid glTF: expected a number, got \"a\"\n")
+  elseif(CASE STREQUAL "gltf_negative_byte_offsets")
+    gltf_refused(view "${AT} /bufferViews/0/byteOffset: invalid glTF: -4 is negative"
+                 bufferViews 0 byteOffset -4)
+    gltf_refused(accessor "${AT} /accessors/0/byteOffset: invalid glTF: -4 is negative"
+                 accessors 0 byteOffset -4)
+  elseif(CASE STREQUAL "gltf_scene_index_out_of_range")
+    gltf_refused(scene "${AT} /scene: invalid glTF: index 7 is not in `scenes`, which has 1 item"
+                 scene 7)
+  elseif(CASE STREQUAL "gltf_version_not_2")
+    gltf_refused(v7 "${AT} /asset/version: invalid glTF: glTF version \"7.0\" is not 2.x"
+                 asset version [=["7.0"]=])
+    gltf_refused(min3 "${AT} /asset/minVersion: invalid glTF: minimum glTF version \"3.0\" is not 2.x"
+                 asset minVersion [=["3.0"]=])
+  elseif(CASE STREQUAL "gltf_absurd_aspect_ratio_renders_small_with_a_warning")
+    # Was a 640 x 16384 frame (12 s, 1.6 GB); now 1 x 640 and a warning naming the value.
+    string(JSON GLTF SET "${GLTF}" cameras
+           [=[[{"type": "perspective", "perspective": {"yfov": 0.6, "znear": 0.1, "aspectRatio": 1e-9}}]]=])
+    string(JSON GLTF SET "${GLTF}" nodes 1 [=[{"camera": 0, "translation": [0.3, 0.3, 3]}]=])
+    string(JSON GLTF SET "${GLTF}" scenes 0 nodes 1 1)
+    file(WRITE "${W}/aspect.gltf" "${GLTF}")
+    run(0 "warning: [^ ]*${AT} /cameras/0/perspective/aspectRatio: the camera's aspect ratio 1e-09 is outside \\[1/64, 64\\]; the frame is 1 x 640 pixels"
+        render "${W}/aspect.gltf" --samples 1 --quiet --preview none -o "${OUT}")
+    expect_exr("${OUT}")
+    execute_process(COMMAND "${PASSFORGE}" info "${OUT}" OUTPUT_VARIABLE info RESULT_VARIABLE rc)
+    if(NOT info MATCHES "1 ?x ?640")
+      message(FATAL_ERROR "the frame is not 1 x 640:\n${info}")
+    endif()
+  elseif(CASE STREQUAL "gltf_errors_point_into_the_gltf")
+    # A one-line file: the camera node's zero scale, by its column (was `:4:3: at /camera/matrix`
+    # of the generated scene).
+    string(JSON GLTF SET "${GLTF}" cameras [=[[{"type": "perspective", "perspective": {"yfov": 0.6, "znear": 0.1}}]]=])
+    string(JSON GLTF SET "${GLTF}" nodes 1 [=[{"camera": 0, "scale": [0, 1, 1]}]=])
+    string(JSON GLTF SET "${GLTF}" scenes 0 nodes 1 1)
+    string(REGEX REPLACE "[\n ]+" " " oneLine "${GLTF}")
+    file(WRITE "${W}/cam-scale-zero.gltf" "${oneLine}")
+    run(2 "cam-scale-zero.gltf:1:[0-9][0-9][0-9]+: at /nodes/1/scale/0: invalid glTF: the transform is singular"
+        render "${W}/cam-scale-zero.gltf" ${SMALL} -o "${OUT}")
+    expect_absent("${OUT}")
+    # A mesh node's scale (was `/instances/0/transform/matrix/0`).
+    gltf_refused(node-scale "${AT} /nodes/0/scale/1: invalid glTF: the transform is singular \\(a zero scale\\?\\), so the mesh of node 0 cannot be placed"
+                 nodes 0 scale "[1, 0, 1]")
+    # A value the scene parser refuses in the document made of the file: moved to the glTF
+    # value it was made of (twice ymag, 6e38, is past float range).
+    string(JSON GLTF SET "${GLTF}" nodes 1 [=[{"camera": 0}]=])
+    gltf_refused(ortho "${AT} /cameras/0/orthographic/ymag: .*\\(the scene made of the file: /camera/ortho_height\\)"
+                 cameras 0 [=[{"type": "orthographic",
+                               "orthographic": {"xmag": 3e38, "ymag": 3e38, "znear": 0, "zfar": 10}}]=])
+  elseif(CASE STREQUAL "gltf_data_uri_5mib_message_is_short")
+    # byteLength disagrees with a 5 MiB data URI: the whole URI was printed (7 MB of stderr).
+    string(REPEAT "AAAA" 1310720 payload)
+    string(JSON GLTF SET "${GLTF}" buffers 0 uri "\"data:application/octet-stream;base64,${payload}\"")
+    string(JSON GLTF SET "${GLTF}" buffers 0 byteLength 100)
+    file(WRITE "${W}/uri.gltf" "${GLTF}")
+    run(2 "${AT} /buffers/0/byteLength: invalid glTF: byteLength 100 differs from the 3932160 bytes of the buffer's data URI"
+        render "${W}/uri.gltf" ${SMALL} -o "${OUT}")
+    execute_process(COMMAND "${PASSFORGE}" render "${W}/uri.gltf" ${SMALL} -o "${OUT}"
+                    ERROR_VARIABLE err OUTPUT_QUIET)
+    string(LENGTH "${err}" bytes)
+    if(bytes GREATER 1000)
+      message(FATAL_ERROR "the message is ${bytes} bytes long")
+    endif()
+    expect_absent("${OUT}")
+  else()
+    message(FATAL_ERROR "unknown CASE '${CASE}'")
+  endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()

@@ -64,7 +64,9 @@ void renderFrame(ShotRender& shot, const RenderArgs& args, const SceneFile& file
 }
 
 SceneFile loadScene(const std::string& path, const RenderArgs& args) {
-  return loadRenderScene(path, renderOverrides(args));
+  SceneFile file = loadRenderScene(path, renderOverrides(args));
+  for (const std::string& w : file.warnings()) fmt::print(stderr, "passforge: warning: {}\n", w);
+  return file;
 }
 
 // The error of one frame of several, naming it.

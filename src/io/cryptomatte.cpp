@@ -8,6 +8,9 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <utility>
+
+#include "core/json_source.h"
 
 namespace pf {
 namespace {
@@ -87,6 +90,54 @@ std::string cryptomatteManifest(const std::vector<std::string>& names) {
   nlohmann::json manifest = nlohmann::json::object();  // keys sorted: the same text every run
   for (const std::string& name : names) manifest[name] = cryptomatteIdHex(cryptomatteId(name));
   return manifest.dump();
+}
+
+std::vector<CryptomatteCollision> cryptomatteCollisions(const std::vector<std::string>& names) {
+  std::vector<std::pair<uint32_t, const std::string*>> ids;  // sorted by id, then name
+  ids.reserve(names.size());
+  for (const std::string& name : names) {
+    uint32_t bits;
+    const float id = cryptomatteId(name);
+    std::memcpy(&bits, &id, sizeof bits);
+    ids.emplace_back(bits, &name);
+  }
+  std::sort(ids.begin(), ids.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : *a.second < *b.second;
+  });
+  std::vector<CryptomatteCollision> out;
+  for (size_t i = 0; i < ids.size();) {
+    size_t j = i + 1;
+    CryptomatteCollision c;
+    c.names.push_back(*ids[i].second);
+    for (; j < ids.size() && ids[j].first == ids[i].first; ++j)
+      if (*ids[j].second != c.names.back()) c.names.push_back(*ids[j].second);
+    if (c.names.size() > 1) {
+      std::memcpy(&c.id, &ids[i].first, sizeof c.id);
+      out.push_back(std::move(c));
+    }
+    i = j;
+  }
+  return out;
+}
+
+std::string cryptomatteCollisionWarning(const std::string& typeName,
+                                        const std::vector<CryptomatteCollision>& collisions,
+                                        size_t examples) {
+  if (collisions.empty()) return "";
+  std::string shown;
+  for (size_t k = 0; k < collisions.size() && k < examples; ++k) {
+    std::string names;
+    for (const std::string& n : collisions[k].names)
+      names += (names.empty() ? "" : " and ") + jsonExcerpt(nlohmann::json(n));
+    shown += fmt::format("{}{} (id {})", k ? "; " : "", names, cryptomatteIdHex(collisions[k].id));
+  }
+  const std::string more = collisions.size() > examples
+                               ? fmt::format("; and {} more", collisions.size() - examples)
+                               : "";
+  return fmt::format(
+      "{}: {} id{} shared by distinct names (32-bit hashes collide; a matte of one "
+      "name selects the others too): {}{}",
+      typeName, collisions.size(), collisions.size() == 1 ? " is" : "s are", shown, more);
 }
 
 void addCryptomatteMetadata(ImageMetadata& metadata, const std::string& typeName,

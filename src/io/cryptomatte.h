@@ -36,6 +36,20 @@ std::string cryptomatteKey(std::string_view typeName);
 // The JSON manifest {"name":"8-hex id", ...} of the names, sorted and without duplicates.
 std::string cryptomatteManifest(const std::vector<std::string>& names);
 
+// Distinct names that get one id: 32-bit hashes collide (about one pair in 100 000 names),
+// and a matte of one name then selects the other too. The spec accepts it; users must know.
+struct CryptomatteCollision {
+  float id = 0.f;
+  std::vector<std::string> names;  // sorted, at least 2
+};
+// Every collision among `names` (duplicates are one name), ordered by id.
+std::vector<CryptomatteCollision> cryptomatteCollisions(const std::vector<std::string>& names);
+// One line for a type's collisions ("" when there are none): at most `examples` of them,
+// each name cut to 40 characters, and how many more.
+std::string cryptomatteCollisionWarning(const std::string& typeName,
+                                        const std::vector<CryptomatteCollision>& collisions,
+                                        size_t examples = 3);
+
 // Writes cryptomatte/<key>/{name,hash,conversion,manifest} for one type.
 void addCryptomatteMetadata(ImageMetadata& metadata, const std::string& typeName,
                             const std::vector<std::string>& names);

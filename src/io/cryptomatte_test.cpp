@@ -103,5 +103,38 @@ TEST(Cryptomatte, RankLayersAreFoundWithOrWithoutViewLayerPrefix) {
   EXPECT_FALSE(cryptomatteRankLayer("00", types));
 }
 
+// Found by brute force over "object<N>" (three pairs below 180 000 names): distinct names
+// whose MurmurHash3 ids are equal.
+TEST(Cryptomatte, CollidingNamesAreFoundAndWarnedAboutWithAFewExamples) {
+  EXPECT_EQ(cryptomatteIdHex(cryptomatteId("object87560")), "5ca0e763");
+  EXPECT_EQ(cryptomatteIdHex(cryptomatteId("object154030")), "5ca0e763");
+  EXPECT_EQ(cryptomatteIdHex(cryptomatteId("object45625")),
+            cryptomatteIdHex(cryptomatteId("object170612")));
+  EXPECT_EQ(cryptomatteIdHex(cryptomatteId("object13181")),
+            cryptomatteIdHex(cryptomatteId("object176011")));
+
+  // A name twice is one name; distinct names of distinct ids are no collision.
+  EXPECT_TRUE(cryptomatteCollisions({"a", "a", "b", "object87560"}).empty());
+  EXPECT_EQ(cryptomatteCollisionWarning("CryptoObject", {}), "");
+  const std::vector<CryptomatteCollision> one =
+      cryptomatteCollisions({"object154030", "a", "object87560", "object87560"});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].names, std::vector<std::string>({"object154030", "object87560"}));
+  EXPECT_EQ(cryptomatteIdHex(one[0].id), "5ca0e763");
+  EXPECT_EQ(cryptomatteCollisionWarning("CryptoObject", one),
+            "CryptoObject: 1 id is shared by distinct names (32-bit hashes collide; a matte of one "
+            "name selects the others too): \"object154030\" and \"object87560\" (id 5ca0e763)");
+
+  // Capped: 2 examples of 3, then the count; names cut to 40 characters.
+  const std::vector<CryptomatteCollision> three =
+      cryptomatteCollisions({"object87560", "object154030", "object45625", "object170612",
+                             "object13181", "object176011"});
+  ASSERT_EQ(three.size(), 3u);
+  const std::string warning = cryptomatteCollisionWarning("CryptoAsset", three, 2);
+  EXPECT_EQ(warning.rfind("CryptoAsset: 3 ids are shared by distinct names", 0), 0u) << warning;
+  EXPECT_NE(warning.find("; and 1 more"), std::string::npos) << warning;
+  EXPECT_LT(warning.size(), 400u);
+}
+
 }  // namespace
 }  // namespace pf

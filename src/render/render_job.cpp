@@ -76,7 +76,9 @@ void addMetadata(RenderImage& image, const SceneDesc& desc, const BuiltScene& bu
 
 // cryptomatte/<key>/... for each Cryptomatte pass written. The manifest lists every name
 // of the scene, seen or not, so tiles of one frame carry the same one (merge keeps it).
-void addCryptomatteTypes(RenderImage& image, const PassLayout& layout, const RenderScene& scene) {
+// Distinct names that share an id are warned about, once per type.
+void addCryptomatteTypes(RenderImage& image, const PassLayout& layout, const RenderScene& scene,
+                         std::vector<std::string>& warnings) {
   for (CryptoKind kind : layout.cryptoKinds()) {
     std::vector<std::string> names;
     if (kind == CryptoKind::Material)
@@ -85,6 +87,9 @@ void addCryptomatteTypes(RenderImage& image, const PassLayout& layout, const Ren
       for (const RenderInstance& i : scene.instances())
         names.push_back(kind == CryptoKind::Object ? i.name : i.asset);
     addCryptomatteMetadata(image.metadata, cryptoTypeName(kind), names);
+    const std::string collisions =
+        cryptomatteCollisionWarning(cryptoTypeName(kind), cryptomatteCollisions(names));
+    if (!collisions.empty()) warnings.push_back(collisions);
   }
 }
 
@@ -111,7 +116,8 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   // The scene counts rays over its lifetime; report only this render's.
   const RayCounts raysBefore = scene.rayCounts();
   auto start = Clock::now();
-  TileRenderResult rendered = renderTiles(pixels, region, tiles, [&](size_t n) { progress.advance(n); });
+  TileRenderResult rendered =
+      renderTiles(pixels, region, tiles, [&](size_t n) { progress.advance(n); });
   progress.finish();
 
   RenderStats& stats = result.stats;
@@ -154,7 +160,7 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   }
   image.colorInteropId = built.color->colorInteropId();
   addMetadata(image, desc, built, stats);
-  addCryptomatteTypes(image, layout, scene);
+  addCryptomatteTypes(image, layout, scene, result.warnings);
   return result;
 }
 

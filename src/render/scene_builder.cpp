@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/hash.h"
+#include "core/json_source.h"
 #include "io/texture_cache.h"
 #include "render/environment.h"
 #include "render/lights/light_factory.h"
@@ -291,9 +292,17 @@ class ShotBuilder::Impl {
     if (!file) file = std::make_unique<GltfFile>(path);
     if (o.gltfMesh.empty()) return file->flattened();
     const int mesh = file->findMesh(o.gltfMesh);
-    if (mesh < 0)
-      throw InputError(o.where, fmt::format("'{}' has no mesh named '{}' (it has: {})", o.file,
-                                            o.gltfMesh, fmt::join(file->meshNames(), ", ")));
+    if (mesh < 0) {
+      // Names cut, and a few of them: a file can have thousands of meshes.
+      const std::vector<std::string>& names = file->meshNames();
+      std::string has;
+      for (size_t k = 0; k < names.size() && k < 8; ++k)
+        has += (k ? ", " : "") + jsonExcerpt(nlohmann::json(names[k]));
+      if (names.size() > 8) has += fmt::format(" and {} more", names.size() - 8);
+      throw InputError(o.where, fmt::format("{} has no mesh named {} (it has: {})",
+                                            jsonExcerpt(nlohmann::json(o.file)),
+                                            jsonExcerpt(nlohmann::json(o.gltfMesh)), has));
+    }
     return file->mesh(mesh);
   }
 
@@ -385,7 +394,8 @@ class ShotBuilder::Impl {
     try {
       shader = type->create(ShaderInputs(name, type->params, std::move(inputs)), buildContext_);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("glTF material '{}': {}", name, e.what()));
+      throw InputError(
+          fmt::format("glTF material {}: {}", jsonExcerpt(nlohmann::json(name)), e.what()));
     }
     shader->setIdentity(name, shaderNodeIdOf(name));
     return scene_->addShader(std::move(shader));

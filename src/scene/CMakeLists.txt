@@ -1,6 +1,7 @@
 # scene: JSON, OBJ/MTL and glTF into SceneDesc, plain data checked against the parameter tables.
 pf_add_room(scene ROOMS shading io core SOURCES
   gltf_file.cpp
+  gltf_json.cpp
   gltf_scene.cpp
   obj_fast_reader.cpp
   obj_fast_syntax.cpp

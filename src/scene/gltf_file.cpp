@@ -19,10 +19,14 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/json_source.h"
 #include "core/limits.h"
+#include "scene/gltf_json.h"
 
 namespace pf {
 namespace {
@@ -76,6 +80,27 @@ std::string extensionOfImage(const std::string& bytes) {
   if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0) return ".png";
   if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xFF\xD8\xFF", 3) == 0) return ".jpg";
   return "";
+}
+
+// tinygltf's error text: its lines, each cut (they quote values whole, a 5 MiB data URI
+// among them), and at most a few of them.
+std::string libraryMessage(const std::string& err) {
+  constexpr size_t kMaxLines = 4;
+  std::vector<std::string> lines;
+  size_t total = 0;
+  for (size_t start = 0; start < err.size();) {
+    size_t end = err.find('\n', start);
+    if (end == std::string::npos) end = err.size();
+    if (end > start) {
+      ++total;
+      if (lines.size() < kMaxLines) lines.push_back(cutMessage(err.substr(start, end - start)));
+    }
+    start = end + 1;
+  }
+  std::string out;
+  for (const std::string& l : lines) out += (out.empty() ? "" : "; ") + l;
+  if (total > lines.size()) out += fmt::format(" (and {} more)", total - lines.size());
+  return out;
 }
 
 // --- Transforms: glTF is column-vector, column-major; passforge row-vector (p' = p M). ---
@@ -161,58 +186,89 @@ double readComponent(const unsigned char* p, int componentType, bool normalized)
   }
 }
 
+// Names made unique in the order they come: "cube", "cube.2", "cube.3". Each base name
+// remembers the next suffix to try, so n copies of one name take O(n) lookups, not O(n^2)
+// (20 000 nodes called "cube" took over 30 s).
+class UniqueNames {
+ public:
+  std::string make(const std::string& name) {
+    if (used_.insert(name).second) return name;
+    int& next = nextSuffix_.try_emplace(name, 2).first->second;
+    std::string candidate;
+    do candidate = fmt::format("{}.{}", name, next++);
+    while (!used_.insert(candidate).second);
+    return candidate;
+  }
+
+ private:
+  std::unordered_set<std::string> used_;
+  std::unordered_map<std::string, int> nextSuffix_;
+};
+
 }  // namespace
 
 struct GltfFile::Impl {
   std::string path;
+  std::unique_ptr<GltfJson> json;  // the file's JSON as written: field checks, locations
   tinygltf::Model model;
   EmbeddedImages images;
   std::vector<std::string> meshNames;
+  std::unordered_map<std::string, int> meshByName;  // findMesh, for files of many meshes
   std::vector<MeshMaterial> materials;
   std::vector<GltfMeshNode> meshNodes;
   std::vector<Mat4d> meshNodeWorld;  // meshNodes' transforms in double, for flattened()
   std::vector<GltfCamera> cameras;
   std::vector<GltfLight> lights;
-  std::set<std::string> lightNames;  // lights() names are unique
+  UniqueNames lightNames;  // lights() names are unique
+  int defaultScene = -1;   // the scene traversed, -1 when the file has none
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(SourceLocation{path, "", 0, 0}, "invalid glTF: " + what);
+  // At the glTF pointer `pointer`, with its line:column in the file.
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    json->fail(pointer, what);
   }
 
   // The accessor's elements as doubles, `components` per element, every byte range checked.
+  // `ref` is the pointer of the value that names the accessor, `what` says what it is.
   std::vector<double> readAccessor(int index, const std::vector<size_t>& allowedComponents,
-                                   const std::string& what) const {
+                                   const std::string& ref, const std::string& what) const {
     if (index < 0 || static_cast<size_t>(index) >= model.accessors.size())
-      fail(fmt::format("{}: accessor {} is not in the file ({} accessors)", what, index,
-                       model.accessors.size()));
+      fail(ref, fmt::format("{}: accessor {} is not in the file ({} accessors)", what, index,
+                            model.accessors.size()));
     const tinygltf::Accessor& a = model.accessors[static_cast<size_t>(index)];
+    const std::string at = fmt::format("/accessors/{}", index);
     const std::string name = fmt::format("{} (accessor {})", what, index);
-    if (a.sparse.isSparse) fail(name + ": sparse accessors are not supported");
+    if (a.sparse.isSparse) fail(at + "/sparse", name + ": sparse accessors are not supported");
     const size_t components = componentCount(a.type);
     if (std::find(allowedComponents.begin(), allowedComponents.end(), components) ==
         allowedComponents.end())
-      fail(name + ": its element type does not fit");
+      fail(at + "/type", name + ": its element type does not fit");
     const size_t bytes = componentBytes(a.componentType);
-    if (bytes == 0) fail(fmt::format("{}: component type {} is not valid", name, a.componentType));
+    if (bytes == 0)
+      fail(at + "/componentType",
+           fmt::format("{}: component type {} is not valid", name, a.componentType));
     std::vector<double> out;
     if (a.count == 0) return out;
     if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model.bufferViews.size())
-      fail(fmt::format("{}: buffer view {} is not in the file", name, a.bufferView));
+      fail(at, fmt::format("{}: buffer view {} is not in the file", name, a.bufferView));
     const tinygltf::BufferView& view = model.bufferViews[static_cast<size_t>(a.bufferView)];
+    const std::string viewAt = fmt::format("/bufferViews/{}", a.bufferView);
     if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model.buffers.size())
-      fail(fmt::format("{}: buffer {} is not in the file", name, view.buffer));
+      fail(viewAt + "/buffer", fmt::format("{}: buffer {} is not in the file", name, view.buffer));
     const std::vector<unsigned char>& data = model.buffers[static_cast<size_t>(view.buffer)].data;
     const size_t element = components * bytes;
     const size_t stride = view.byteStride ? view.byteStride : element;
-    if (stride < element) fail(name + ": its byte stride is smaller than one element");
+    if (stride < element)
+      fail(viewAt + "/byteStride", name + ": its byte stride is smaller than one element");
     // The last element must end inside the view, and the view inside its buffer.
     const uint64_t count = a.count;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-      fail(fmt::format("{}: buffer view {} runs past the end of buffer {} ({} bytes)", name,
+      fail(viewAt + "/byteLength",
+           fmt::format("{}: buffer view {} runs past the end of buffer {} ({} bytes)", name,
                        a.bufferView, view.buffer, data.size()));
     if (a.byteOffset > view.byteLength || count > (view.byteLength - a.byteOffset) / stride + 1 ||
         a.byteOffset + (count - 1) * stride + element > view.byteLength)
-      fail(fmt::format("{}: {} elements run past the end of buffer view {} ({} bytes)", name, count,
+      fail(at + "/count",
+           fmt::format("{}: {} elements run past the end of buffer view {} ({} bytes)", name, count,
                        a.bufferView, view.byteLength));
     out.resize(count * components);
     const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
@@ -225,21 +281,24 @@ struct GltfFile::Impl {
 
   // --- Materials ---
 
-  GltfImage textureImage(const tinygltf::TextureInfo& info, const std::string& what) const {
+  // `ref`: the texture reference's pointer.
+  GltfImage textureImage(const tinygltf::TextureInfo& info, const std::string& ref) const {
     GltfImage image;
     if (info.index < 0) return image;
     if (static_cast<size_t>(info.index) >= model.textures.size())
-      fail(fmt::format("{}: texture {} is not in the file", what, info.index));
+      fail(ref + "/index", fmt::format("texture {} is not in the file", info.index));
     const int source = model.textures[static_cast<size_t>(info.index)].source;
     if (source < 0 || static_cast<size_t>(source) >= model.images.size())
-      fail(fmt::format("{}: image {} is not in the file", what, source));
+      fail(fmt::format("/textures/{}", info.index),
+           fmt::format("the texture's image {} is not in the file", source));
     const tinygltf::Image& img = model.images[static_cast<size_t>(source)];
     auto embedded = images.bytes.find(source);
     if (embedded != images.bytes.end()) {
       image.bytes = embedded->second;
       image.extension = extensionOfImage(*image.bytes);
       if (image.extension.empty())
-        fail(fmt::format("{}: embedded image {} is neither PNG nor JPEG", what, source));
+        fail(fmt::format("/images/{}", source),
+             fmt::format("embedded image {} is neither PNG nor JPEG", source));
     } else {
       // tinygltf has percent-decoded nothing: the URI is relative to the glTF file.
       fs::path file(img.uri);
@@ -260,25 +319,27 @@ struct GltfFile::Impl {
     return it == m.extensions.end() ? nullptr : &it->second;
   }
 
-  Color colorOf(const std::vector<double>& v, size_t size, const std::string& what) const {
-    if (v.size() != size) fail(fmt::format("{}: needs {} numbers, has {}", what, size, v.size()));
+  Color colorOf(const std::vector<double>& v, size_t size, const std::string& pointer) const {
+    if (v.size() != size) fail(pointer, fmt::format("needs {} numbers, has {}", size, v.size()));
     return Color(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
                  size == 4 ? static_cast<float>(v[3]) : 1.f);
   }
 
   void readMaterials() {
-    std::set<std::string> used;
+    UniqueNames used;
     for (size_t i = 0; i < model.materials.size(); ++i) {
       const tinygltf::Material& m = model.materials[i];
       GltfMaterial g;
-      g.name = uniqueName(m.name.empty() ? fmt::format("material{}", i) : m.name, used);
-      const std::string what = fmt::format("material {} '{}'", i, g.name);
+      g.name = used.make(m.name.empty() ? fmt::format("material{}", i) : m.name);
+      const std::string at = fmt::format("/materials/{}", i);
       const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
-      g.baseColor = colorOf(pbr.baseColorFactor, 4, what + " baseColorFactor");
-      g.baseColorTexture = textureImage(pbr.baseColorTexture, what + " baseColorTexture");
+      g.baseColor = colorOf(pbr.baseColorFactor, 4, at + "/pbrMetallicRoughness/baseColorFactor");
+      g.baseColorTexture =
+          textureImage(pbr.baseColorTexture, at + "/pbrMetallicRoughness/baseColorTexture");
       g.metallic = static_cast<float>(std::clamp(pbr.metallicFactor, 0.0, 1.0));
       g.roughness = static_cast<float>(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
-      if (!m.emissiveFactor.empty()) g.emission = colorOf(m.emissiveFactor, 3, what + " emissive");
+      if (!m.emissiveFactor.empty())
+        g.emission = colorOf(m.emissiveFactor, 3, at + "/emissiveFactor");
       if (const tinygltf::Value* s = extension(m, "KHR_materials_specular")) {
         float factor = static_cast<float>(number(*s, "specularFactor", 1.0));
         Color color(1.f, 1.f, 1.f, 1.f);
@@ -301,38 +362,48 @@ struct GltfFile::Impl {
     }
   }
 
-  static std::string uniqueName(const std::string& name, std::set<std::string>& used) {
-    std::string candidate = name;
-    for (int k = 2; used.count(candidate); ++k) candidate = fmt::format("{}.{}", name, k);
-    used.insert(candidate);
-    return candidate;
-  }
-
   // --- The node graph ---
 
   Mat4d localMatrix(const tinygltf::Node& n, size_t index) const {
-    const std::string what = fmt::format("node {} '{}'", index, n.name);
+    const std::string at = fmt::format("/nodes/{}", index);
     if (!n.matrix.empty()) {
-      if (n.matrix.size() != 16) fail(what + ": a matrix needs 16 numbers");
-      return rowVectorMatrix(n.matrix);
+      if (n.matrix.size() != 16) fail(at + "/matrix", "a matrix needs 16 numbers");
+      const Mat4d m = rowVectorMatrix(n.matrix);
+      // glTF's matrices are affine: column-major, so the last row is elements 3, 7, 11, 15.
+      if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+        fail(at + "/matrix",
+             "not an affine matrix: elements 3, 7 and 11 must be 0 and 15 must be 1");
+      return m;
     }
     Mat4d s, r, t;  // identity
     if (!n.scale.empty()) {
-      if (n.scale.size() != 3) fail(what + ": a scale needs 3 numbers");
+      if (n.scale.size() != 3) fail(at + "/scale", "a scale needs 3 numbers");
       s.setScale(Imath::V3d(n.scale[0], n.scale[1], n.scale[2]));
     }
     if (!n.rotation.empty()) {
-      if (n.rotation.size() != 4) fail(what + ": a rotation needs 4 numbers");
+      if (n.rotation.size() != 4) fail(at + "/rotation", "a rotation needs 4 numbers");
       // glTF stores (x, y, z, w); Imath's quaternion rotates row vectors.
       Imath::Quatd q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
-      if (q.length() <= 0.0) fail(what + ": its rotation quaternion is zero");
+      if (q.length() <= 0.0) fail(at + "/rotation", "its rotation quaternion is zero");
       r = q.normalized().toMatrix44();
     }
     if (!n.translation.empty()) {
-      if (n.translation.size() != 3) fail(what + ": a translation needs 3 numbers");
+      if (n.translation.size() != 3) fail(at + "/translation", "a translation needs 3 numbers");
       t.setTranslation(Imath::V3d(n.translation[0], n.translation[1], n.translation[2]));
     }
     return s * r * t;  // row vectors: scale, then rotate, then translate
+  }
+
+  // Where a node's transform is singular (a zero scale, or a matrix of determinant 0): the
+  // pointer of the value, or "" when it is invertible. Meshes and cameras under it cannot be
+  // placed (passforge needs invertible transforms), so the error names this value.
+  std::string singularPart(const tinygltf::Node& n, size_t index, const Mat4d& local) const {
+    const std::string at = fmt::format("/nodes/{}", index);
+    if (!n.matrix.empty())
+      return std::fabs(local.determinant()) < 1e-30 ? at + "/matrix" : std::string();
+    for (size_t k = 0; k < n.scale.size(); ++k)
+      if (n.scale[k] == 0.0) return fmt::format("{}/scale/{}", at, k);
+    return "";
   }
 
   static Mat4 withoutScale(const Mat4d& m) {
@@ -354,73 +425,122 @@ struct GltfFile::Impl {
         for (int c : n.children)
           if (c >= 0 && static_cast<size_t>(c) < child.size()) child[static_cast<size_t>(c)] = true;
       std::vector<int> roots;
+      std::vector<std::string> refs;
       for (size_t i = 0; i < child.size(); ++i)
-        if (!child[i]) roots.push_back(static_cast<int>(i));
-      traverseFrom(roots);
+        if (!child[i]) {
+          roots.push_back(static_cast<int>(i));
+          refs.push_back(fmt::format("/nodes/{}", i));
+        }
+      traverseFrom(roots, refs);
       return;
     }
     int scene = model.defaultScene;
-    if (scene < 0 || static_cast<size_t>(scene) >= model.scenes.size()) scene = 0;
-    traverseFrom(model.scenes[static_cast<size_t>(scene)].nodes);
+    if (scene >= 0 && static_cast<size_t>(scene) >= model.scenes.size())
+      fail("/scene",
+           fmt::format("scene {} is not in the file ({} scenes)", scene, model.scenes.size()));
+    if (scene < 0) scene = 0;
+    defaultScene = scene;
+    const std::vector<int>& roots = model.scenes[static_cast<size_t>(scene)].nodes;
+    std::vector<std::string> refs;
+    for (size_t k = 0; k < roots.size(); ++k)
+      refs.push_back(fmt::format("/scenes/{}/nodes/{}", scene, k));
+    traverseFrom(roots, refs);
+  }
+
+  // The world transform of node `index` as floats, or an error naming the value that makes it
+  // unusable: `singular` (the nearest singular transform on its path from the root), or the
+  // node when its transforms multiply out of float range.
+  Mat4 worldOf(size_t index, const Mat4d& world, const std::string& singular,
+               const char* what) const {
+    if (!singular.empty())
+      fail(singular, fmt::format("the transform is singular (a zero scale?), so the {} of node "
+                                 "{} cannot be placed",
+                                 what, index));
+    const Mat4 m = toFloat(world);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        if (!std::isfinite(m[i][j]))
+          fail(fmt::format("/nodes/{}", index),
+               fmt::format("the world transform of node {} is out of float range", index));
+    return m;
   }
 
   // Depth first with an explicit stack; a node reached twice (a cycle, or a child of two
-  // parents, both invalid glTF) is an error, so the walk ends.
-  void traverseFrom(const std::vector<int>& roots) {
+  // parents, both invalid glTF) is an error, so the walk ends. `refs` are the pointers of
+  // the values that list the roots.
+  void traverseFrom(const std::vector<int>& roots, const std::vector<std::string>& refs) {
     std::vector<bool> seen(model.nodes.size(), false);
-    std::set<std::string> meshNodeNames;
+    UniqueNames meshNodeNames;
     struct Item {
       int node;
       Mat4d parent;
+      std::string ref;       // the value that lists the node
+      std::string singular;  // the nearest singular transform above, or ""
     };
     std::vector<Item> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, Mat4d()});
+    for (size_t k = roots.size(); k-- > 0;) stack.push_back({roots[k], Mat4d(), refs[k], ""});
     while (!stack.empty()) {
-      Item item = stack.back();
+      Item item = std::move(stack.back());
       stack.pop_back();
       if (item.node < 0 || static_cast<size_t>(item.node) >= model.nodes.size())
-        fail(fmt::format("node {} is not in the file ({} nodes)", item.node, model.nodes.size()));
+        fail(item.ref,
+             fmt::format("node {} is not in the file ({} nodes)", item.node, model.nodes.size()));
       const size_t index = static_cast<size_t>(item.node);
       if (seen[index])
-        fail(fmt::format("node {} is reached twice (a cycle, or a child of two parents)", index));
+        fail(item.ref,
+             fmt::format("node {} is reached twice (a cycle, or a child of two parents)", index));
       seen[index] = true;
       const tinygltf::Node& n = model.nodes[index];
-      const Mat4d world = localMatrix(n, index) * item.parent;
+      const Mat4d local = localMatrix(n, index);
+      const Mat4d world = local * item.parent;
+      const std::string singular =
+          item.singular.empty() ? singularPart(n, index, local) : item.singular;
       if (n.mesh >= 0) {
         if (static_cast<size_t>(n.mesh) >= model.meshes.size())
-          fail(fmt::format("node {}: mesh {} is not in the file", index, n.mesh));
+          fail(fmt::format("/nodes/{}/mesh", index),
+               fmt::format("mesh {} is not in the file", n.mesh));
         GltfMeshNode m;
-        m.name = uniqueName(n.name.empty() ? fmt::format("node{}", index) : n.name, meshNodeNames);
+        m.name = meshNodeNames.make(n.name.empty() ? fmt::format("node{}", index) : n.name);
         m.mesh = n.mesh;
-        m.objectToWorld = toFloat(world);
+        m.node = static_cast<int>(index);
+        m.objectToWorld = worldOf(index, world, singular, "mesh");
         meshNodes.push_back(std::move(m));
         meshNodeWorld.push_back(world);
       }
-      if (n.camera >= 0) addCamera(n, index, world);
+      if (n.camera >= 0) addCamera(n, index, world, singular);
       auto light = n.extensions.find("KHR_lights_punctual");
       if (light != n.extensions.end()) addLight(light->second, index, world);
-      for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world});
+      for (size_t k = n.children.size(); k-- > 0;)
+        stack.push_back(
+            {n.children[k], world, fmt::format("/nodes/{}/children/{}", index, k), singular});
     }
   }
 
-  void addCamera(const tinygltf::Node& n, size_t index, const Mat4d& world) {
+  void addCamera(const tinygltf::Node& n, size_t index, const Mat4d& world,
+                 const std::string& singular) {
     if (static_cast<size_t>(n.camera) >= model.cameras.size())
-      fail(fmt::format("node {}: camera {} is not in the file", index, n.camera));
+      fail(fmt::format("/nodes/{}/camera", index),
+           fmt::format("camera {} is not in the file", n.camera));
     const tinygltf::Camera& c = model.cameras[static_cast<size_t>(n.camera)];
+    const std::string at = fmt::format("/cameras/{}", n.camera);
     GltfCamera cam;
     cam.name = !n.name.empty()   ? n.name
                : !c.name.empty() ? c.name
                                  : fmt::format("camera{}", n.camera);
+    cam.node = static_cast<int>(index);
+    cam.camera = n.camera;
+    worldOf(index, world, singular, "camera");
     cam.cameraToWorld = withoutScale(world);
     if (c.type == "orthographic") {
       cam.orthographic = true;
-      if (!(c.orthographic.ymag > 0.0)) fail(fmt::format("camera {}: ymag must be > 0", n.camera));
+      if (!(c.orthographic.ymag > 0.0)) fail(at + "/orthographic/ymag", "ymag must be > 0");
+      if (!(c.orthographic.xmag > 0.0)) fail(at + "/orthographic/xmag", "xmag must be > 0");
       cam.orthoHeight = static_cast<float>(2.0 * c.orthographic.ymag);
       cam.aspectRatio = static_cast<float>(c.orthographic.xmag / c.orthographic.ymag);
     } else {
       const double yfov = c.perspective.yfov;
       if (!(yfov > 0.0 && yfov < 3.14159))
-        fail(fmt::format("camera {}: yfov {} is not in (0, pi)", n.camera, yfov));
+        fail(at + "/perspective/yfov", fmt::format("yfov {} is not in (0, pi)", yfov));
       cam.yfovDegrees = static_cast<float>(yfov * 180.0 / 3.14159265358979323846);
       cam.aspectRatio = static_cast<float>(std::max(c.perspective.aspectRatio, 0.0));
     }
@@ -428,48 +548,57 @@ struct GltfFile::Impl {
   }
 
   void addLight(const tinygltf::Value& ext, size_t index, const Mat4d& world) {
+    const std::string ref = fmt::format("/nodes/{}/extensions/KHR_lights_punctual", index);
     if (!ext.IsObject() || !ext.Has("light") || !ext.Get("light").IsInt())
-      fail(fmt::format("node {}: KHR_lights_punctual needs an integer `light`", index));
+      fail(ref, "KHR_lights_punctual needs an integer `light`");
     const int li = ext.Get("light").GetNumberAsInt();
     if (li < 0 || static_cast<size_t>(li) >= model.lights.size())
-      fail(fmt::format("node {}: light {} is not in the file ({} lights)", index, li,
-                       model.lights.size()));
+      fail(ref + "/light",
+           fmt::format("light {} is not in the file ({} lights)", li, model.lights.size()));
     const tinygltf::Light& l = model.lights[static_cast<size_t>(li)];
+    const std::string at = fmt::format("/extensions/KHR_lights_punctual/lights/{}", li);
     GltfLight g;
     // The node's name is the one artists see (Blender's object); then the light's own.
     const std::string& node = model.nodes[index].name;
-    g.name = uniqueName(!node.empty()     ? node
-                        : !l.name.empty() ? l.name
-                                          : fmt::format("light{}", li),
-                        lightNames);
+    g.name = lightNames.make(!node.empty()     ? node
+                             : !l.name.empty() ? l.name
+                                               : fmt::format("light{}", li));
+    g.node = static_cast<int>(index);
+    g.light = li;
     g.type = l.type;
     if (g.type != "point" && g.type != "spot" && g.type != "directional")
-      fail(fmt::format("light {}: type '{}' is not point, spot or directional", li, l.type));
-    if (!l.color.empty()) g.color = colorOf(l.color, 3, fmt::format("light {} color", li));
+      fail(at + "/type", fmt::format("light type {} is not point, spot or directional",
+                                     jsonExcerpt(nlohmann::json(l.type))));
+    if (!l.color.empty()) g.color = colorOf(l.color, 3, at + "/color");
     g.intensity = static_cast<float>(std::max(l.intensity, 0.0));
     g.innerConeDegrees = static_cast<float>(l.spot.innerConeAngle * 180.0 / 3.14159265358979323846);
     g.outerConeDegrees = static_cast<float>(l.spot.outerConeAngle * 180.0 / 3.14159265358979323846);
     if (g.type == "spot" && !(g.outerConeDegrees > 0.f && g.outerConeDegrees <= 90.f &&
                               g.innerConeDegrees >= 0.f && g.innerConeDegrees < g.outerConeDegrees))
-      fail(fmt::format("light {}: the spot cone angles must satisfy 0 <= inner < outer <= pi/2",
-                       li));
+      fail(at + "/spot", "the spot cone angles must satisfy 0 <= inner < outer <= pi/2");
     const Mat4 m = toFloat(world);
     g.position = transformPoint(m, Vec3(0.f));
     g.direction = normalize(transformDir(m, Vec3(0.f, 0.f, -1.f)));
-    if (length(g.direction) == 0.f)
-      fail(fmt::format("node {}: light {} has no direction", index, li));
+    if (!(length(g.direction) > 0.f) || !std::isfinite(g.position.x) ||
+        !std::isfinite(g.position.y) || !std::isfinite(g.position.z))
+      fail(fmt::format("/nodes/{}", index),
+           fmt::format("light {} has no direction or position (a zero scale, or out of float "
+                       "range)",
+                       li));
     lights.push_back(std::move(g));
   }
 
   // --- Geometry ---
 
-  // Appends the triangles of mesh `index`, transformed by `toWorld` (double precision).
-  void appendMesh(int index, const Mat4d& toWorld, TriangleMesh& out) const {
+  // Appends the triangles of mesh `index`, transformed by `toWorld` (double precision): the
+  // world transform of node `node`, or the identity (-1).
+  void appendMesh(int index, const Mat4d& toWorld, int node, TriangleMesh& out) const {
     const tinygltf::Mesh& mesh = model.meshes[static_cast<size_t>(index)];
     const Mat4d normalMatrix = toWorld.inverse().transposed();
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& prim = mesh.primitives[p];
-      const std::string what = fmt::format("mesh {} '{}' primitive {}", index, mesh.name, p);
+      const std::string at = fmt::format("/meshes/{}/primitives/{}", index, p);
+      const std::string what = fmt::format("mesh {} primitive {}", index, p);
       const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
       if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
           mode != TINYGLTF_MODE_TRIANGLE_FAN)
@@ -479,33 +608,40 @@ struct GltfFile::Impl {
         return it == prim.attributes.end() ? -1 : it->second;
       };
       const int positionAccessor = attribute("POSITION");
-      if (positionAccessor < 0) fail(what + ": has no POSITION");
-      const std::vector<double> pos = readAccessor(positionAccessor, {3}, what + " POSITION");
+      const std::string attributes = at + "/attributes";
+      if (positionAccessor < 0) fail(attributes, what + ": has no POSITION");
+      const std::vector<double> pos =
+          readAccessor(positionAccessor, {3}, attributes + "/POSITION", what + " POSITION");
       const size_t vertices = pos.size() / 3;
       std::vector<double> normals, uvs, tangents;
       if (attribute("NORMAL") >= 0)
-        normals = readAccessor(attribute("NORMAL"), {3}, what + " NORMAL");
+        normals = readAccessor(attribute("NORMAL"), {3}, attributes + "/NORMAL", what + " NORMAL");
       if (attribute("TEXCOORD_0") >= 0)
-        uvs = readAccessor(attribute("TEXCOORD_0"), {2}, what + " TEXCOORD_0");
+        uvs = readAccessor(attribute("TEXCOORD_0"), {2}, attributes + "/TEXCOORD_0",
+                           what + " TEXCOORD_0");
       if (attribute("TANGENT") >= 0)
-        tangents = readAccessor(attribute("TANGENT"), {4}, what + " TANGENT");
+        tangents =
+            readAccessor(attribute("TANGENT"), {4}, attributes + "/TANGENT", what + " TANGENT");
       if ((!normals.empty() && normals.size() != 3 * vertices) ||
           (!uvs.empty() && uvs.size() != 2 * vertices) ||
           (!tangents.empty() && tangents.size() != 4 * vertices))
-        fail(what + ": its attributes have different counts");
+        fail(attributes, what + ": its attributes have different counts");
 
       std::vector<uint32_t> order;  // vertex indices, as listed
       if (prim.indices >= 0) {
         if (static_cast<size_t>(prim.indices) >= model.accessors.size())
-          fail(fmt::format("{}: accessor {} is not in the file", what, prim.indices));
+          fail(at + "/indices",
+               fmt::format("{}: accessor {} is not in the file", what, prim.indices));
         const int type = model.accessors[static_cast<size_t>(prim.indices)].componentType;
         if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
             type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-          fail(what + ": indices must be unsigned integers");
-        for (double v : readAccessor(prim.indices, {1}, what + " indices")) {
+          fail(fmt::format("/accessors/{}/componentType", prim.indices),
+               what + ": indices must be unsigned integers");
+        for (double v : readAccessor(prim.indices, {1}, at + "/indices", what + " indices")) {
           if (v >= static_cast<double>(vertices))
-            fail(fmt::format("{}: index {} is outside its {} vertices", what, v, vertices));
+            fail(fmt::format("/accessors/{}", prim.indices),
+                 fmt::format("{}: index {} is outside its {} vertices", what, v, vertices));
           order.push_back(static_cast<uint32_t>(v));
         }
       } else {
@@ -526,7 +662,7 @@ struct GltfFile::Impl {
       }
       if (tris.empty()) continue;
       if (out.positions.size() + vertices > std::numeric_limits<uint32_t>::max())
-        fail("more than 2^32 vertices");
+        fail(fmt::format("/meshes/{}", index), "more than 2^32 vertices");
 
       const size_t first = out.positions.size();
       for (size_t v = 0; v < vertices; ++v) {
@@ -534,13 +670,15 @@ struct GltfFile::Impl {
         toWorld.multVecMatrix(p, w);
         const Vec3 q(static_cast<float>(w.x), static_cast<float>(w.y), static_cast<float>(w.z));
         if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-          fail(fmt::format("{}: vertex {} is not finite in world space", what, v));
+          fail(node >= 0 ? fmt::format("/nodes/{}", node) : attributes + "/POSITION",
+               fmt::format("{}: vertex {} is not finite in world space", what, v));
         out.positions.push_back(q);
       }
       int slot = -1;
       if (prim.material >= 0) {
         if (static_cast<size_t>(prim.material) >= model.materials.size())
-          fail(fmt::format("{}: material {} is not in the file", what, prim.material));
+          fail(at + "/material",
+               fmt::format("{}: material {} is not in the file", what, prim.material));
         slot = prim.material;
       }
       fillCorners(out, !normals.empty(), !uvs.empty(), !tangents.empty());
@@ -604,7 +742,10 @@ GltfFile::GltfFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
   d.path = path;
   const SourceLocation where{path, "", 0, 0};
   // The file itself: a regular file within the limit, read once to tell GLB from JSON.
-  std::string bytes = readInputFile(path, "glTF file", Limit::ObjFile);
+  // The JSON as written first: the GLB header, and the fields tinygltf would default silently.
+  d.json = std::make_unique<GltfJson>(path, readInputFile(path, "glTF file", Limit::ObjFile));
+  d.json->checkFields();
+  const std::string& bytes = d.json->bytes();
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(
       tinygltf::FsCallbacks{fileExists, keepPath, readWholeFile, refuseWrite, nullptr});
@@ -619,18 +760,21 @@ GltfFile::GltfFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
   else
     ok = loader.LoadASCIIFromString(&d.model, &err, &warn, bytes.data(),
                                     static_cast<unsigned int>(bytes.size()), base);
-  if (!ok || !err.empty()) {
-    while (!err.empty() && err.back() == '\n') err.pop_back();
-    throw InputError(where, "invalid glTF: " + (err.empty() ? std::string("cannot parse") : err));
-  }
-  for (const std::string& required : d.model.extensionsRequired)
-    if (required != "KHR_materials_emissive_strength" && required != "KHR_lights_punctual" &&
-        required != "KHR_materials_specular" && required != "KHR_materials_ior")
-      d.fail("it requires extension " + required + ", which passforge does not read");
-  std::set<std::string> used;
+  if (!ok || !err.empty())
+    throw InputError(where, "invalid glTF: " +
+                                (err.empty() ? std::string("cannot parse") : libraryMessage(err)));
+  const std::vector<std::string>& required = d.model.extensionsRequired;
+  for (size_t k = 0; k < required.size(); ++k)
+    if (required[k] != "KHR_materials_emissive_strength" && required[k] != "KHR_lights_punctual" &&
+        required[k] != "KHR_materials_specular" && required[k] != "KHR_materials_ior")
+      d.fail(fmt::format("/extensionsRequired/{}", k),
+             fmt::format("it requires extension {}, which passforge does not read",
+                         cutMessage(required[k], 60)));
+  UniqueNames used;
   for (size_t i = 0; i < d.model.meshes.size(); ++i) {
     const std::string& n = d.model.meshes[i].name;
-    d.meshNames.push_back(Impl::uniqueName(n.empty() ? fmt::format("mesh{}", i) : n, used));
+    d.meshNames.push_back(used.make(n.empty() ? fmt::format("mesh{}", i) : n));
+    d.meshByName.emplace(d.meshNames.back(), static_cast<int>(i));
   }
   d.readMaterials();
   d.traverse();
@@ -645,29 +789,37 @@ const std::vector<std::string>& GltfFile::meshNames() const {
   return impl_->meshNames;
 }
 int GltfFile::findMesh(const std::string& name) const {
-  auto it = std::find(impl_->meshNames.begin(), impl_->meshNames.end(), name);
-  return it == impl_->meshNames.end() ? -1 : static_cast<int>(it - impl_->meshNames.begin());
+  auto it = impl_->meshByName.find(name);
+  return it == impl_->meshByName.end() ? -1 : it->second;
 }
 
 TriangleMesh GltfFile::mesh(int index) const {
   if (index < 0 || static_cast<size_t>(index) >= impl_->model.meshes.size())
-    impl_->fail(fmt::format("mesh {} is not in the file", index));
+    impl_->fail("/meshes", fmt::format("mesh {} is not in the file", index));
   TriangleMesh m;
-  impl_->appendMesh(index, Mat4d(), m);
+  impl_->appendMesh(index, Mat4d(), -1, m);
   m.materials = impl_->materials;
   if (m.indices.empty())
-    impl_->fail(
-        fmt::format("mesh '{}' has no triangles", impl_->meshNames[static_cast<size_t>(index)]));
+    impl_->fail(fmt::format("/meshes/{}", index),
+                fmt::format("mesh {} has no triangles",
+                            jsonExcerpt(nlohmann::json(impl_->meshNames[size_t(index)]))));
   return m;
 }
 
 TriangleMesh GltfFile::flattened() const {
   TriangleMesh m;
   for (size_t k = 0; k < impl_->meshNodes.size(); ++k)
-    impl_->appendMesh(impl_->meshNodes[k].mesh, impl_->meshNodeWorld[k], m);
+    impl_->appendMesh(impl_->meshNodes[k].mesh, impl_->meshNodeWorld[k], impl_->meshNodes[k].node,
+                      m);
   m.materials = impl_->materials;
-  if (m.indices.empty()) impl_->fail("its scene shows no triangles");
+  if (m.indices.empty())
+    impl_->fail(impl_->defaultScene >= 0 ? fmt::format("/scenes/{}", impl_->defaultScene) : "",
+                "its scene shows no triangles");
   return m;
+}
+
+SourceLocation GltfFile::locate(const std::string& pointer) const {
+  return impl_->json->locate(pointer);
 }
 
 const std::vector<GltfMeshNode>& GltfFile::meshNodes() const {
@@ -686,14 +838,21 @@ bool GltfFile::bounds(Vec3& lo, Vec3& hi) const {
   lo = Vec3(std::numeric_limits<float>::max());
   hi = Vec3(-std::numeric_limits<float>::max());
   for (const GltfMeshNode& n : d.meshNodes)
-    for (const tinygltf::Primitive& p : d.model.meshes[static_cast<size_t>(n.mesh)].primitives) {
+    for (size_t k = 0; k < d.model.meshes[static_cast<size_t>(n.mesh)].primitives.size(); ++k) {
+      const tinygltf::Primitive& p = d.model.meshes[static_cast<size_t>(n.mesh)].primitives[k];
       auto it = p.attributes.find("POSITION");
       if (it == p.attributes.end()) continue;
-      const std::vector<double> pos = d.readAccessor(it->second, {3}, "POSITION");
+      const std::vector<double> pos = d.readAccessor(
+          it->second, {3}, fmt::format("/meshes/{}/primitives/{}/attributes/POSITION", n.mesh, k),
+          "POSITION");
       for (size_t v = 0; v + 2 < pos.size(); v += 3) {
         const Vec3 w = transformPoint(
             n.objectToWorld, Vec3(static_cast<float>(pos[v]), static_cast<float>(pos[v + 1]),
                                   static_cast<float>(pos[v + 2])));
+        if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
+          d.fail(fmt::format("/nodes/{}", n.node),
+                 fmt::format("mesh {} primitive {}: vertex {} is not finite in world space", n.mesh,
+                             k, v / 3));
         lo = Vec3(std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z));
         hi = Vec3(std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z));
         any = true;

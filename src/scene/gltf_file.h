@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/error.h"
 #include "core/math.h"
 #include "scene/geometry.h"
 
@@ -18,9 +19,10 @@ struct GltfCamera {
   std::string name;
   Mat4 cameraToWorld;  // row-vector convention, scale removed; looks down -Z with +Y up
   bool orthographic = false;
-  float yfovDegrees = 40.f;  // perspective
-  float aspectRatio = 0.f;   // width / height; 0 = not given
-  float orthoHeight = 2.f;   // orthographic: twice ymag
+  float yfovDegrees = 40.f;    // perspective
+  float aspectRatio = 0.f;     // width / height; 0 = not given
+  float orthoHeight = 2.f;     // orthographic: twice ymag
+  int node = -1, camera = -1;  // the node and the camera, as indices into the file's arrays
 };
 
 struct GltfLight {
@@ -31,12 +33,14 @@ struct GltfLight {
   float innerConeDegrees = 0.f, outerConeDegrees = 45.f;  // spot, from the axis
   Vec3 position{0.f};
   Vec3 direction{0.f, 0.f, -1.f};  // where it shines: the node's -Z
+  int node = -1, light = -1;       // the node and the KHR_lights_punctual light, as indices
 };
 
 // A node of the default scene that shows a mesh.
 struct GltfMeshNode {
   std::string name;  // the node's name, made unique among the mesh nodes
   int mesh = -1;
+  int node = -1;  // the node's index in the file
   Mat4 objectToWorld;
 };
 
@@ -44,8 +48,9 @@ class GltfFile {
  public:
   // Reads `path` (.gltf or .glb, by its content) and its external buffers. The file and each
   // buffer must be regular files within the obj_file limit (core/limits.h). Throws InputError
-  // naming the file and what is wrong (an index outside the file, a byte range past its
-  // buffer, a node cycle, an unsupported accessor).
+  // naming the file, the glTF pointer of the value (`/nodes/12/scale/0`) with its line:column
+  // in a .gltf, and what is wrong (a value of the wrong type, an index outside the file, a
+  // byte range past its buffer, a node cycle, an unsupported accessor, a version not 2.x).
   explicit GltfFile(const std::string& path);
   ~GltfFile();
   GltfFile(const GltfFile&) = delete;
@@ -69,6 +74,8 @@ class GltfFile {
   const std::vector<GltfLight>& lights() const;
   // The world-space bounds of the mesh nodes; false when they show no vertex.
   bool bounds(Vec3& lo, Vec3& hi) const;
+  // Where the glTF pointer `pointer` is in the file (line:column in a .gltf).
+  SourceLocation locate(const std::string& pointer) const;
 
  private:
   struct Impl;  // the tinygltf model and the traversed scene

@@ -4,10 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <regex>
 
 #include "core/error.h"
+#include "scene/gltf_json.h"
 #include "scene/gltf_scene.h"
 #include "support/gltf_builder.h"
 #include "support/temp_dir.h"
@@ -217,54 +221,66 @@ std::string errorOf(Edit edit) {
 TEST(GltfFile, RefusesHostileFilesNamingWhatIsWrong) {
   using B = test::GltfBuilder;
   using D = test::TempDir;
-  EXPECT_NE(errorOf([](B& b, D&) {
-              b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99;
-            }).find("accessor 99 is not in the file"),
+  EXPECT_NE(
+      errorOf([](B& b, D&) { b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99; })
+          .find("at /meshes/0/primitives/0/attributes/POSITION: invalid glTF: index 99 is not "
+                "in `accessors`, which has 5 items"),
+      std::string::npos);
+  EXPECT_NE(errorOf([](B& b, D&) { b.doc["bufferViews"][0]["byteLength"] = 1u << 30; })
+                .find("at /bufferViews/0/byteLength: invalid glTF: mesh 0 primitive 0 POSITION "
+                      "(accessor 0): buffer view 0 runs past the end of buffer 0"),
             std::string::npos);
-  EXPECT_NE(errorOf([](B& b, D&) {
-              b.doc["bufferViews"][0]["byteLength"] = 1u << 30;
-            }).find("runs past the end of buffer 0"),
-            std::string::npos);
-  EXPECT_NE(errorOf([](B& b, D&) {
-              b.doc["accessors"][0]["count"] = 1000000;
-            }).find("1000000 elements run past the end of buffer view 0"),
+  EXPECT_NE(errorOf([](B& b, D&) { b.doc["accessors"][0]["count"] = 1000000; })
+                .find("at /accessors/0/count: invalid glTF: mesh 0 primitive 0 POSITION (accessor "
+                      "0): 1000000 elements run past the end of buffer view 0"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) { b.doc["nodes"][0]["children"] = {1}; }).find("reached twice"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) {
               b.doc["nodes"][1]["children"] = {1};
-            }).find("node 1 is reached twice"),
+            }).find("at /nodes/1/children/0: invalid glTF: node 1 is reached twice"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) {
               b.doc["nodes"][1]["children"] = {7};
-            }).find("node 7 is not in the file"),
+            }).find("at /nodes/1/children/0: invalid glTF: index 7 is not in `nodes`"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) {
               b.doc["meshes"][0]["primitives"][0]["indices"] = b.indices({0, 1, 40000});
-            }).find("index 40000 is outside its 3 vertices"),
+            })
+                .find("at /accessors/5: invalid glTF: mesh 0 primitive 0: index 40000 is outside "
+                      "its 3 vertices"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) {
               b.doc["accessors"][0]["sparse"] = {
                   {"count", 1},
                   {"indices", {{"bufferView", 0}, {"componentType", 5123}}},
                   {"values", {{"bufferView", 0}}}};
-            }).find("sparse accessors are not supported"),
+            })
+                .find("at /accessors/0/sparse: invalid glTF: mesh 0 primitive 0 POSITION (accessor "
+                      "0): sparse accessors are not supported"),
             std::string::npos);
-  EXPECT_NE(errorOf([](B& b, D&) {
-              b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-            }).find("requires extension KHR_draco_mesh_compression"),
+  EXPECT_NE(errorOf([](B& b, D&) { b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; })
+                .find("at /extensionsRequired/0: invalid glTF: it requires extension "
+                      "KHR_draco_mesh_compression"),
             std::string::npos);
-  EXPECT_NE(errorOf([](B& b, D&) {
-              b.doc["meshes"][0]["primitives"][0]["material"] = 3;
-            }).find("material 3 is not in the file"),
+  EXPECT_NE(errorOf([](B& b, D&) { b.doc["meshes"][0]["primitives"][0]["material"] = 3; })
+                .find("at /meshes/0/primitives/0/material: invalid glTF: index 3 is not in "
+                      "`materials`, which has 0 items"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) {
               b.doc["nodes"][1]["rotation"] = {0, 0, 0, 0};
-            }).find("rotation quaternion is zero"),
+            }).find("at /nodes/1/rotation: invalid glTF: its rotation quaternion is zero"),
             std::string::npos);
   EXPECT_NE(errorOf([](B& b, D&) {
               b.doc["nodes"][1]["translation"] = {1e300, 0, 0};
-            }).find("vertex 0 is not finite in world space"),
+            }).find("at /nodes/1/translation/0: invalid glTF: 1e+300 is out of float range"),
+            std::string::npos);
+  EXPECT_NE(errorOf([](B& b, D&) {
+              b.doc["nodes"][0]["scale"] = {3e38, 3e38, 3e38};
+              b.doc["nodes"][1]["translation"] = {3e38, 3e38, 3e38};
+            })
+                .find("at /nodes/0: invalid glTF: mesh 0 primitive 0: vertex 2 is not finite in "
+                      "world space"),
             std::string::npos);
   // A buffer that is a device is never read (it would never end).
   const std::string device = errorOf([](B&, D& dir) {
@@ -279,6 +295,258 @@ TEST(GltfFile, RefusesHostileFilesNamingWhatIsWrong) {
   std::ofstream(dir.file("junk.glb")) << "glTF\x02\x00\x00\x00 truncated";
   EXPECT_THROW(GltfFile(dir.file("junk.glb")), InputError);
   EXPECT_THROW(GltfFile(dir.file("missing.gltf")), InputError);
+}
+
+// The error `edit` makes, with the file's name and line:column removed ("bad.gltf:12:5: at
+// /x: ..." becomes "at /x: ..."), and whether a line:column was there.
+std::string locatedErrorOf(const std::function<void(test::GltfBuilder&)>& edit,
+                           bool* located = nullptr) {
+  const std::string e = errorOf([&](test::GltfBuilder& b, test::TempDir&) { edit(b); });
+  const std::smatch m = [&] {
+    std::smatch r;
+    std::regex_search(e, r, std::regex("bad\\.gltf(:[0-9]+:[0-9]+)?: (at .*)"));
+    return r;
+  }();
+  if (m.empty()) return e;
+  if (located) *located = m[1].matched;
+  return m[2];
+}
+
+TEST(GltfFile, WronglyTypedValuesAreErrorsAtTheirGltfPointer) {
+  using B = test::GltfBuilder;
+  struct Case {
+    std::function<void(B&)> edit;
+    std::string error;
+  };
+  const std::vector<Case> cases = {
+      {[](B& b) {
+         b.doc["materials"] = {
+             {{"pbrMetallicRoughness",
+               {{"baseColorFactor", {"a", nullptr, json::object(), json::array()}}}}}};
+       },
+       "at /materials/0/pbrMetallicRoughness/baseColorFactor/0: invalid glTF: expected a number, "
+       "got \"a\""},
+      {[](B& b) {
+         b.doc["materials"] = {{{"pbrMetallicRoughness", {{"metallicFactor", "1"}}}}};
+       },
+       "at /materials/0/pbrMetallicRoughness/metallicFactor: invalid glTF: expected a number, got "
+       "\"1\""},
+      {[](B& b) {
+         b.doc["materials"] = {{{"emissiveFactor", {1, 1}}}};
+       },
+       "at /materials/0/emissiveFactor: invalid glTF: expected 3 numbers, got 2"},
+      {[](B& b) {
+         b.doc["materials"] = {{{"extensions", {{"KHR_materials_ior", {{"ior", "1.5"}}}}}}};
+       },
+       "at /materials/0/extensions/KHR_materials_ior/ior: invalid glTF: expected a number"},
+      {[](B& b) { b.doc["bufferViews"][0]["byteOffset"] = -4; },
+       "at /bufferViews/0/byteOffset: invalid glTF: -4 is negative, expected at least 0"},
+      {[](B& b) { b.doc["accessors"][1]["byteOffset"] = -4; },
+       "at /accessors/1/byteOffset: invalid glTF: -4 is negative, expected at least 0"},
+      {[](B& b) { b.doc["scene"] = 3; },
+       "at /scene: invalid glTF: index 3 is not in `scenes`, which has 1 item"},
+      {[](B& b) { b.doc["asset"]["version"] = "7.0"; },
+       "at /asset/version: invalid glTF: glTF version \"7.0\" is not 2.x"},
+      {[](B& b) { b.doc["asset"]["minVersion"] = "3.0"; },
+       "at /asset/minVersion: invalid glTF: minimum glTF version \"3.0\" is not 2.x"},
+      {[](B& b) { b.doc["asset"]["version"] = 2; },
+       "at /asset/version: invalid glTF: expected a string, got 2"},
+      {[](B& b) {
+         b.doc["nodes"][0]["scale"] = {"x", 1, 1};
+       },
+       "at /nodes/0/scale/0: invalid glTF: expected a number, got \"x\""},
+      {[](B& b) { b.doc["nodes"][1]["matrix"] = std::vector<double>(15, 0.0); },
+       "at /nodes/1/matrix: invalid glTF: expected 16 numbers, got 15"},
+      {[](B& b) { b.doc["nodes"][1]["children"] = {"0"}; },
+       "at /nodes/1/children/0: invalid glTF: expected an index, got \"0\""},
+      {[](B& b) { b.doc["nodes"][0]["mesh"] = 0.5; },
+       "at /nodes/0/mesh: invalid glTF: expected an index, got 0.5"},
+      {[](B& b) { b.doc["meshes"][0]["primitives"][0]["indices"] = -1; },
+       "at /meshes/0/primitives/0/indices: invalid glTF: index -1 is not in `accessors`"},
+      {[](B& b) {
+         b.doc["cameras"] = {
+             {{"type", "perspective"},
+              {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"aspectRatio", "wide"}}}}};
+       },
+       "at /cameras/0/perspective/aspectRatio: invalid glTF: expected a number, got \"wide\""},
+      {[](B& b) {
+         b.doc["cameras"] = {
+             {{"type", "perspective"},
+              {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"aspectRatio", -2}}}}};
+       },
+       "at /cameras/0/perspective/aspectRatio: invalid glTF: the aspect ratio -2 is not > 0"},
+      {[](B& b) {
+         b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
+             {{"type", "point"}, {"color", {1, "x", 1}}}};
+       },
+       "at /extensions/KHR_lights_punctual/lights/0/color/1: invalid glTF: expected a number"},
+      {[](B& b) {
+         b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}};
+         b.doc["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = "0";
+       },
+       "at /nodes/1/extensions/KHR_lights_punctual/light: invalid glTF: expected an integer"},
+  };
+  for (const Case& c : cases) {
+    bool located = false;
+    const std::string e = locatedErrorOf(c.edit, &located);
+    EXPECT_EQ(e.rfind(c.error, 0), 0u) << e;
+    EXPECT_TRUE(located) << e;  // with the line:column of the .gltf
+  }
+}
+
+TEST(GltfFile, SingularTransformsAreErrorsAtTheValueThatMakesThem) {
+  // The mesh node's own scale, a parent's scale above a camera, a matrix of determinant 0.
+  EXPECT_EQ(locatedErrorOf([](test::GltfBuilder& b) {
+              b.doc["nodes"][0]["scale"] = {2, 0, 2};
+            }),
+            "at /nodes/0/scale/1: invalid glTF: the transform is singular (a zero scale?), so the "
+            "mesh of node 0 cannot be placed");
+  EXPECT_EQ(locatedErrorOf([](test::GltfBuilder& b) {
+              b.doc["cameras"] = {
+                  {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
+              b.doc["nodes"][1]["scale"] = {0, 1, 1};
+              b.doc["nodes"][1]["children"] = {0, 2};
+              b.doc["nodes"][0].erase("mesh");
+              b.node({{"camera", 0}});
+            }),
+            "at /nodes/1/scale/0: invalid glTF: the transform is singular (a zero scale?), so the "
+            "camera of node 2 cannot be placed");
+  EXPECT_EQ(locatedErrorOf([](test::GltfBuilder& b) {
+              b.doc["nodes"][0] = {{"mesh", 0}, {"matrix", std::vector<double>(16, 0.0)}};
+              b.doc["nodes"][0]["matrix"][15] = 1.0;
+            }),
+            "at /nodes/0/matrix: invalid glTF: the transform is singular (a zero scale?), so the "
+            "mesh of node 0 cannot be placed");
+}
+
+TEST(GltfFile, OneLineFilesAreLocatedByColumn) {
+  test::TempDir dir("pf-gltf-");
+  test::GltfBuilder b = hierarchy();
+  b.doc["nodes"][0]["scale"] = {0, 1, 1};
+  const std::string path = b.writeGltf(dir.path().string(), "one");
+  {  // the builder writes indented JSON; make it one line
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream(path));
+    std::ofstream(path) << doc.dump();
+  }
+  try {
+    GltfFile file(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().jsonPath, "/nodes/0/scale/0");
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_GT(e.where().column, 100);  // the node's scale, far into the line
+  }
+}
+
+TEST(GltfFile, GlbContainerVersionAndVersionsOtherThan2AreRefused) {
+  test::TempDir dir("pf-gltf-");
+  const std::string path = hierarchy().writeGlb(dir.path().string(), "v1");
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[4] = 1;  // the container version
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    GltfFile file(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path +
+                                         ": invalid glTF: GLB container version 1 (at byte 4); "
+                                         "passforge reads version 2 only");
+  }
+}
+
+TEST(GltfFile, QuotedDataInMessagesIsCut) {
+  // A 5 MiB data URI whose byteLength disagrees: our check names the value, quotes nothing.
+  test::GltfBuilder b = hierarchy();
+  const std::string zeros = "data:application/octet-stream;base64," + std::string(5 << 20, 'A');
+  auto withUri = [&](size_t byteLength, const std::string& uri) {
+    test::TempDir dir("pf-gltf-");
+    nlohmann::json doc = b.doc;
+    doc["buffers"] = {{{"byteLength", byteLength}, {"uri", uri}}};
+    std::ofstream(dir.file("u.gltf")) << doc.dump(1);
+    try {
+      GltfFile file(dir.file("u.gltf"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string length = withUri(100, zeros);
+  EXPECT_NE(length.find("at /buffers/0/byteLength: invalid glTF: byteLength 100 differs from the "
+                        "3932160 bytes of the buffer's data URI"),
+            std::string::npos)
+      << length.substr(0, 300);
+  EXPECT_LT(length.size(), 300u);
+  const std::string text =
+      withUri(3932160, "data:application/octet-stream;base64," + std::string(5 << 20, '!'));
+  EXPECT_NE(text.find("at /buffers/0/uri: invalid glTF: the data URI is not base64: byte 37 of "
+                      "it is \"!\""),
+            std::string::npos)
+      << text.substr(0, 300);
+  // tinygltf's own messages quote the URI whole (a buffer file that is not there): cut.
+  const std::string missing = withUri(16, std::string(5 << 20, 'x') + ".bin");
+  EXPECT_NE(missing.find("invalid glTF: "), std::string::npos);
+  EXPECT_NE(missing.find("bytes more)"), std::string::npos) << missing.substr(0, 300);
+  EXPECT_LT(missing.size(), 2000u);
+  EXPECT_EQ(cutMessage(std::string(1000, 'x'), 10), "xxxxxxxxxx... (990 bytes more)");
+  EXPECT_EQ(cutMessage("\xC3\xA9\xC3\xA9", 3),
+            "\xC3\xA9... (2 bytes more)");  // not in a code point
+}
+
+TEST(GltfFile, AnAbsurdAspectRatioMakesASmallFrameAndAWarning) {
+  test::TempDir dir("pf-gltf-");
+  test::GltfBuilder b = hierarchy();
+  b.doc["cameras"] = {{{"type", "perspective"},
+                       {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"aspectRatio", 1e-9}}}}};
+  b.node({{"camera", 0}});
+  b.doc["scenes"][0]["nodes"].push_back(2);
+  GltfFile file(b.writeGltf(dir.path().string(), "a"));
+  std::vector<std::string> warnings;
+  const json scene = gltfSceneDocument(file, "a.gltf", nullptr, &warnings);
+  EXPECT_EQ(scene["options"]["width"], 1);  // was 640 x 16384 (12 s and 1.6 GB to render)
+  EXPECT_EQ(scene["options"]["height"], 640);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("a.gltf:"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find(": at /cameras/0/perspective/aspectRatio: the camera's aspect ratio "
+                             "1e-09 is outside [1/64, 64]; the frame is 1 x 640 pixels"),
+            std::string::npos)
+      << warnings[0];
+  // A portrait frame keeps 640 on its longer side too; no warning within [1/64, 64].
+  b.doc["cameras"][0]["perspective"]["aspectRatio"] = 0.5;
+  GltfFile portrait(b.writeGltf(dir.path().string(), "p"));
+  warnings.clear();
+  const json p = gltfSceneDocument(portrait, "p.gltf", nullptr, &warnings);
+  EXPECT_EQ(p["options"]["width"], 320);
+  EXPECT_EQ(p["options"]["height"], 640);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(GltfFile, DuplicateNamesAreMadeUniqueInLinearTime) {
+  // 40 000 nodes called "cube" (and one "cube.3" first): probing "cube.2", "cube.3", ... from
+  // 2 for each was quadratic, over 30 s for 20 000.
+  test::TempDir dir("pf-gltf-");
+  test::GltfBuilder b = hierarchy();
+  b.doc["nodes"] = json::array();
+  b.doc["nodes"].push_back({{"name", "cube.3"}, {"mesh", 0}});
+  for (int i = 0; i < 40000; ++i) b.doc["nodes"].push_back({{"name", "cube"}, {"mesh", 0}});
+  std::vector<int> roots(40001);
+  for (int i = 0; i < 40001; ++i) roots[static_cast<size_t>(i)] = i;
+  b.scene(roots);
+  const auto start = std::chrono::steady_clock::now();
+  GltfFile file(b.writeGltf(dir.path().string(), "dup"));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::vector<GltfMeshNode>& nodes = file.meshNodes();
+  ASSERT_EQ(nodes.size(), 40001u);
+  EXPECT_EQ(nodes[0].name, "cube.3");
+  EXPECT_EQ(nodes[1].name, "cube");
+  EXPECT_EQ(nodes[2].name, "cube.2");
+  EXPECT_EQ(nodes[3].name, "cube.4");  // "cube.3" is taken
+  EXPECT_EQ(nodes[40000].name, "cube.40001");
+  EXPECT_LT(seconds, 30.0);  // generous: about 0.3 s here
 }
 
 TEST(GltfFile, TellsGltfPathsByExtension) {

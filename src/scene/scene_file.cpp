@@ -30,6 +30,19 @@ std::string frameText(double frame) {
              : fmt::format("{:g}", frame);
 }
 
+// An error in the scene document made of a glTF file, moved to the glTF value it was made
+// of (its pointer and line:column in the user's file); an override's error stays as it is.
+InputError inGltfFile(const InputError& e, const GltfFile& gltf, const GltfSceneOrigins& origins) {
+  const SourceLocation& where = e.where();
+  if (where.file != gltf.path() || where.jsonPath.empty()) return e;
+  std::string pointer;
+  const SourceLocation located = origins.find(where.jsonPath, pointer)
+                                     ? gltf.locate(pointer)
+                                     : SourceLocation{gltf.path(), "", 0, 0};
+  return InputError(
+      located, fmt::format("{} (the scene made of the file: {})", e.message(), where.jsonPath));
+}
+
 }  // namespace
 
 SceneFile::SceneFile(std::string text, std::string fileName, std::string directory,
@@ -56,9 +69,18 @@ SceneFile SceneFile::load(const std::string& path, const std::vector<std::string
     throw InputError(SourceLocation{path, "", 0, 0}, "no such scene file");
   if (isGltfPath(path)) {
     // A glTF scene: its document is generated, then read like a scene file beside it.
-    const std::string document = gltfSceneDocument(GltfFile(path), path).dump(1);
-    return SceneFile(document, path, fs::path(path).parent_path().string(), overrides, shaders,
+    const GltfFile gltf(path);
+    GltfSceneOrigins origins;
+    std::vector<std::string> warnings;
+    const std::string document = gltfSceneDocument(gltf, path, &origins, &warnings).dump(1);
+    try {
+      SceneFile file(document, path, fs::path(path).parent_path().string(), overrides, shaders,
                      lights);
+      file.warnings_ = std::move(warnings);
+      return file;
+    } catch (const InputError& e) {
+      throw inGltfFile(e, gltf, origins);
+    }
   }
   std::ifstream in(path, std::ios::binary);
   if (!in.is_open()) throw InputError(SourceLocation{path, "", 0, 0}, "cannot read the scene file");

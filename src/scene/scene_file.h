@@ -34,6 +34,9 @@ class SceneFile {
   // The scene at `frame` (any real frame: motion blur evaluates between frames). Values
   // out of range there throw InputError naming the frame.
   SceneDesc at(double frame) const;
+  // What reading the file found doubtful but accepted (a glTF camera's absurd aspect ratio),
+  // each located in the file: for the command to print.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   SceneDesc parse(double frame) const;
@@ -45,6 +48,7 @@ class SceneFile {
   SceneAnimation animation_;
   OptionsDesc options_;
   SceneDesc still_;  // parsed once: a still scene is never parsed again
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace pf
