@@ -229,7 +229,9 @@ class ObjectMaker {
 // the module's users never do either.
 py::object& helpers() {
   static py::object* module = [] {
-    new py::scoped_interpreter();  // never finalized (see above)
+    static py::scoped_interpreter* interpreter = new py::scoped_interpreter();  // never finalized
+    (void)interpreter;
+    pf::python::prepareConversions();
     py::object m = py::module_::import("types").attr("ModuleType")("fuzz_helpers");
     py::exec(kHelpers, m.attr("__dict__"));
     return new py::object(m);

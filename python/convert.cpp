@@ -76,13 +76,23 @@ std::string exceptionText(const py::error_already_set& e) {
   return std::string(utf8, size_t(size));
 }
 
-// json.dumps of any value for the library's parsers; numpy values through .tolist().
-std::string jsonText(py::handle value, const std::string& name, bool indent) {
-  // numpy scalars and arrays are not JSON-serializable as such: their .tolist() is.
-  py::cpp_function plain([](py::handle o) -> py::object {
+// numpy scalars and arrays are not JSON-serializable as such: their .tolist() is.
+py::cpp_function makeJsonDefault() {
+  return py::cpp_function([](py::handle o) -> py::object {
     if (isInstanceOf(o, "ndarray") || isInstanceOf(o, "generic")) return o.attr("tolist")();
     throw py::type_error(std::string("a ") + typeName(o) + " is not JSON-serializable");
   });
+}
+
+// json.dumps's `default` hook, made once by prepareConversions() and kept for the process: one
+// made per call ended up in reference cycles (a failed dump's traceback holds the frames that
+// hold it) until the next garbage collection, and its C++ record with it.
+PyObject* gJsonDefault = nullptr;
+
+// json.dumps of any value for the library's parsers; numpy values through .tolist().
+std::string jsonText(py::handle value, const std::string& name, bool indent) {
+  const py::object plain = gJsonDefault ? py::reinterpret_borrow<py::object>(gJsonDefault)
+                                        : py::object(makeJsonDefault());
   try {
     py::object dumps = py::module_::import("json").attr("dumps");
     py::object text = indent
@@ -100,6 +110,10 @@ std::string jsonText(py::handle value, const std::string& name, bool indent) {
 }
 
 }  // namespace
+
+void prepareConversions() {
+  if (!gJsonDefault) gJsonDefault = makeJsonDefault().release().ptr();  // never freed
+}
 
 std::string shownValue(py::handle value) {
   std::string text;

@@ -17,6 +17,10 @@ namespace pf::python {
 
 namespace py = pybind11;
 
+// Once, when the module is imported (or the interpreter embedded): makes what the
+// conversions keep for the process (json.dumps's hook for numpy values).
+void prepareConversions();
+
 // A value as it is shown in messages: a bounded repr (reprlib: at most 40 characters of a
 // string, 4 items of a container, 3 levels) and its type, e.g. "(1.5, 2.5) (tuple)". Never
 // raises, in bounded time whatever the value (a 10**100000 int, a 100000-deep list).

@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 
 #include "python/bindings.h"
+#include "python/convert.h"
 
 namespace {
 
@@ -24,6 +25,7 @@ PYBIND11_MODULE(passforge, m) {
       "passforge: multi-pass renderer, compositor and pass-wise diff for multilayer OpenEXR "
       "(docs/python.md)";
   importNumpy();
+  pf::python::prepareConversions();
   m.attr("__version__") = PASSFORGE_VERSION;
   pf::python::bindErrors(m);
   pf::python::bindRender(m);

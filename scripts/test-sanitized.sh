@@ -51,6 +51,11 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
 if [ "$mode" = corpus ]; then
   targets=(fuzz_scene fuzz_obj fuzz_gltf fuzz_recipe fuzz_thresholds fuzz_exr)
+  # fuzz_python embeds the interpreter (an instrumented executable, unlike the module): built
+  # and replayed when pybind11, python3-dev and numpy are installed (fuzz/CMakeLists.txt).
+  if cmake --build "$dir" --target help | grep -q '^\.\.\. fuzz_python$'; then
+    targets+=(fuzz_python)
+  fi
   cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
   ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 1500 -L fuzz-replay
 else
