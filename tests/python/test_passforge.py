@@ -396,6 +396,16 @@ class ArgumentTest(unittest.TestCase):
         self.assertEqual(result["dataWindow"], {"x": 0, "y": 0, "width": 4, "height": 3})
         self.assertEqual(passforge.read(os.fsencode(self.exr))["file"], self.exr)
 
+    def test_a_file_name_that_is_not_utf8_round_trips_in_the_error(self):
+        exr = os.fsencode(str(OUT)) + b"/caf\xe9.exr"  # Latin-1: not UTF-8
+        with self.assertRaises(passforge.InputError) as caught:  # was a UnicodeDecodeError
+            passforge.read(exr)
+        self.assertIn("caf\ufffd.exr", str(caught.exception))
+        scene = os.fsencode(str(OUT)) + b"/caf\xe9.json"
+        with self.assertRaises(passforge.InputError) as caught:
+            passforge.render(scene)
+        self.assertEqual(caught.exception.file, os.fsdecode(scene))  # the same file again
+
     def test_a_value_shown_in_a_message_is_cut(self):
         message = self.assert_argument_error(
             lambda: passforge.render(CORNELL, threads=10**100000), "threads")
