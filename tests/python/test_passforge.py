@@ -6,6 +6,7 @@ PASSFORGE_BIN at the passforge binary.
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -452,6 +453,7 @@ print("all threads finished")
             self.assertEqual(run.stdout.strip(), "all threads finished")
 
 
+@unittest.skipUnless(shutil.which("oiiotool"), "oiiotool (openimageio-tools) makes the files")
 class ReadManyLayersTest(unittest.TestCase):
     """read() reads the layers of a part together: near-linear in the number of layers
     (it was quadratic: 23 s for 3,000 layers)."""
