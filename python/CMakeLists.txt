@@ -60,6 +60,8 @@ if(PASSFORGE_BUILD_TESTS)
   add_test(NAME python_threads_soak
     COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/python/threads_soak.py 60 8
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # RUN_SERIAL: its 8 threads take every core, which would make other tests' time bounds
+  # (python_api's many-layer read) flaky, and theirs would blur its RSS figures.
   set_tests_properties(python_threads_soak PROPERTIES
-    ENVIRONMENT "${pf_python_env}" TIMEOUT 180 LABELS python-soak)
+    ENVIRONMENT "${pf_python_env}" TIMEOUT 180 LABELS python-soak RUN_SERIAL TRUE)
 endif()

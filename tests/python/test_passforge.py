@@ -483,12 +483,13 @@ class ReadManyLayersTest(unittest.TestCase):
         seconds = time.perf_counter() - start
         self.assertEqual(len(read["passes"]), 10000)
         self.assertEqual(read["passes"]["layer9999"].shape, (4, 4, 3))
-        # One read per layer took 29 s here (0.9 s at 1,000 layers, 3.4 s at 3,000).
-        self.assertLess(seconds, 10)
+        # One read per layer took 29 s on the idle 2-core machine (0.9 s at 1,000 layers,
+        # 3.4 s at 3,000); now 2.4 s there, and up to 17 s beside 8 soaking threads.
+        self.assertLess(seconds, 20)
         names = [f"layer{i}" for i in range(9999, -1, -1)]
         start = time.perf_counter()
         only = passforge.read(path, layers=names)
-        self.assertLess(time.perf_counter() - start, 10)
+        self.assertLess(time.perf_counter() - start, 20)
         self.assertEqual(list(only["passes"]), names)
         for name in ("layer0", "layer5000", "layer9999"):
             np.testing.assert_array_equal(only["passes"][name], read["passes"][name])
