@@ -53,7 +53,8 @@ if [ "$mode" = corpus ]; then
   targets=(fuzz_scene fuzz_obj fuzz_gltf fuzz_recipe fuzz_thresholds fuzz_exr)
   # fuzz_python embeds the interpreter (an instrumented executable, unlike the module): built
   # and replayed when pybind11, python3-dev and numpy are installed (fuzz/CMakeLists.txt).
-  if cmake --build "$dir" --target help | grep -q '^\.\.\. fuzz_python$'; then
+  # (grep without -q: one that stops reading early fails the pipe under pipefail.)
+  if cmake --build "$dir" --target help | grep '^\.\.\. fuzz_python$' >/dev/null; then
     targets+=(fuzz_python)
   fi
   cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
