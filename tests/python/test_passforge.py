@@ -6,6 +6,7 @@ PASSFORGE_BIN at the passforge binary.
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -396,6 +397,16 @@ class ArgumentTest(unittest.TestCase):
         self.assertEqual(result["dataWindow"], {"x": 0, "y": 0, "width": 4, "height": 3})
         self.assertEqual(passforge.read(os.fsencode(self.exr))["file"], self.exr)
 
+    def test_a_file_name_that_is_not_utf8_round_trips_in_the_error(self):
+        exr = os.fsencode(str(OUT)) + b"/caf\xe9.exr"  # Latin-1: not UTF-8
+        with self.assertRaises(passforge.InputError) as caught:  # was a UnicodeDecodeError
+            passforge.read(exr)
+        self.assertIn("caf\ufffd.exr", str(caught.exception))
+        scene = os.fsencode(str(OUT)) + b"/caf\xe9.json"
+        with self.assertRaises(passforge.InputError) as caught:
+            passforge.render(scene)
+        self.assertEqual(caught.exception.file, os.fsdecode(scene))  # the same file again
+
     def test_a_value_shown_in_a_message_is_cut(self):
         message = self.assert_argument_error(
             lambda: passforge.render(CORNELL, threads=10**100000), "threads")
@@ -442,6 +453,7 @@ print("all threads finished")
             self.assertEqual(run.stdout.strip(), "all threads finished")
 
 
+@unittest.skipUnless(shutil.which("oiiotool"), "oiiotool (openimageio-tools) makes the files")
 class ReadManyLayersTest(unittest.TestCase):
     """read() reads the layers of a part together: near-linear in the number of layers
     (it was quadratic: 23 s for 3,000 layers)."""
@@ -471,12 +483,13 @@ class ReadManyLayersTest(unittest.TestCase):
         seconds = time.perf_counter() - start
         self.assertEqual(len(read["passes"]), 10000)
         self.assertEqual(read["passes"]["layer9999"].shape, (4, 4, 3))
-        # One read per layer took 29 s here (0.9 s at 1,000 layers, 3.4 s at 3,000).
-        self.assertLess(seconds, 10)
+        # One read per layer took 29 s on the idle 2-core machine (0.9 s at 1,000 layers,
+        # 3.4 s at 3,000); now 2.4 s there, and up to 17 s beside 8 soaking threads.
+        self.assertLess(seconds, 20)
         names = [f"layer{i}" for i in range(9999, -1, -1)]
         start = time.perf_counter()
         only = passforge.read(path, layers=names)
-        self.assertLess(time.perf_counter() - start, 10)
+        self.assertLess(time.perf_counter() - start, 20)
         self.assertEqual(list(only["passes"]), names)
         for name in ("layer0", "layer5000", "layer9999"):
             np.testing.assert_array_equal(only["passes"][name], read["passes"][name])
