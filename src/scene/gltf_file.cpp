@@ -305,6 +305,11 @@ struct GltfFile::Impl {
       image.file = (file.is_absolute() ? file : fs::path(path).parent_path() / file)
                        .lexically_normal()
                        .string();
+      std::error_code ec;
+      if (!fs::is_regular_file(image.file, ec))  // else the texture cache says it, unlocated
+        fail(fmt::format("/images/{}/uri", source),
+             fmt::format("the image file {} is not there (or not a regular file)",
+                         jsonExcerpt(nlohmann::json(image.file), 200)));
     }
     return image;
   }

@@ -385,6 +385,16 @@ TEST(GltfFile, WronglyTypedValuesAreErrorsAtTheirGltfPointer) {
          b.doc["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = "0";
        },
        "at /nodes/1/extensions/KHR_lights_punctual/light: invalid glTF: expected an integer"},
+      {[](B& b) {
+         b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "spot"}}};
+       },
+       "at /extensions/KHR_lights_punctual/lights/0: invalid glTF: a spot light needs `spot`"},
+      {[](B& b) {  // was refused later by the texture cache, naming no value of the file
+         b.doc["images"] = {{{"uri", "missing.png"}}};
+         b.doc["textures"] = {{{"source", 0}}};
+         b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+       },
+       "at /images/0/uri: invalid glTF: the image file \""},
   };
   for (const Case& c : cases) {
     bool located = false;

@@ -339,6 +339,8 @@ class FieldCheck {
     numbersAt(l, p, "color", 3);
     numberAt(l, p, "intensity");
     numberAt(l, p, "range");
+    if (const json* type = member(l, "type"); *type == "spot" && !member(l, "spot"))
+      g_.fail(p, "a spot light needs `spot`, its cone angles");
     if (const json* s = objectAt(l, p, "spot", "the spot cone"))
       for (const char* key : {"innerConeAngle", "outerConeAngle"}) numberAt(*s, at(p, "spot"), key);
   }
