@@ -137,9 +137,11 @@ class FieldCheck {
     // An unsigned value past INT64_MAX is past any range here.
     const bool over = v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX);
     const int64_t i = over ? INT64_MAX : v.get<int64_t>();
-    if (i < min || i > max)
-      g_.fail(p, max == INT64_MAX ? fmt::format("{} is negative, expected at least {}", i, min)
-                                  : fmt::format("{} is not between {} and {}", i, min, max));
+    if (i >= min && i <= max) return;
+    if (max != INT64_MAX)
+      g_.fail(p, fmt::format("{} is not between {} and {}", jsonExcerpt(v), min, max));
+    g_.fail(p, fmt::format("{} is {}, expected at least {}", jsonExcerpt(v),
+                           i < 0 ? "negative" : "too small", min));
   }
   void unsignedAt(const json& o, const std::string& p, const char* key, bool required = false,
                   int64_t min = 0) const {
