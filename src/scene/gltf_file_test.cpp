@@ -395,6 +395,10 @@ TEST(GltfFile, WronglyTypedValuesAreErrorsAtTheirGltfPointer) {
          b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
        },
        "at /images/0/uri: invalid glTF: the image file \""},
+      {[](B& b) {
+         b.doc["images"] = {{{"mimeType", "image/png"}}};
+       },
+       "at /images/0: invalid glTF: an image needs a `uri` or a `bufferView`"},
   };
   for (const Case& c : cases) {
     bool located = false;
@@ -465,6 +469,19 @@ TEST(GltfFile, GlbContainerVersionAndVersionsOtherThan2AreRefused) {
     EXPECT_EQ(std::string(e.what()), path +
                                          ": invalid glTF: GLB container version 1 (at byte 4); "
                                          "passforge reads version 2 only");
+  }
+}
+
+TEST(GltfFile, TextThatIsNotJsonIsLocatedLikeASceneFile) {
+  test::TempDir dir("pf-gltf-");
+  std::ofstream(dir.file("s.gltf")) << "{\"asset\": {\"version\": \"2.0\"},\n \"nodes\": [1, 2,,]}";
+  try {
+    GltfFile file(dir.file("s.gltf"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 17);
+    EXPECT_EQ(e.message().rfind("invalid glTF: invalid JSON: syntax error", 0), 0u) << e.what();
   }
 }
 

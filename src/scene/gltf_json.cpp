@@ -53,6 +53,8 @@ class FieldCheck {
     each("textures",
          [&](const json& t, const std::string& p) { indexAt(t, p, "source", "images"); });
     each("images", [&](const json& i, const std::string& p) {
+      if (!member(i, "uri") && !member(i, "bufferView"))
+        g_.fail(p, "an image needs a `uri` or a `bufferView`");
       stringAt(i, p, "uri");
       stringAt(i, p, "mimeType");
       indexAt(i, p, "bufferView", "bufferViews");
@@ -413,7 +415,13 @@ void GltfJson::checkFields() const {
   // Parsed here and dropped after: the model tinygltf makes is what the reader keeps.
   const std::string_view t = text();
   const json root = json::parse(t.begin(), t.end(), nullptr, false);
-  if (!root.is_discarded()) FieldCheck(*this, root).all();
+  if (!root.is_discarded()) {
+    FieldCheck(*this, root).all();
+    return;
+  }
+  // Not JSON: JsonSource says where (line:column), and why, as for a scene file; what it
+  // accepts (comments) is left to tinygltf to refuse.
+  if (!binary_) JsonSource(std::string(t), path_, "invalid glTF: invalid JSON: ");
 }
 
 }  // namespace pf
