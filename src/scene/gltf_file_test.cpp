@@ -485,6 +485,37 @@ TEST(GltfFile, TextThatIsNotJsonIsLocatedLikeASceneFile) {
   }
 }
 
+TEST(GltfFile, NestingDeeperThanTheJsonLimitIsRefusedBeforeTinygltf) {
+  // 100 000 nested arrays in `extras`: tinygltf's recursive conversion overflowed the stack.
+  test::TempDir dir("pf-gltf-");
+  test::GltfBuilder b = hierarchy();
+  b.doc["extras"] = "@";
+  std::string text = b.doc.dump();
+  text.replace(text.find("\"@\""), 3, std::string(100000, '[') + std::string(100000, ']'));
+  std::ofstream(dir.file("deep.gltf")) << text;
+  try {
+    GltfFile file(dir.file("deep.gltf"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(static_cast<size_t>(e.where().column),
+              text.find('[', text.find("extras")) + 256);  // the 256th '[' opens level 257
+    EXPECT_EQ(e.message(), "invalid glTF: nesting deeper than 256 levels of arrays and objects");
+  }
+  // In a .glb, by its byte offset.
+  b.doc["extras"] = json::array();
+  json* deep = &b.doc["extras"];
+  for (int i = 0; i < 300; ++i) deep = &(*deep)[0];
+  try {
+    GltfFile file(b.writeGlb(dir.path().string(), "deep"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("nesting deeper than 256 levels of arrays and objects (at byte "),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GltfFile, QuotedDataInMessagesIsCut) {
   // A 5 MiB data URI whose byteLength disagrees: our check names the value, quotes nothing.
   test::GltfBuilder b = hierarchy();

@@ -390,6 +390,15 @@ GltfJson::GltfJson(std::string path, std::string fileBytes)
   } else {
     textSize_ = bytes.size();
   }
+  // tinygltf converts JSON values recursively: 100 000 nested arrays in `extras` overflowed
+  // the stack (SIGSEGV). The limit of every JSON reader here applies (kMaxJsonDepth).
+  if (const size_t deep = findTooDeepNesting(text()); deep != SIZE_MAX) {
+    if (!binary_) JsonSource(std::string(text()), path_, "invalid glTF: ");  // throws, located
+    throw InputError(SourceLocation{path_, "", 0, 0},
+                     fmt::format("invalid glTF: nesting deeper than {} levels of arrays and "
+                                 "objects (at byte {} of the file)",
+                                 kMaxJsonDepth, textStart_ + deep));
+  }
 }
 
 GltfJson::~GltfJson() = default;

@@ -5,7 +5,7 @@ target_link_libraries(bad_input_corpus PRIVATE pf_commands)
 pf_sanitized_test_options(bad_input_corpus)
 target_include_directories(bad_input_corpus PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(bad_input_corpus PRIVATE PASSFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(kind exr exr-diff obj scene recipe thresholds)
+foreach(kind exr exr-diff obj scene recipe thresholds gltf)
   add_test(NAME bad_input_${kind} COMMAND bad_input_corpus ${kind}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(bad_input_${kind} PROPERTIES LABELS bad-input TIMEOUT 1200)

@@ -429,8 +429,29 @@ Setup makeKind(const std::string& name, int count, std::mt19937& rng) {
               return textMutations(n, b, rng, c, true, n == first);
             });
     s.prepare = [render](const fs::path& dir) { fs::copy_file(render, dir / "in.exr"); };
+  } else if (name == "gltf") {
+    // A glTF file as the whole scene: the field checks, GLB-less text, deep nesting.
+    k.inputName = "case.gltf";
+    k.outputName = "out.exr";
+    k.args = [](const fs::path& in, const fs::path& out) {
+      return std::vector<std::string>{
+          "render",       in.string(), "-o",        out.string(), "--preview", "none", "-q",
+          "--resolution", "8x6",       "--samples", "1",          "--threads", "1"};
+    };
+    k.valid = isExr;
+    perSeed(seedsOf(corpus / "gltf", "seed-.*\\.gltf"),
+            [&](const std::string& n, const std::string& b, int c) {
+              return textMutations(n, b, rng, c, true, n == first);
+            });
+    // Deep nesting inside the document, where tinygltf converts it recursively (it
+    // overflowed the stack): 100 000 arrays as the root's `extras`.
+    const std::string seed = readFile(corpus / "gltf" / "seed-triangle.gltf");
+    s.cases.push_back({"seed-triangle.gltf: extras nested 100000 deep",
+                       "{\"extras\": " + std::string(100000, '[') + std::string(100000, ']') + "," +
+                           seed.substr(seed.find('{') + 1)});
   } else {
-    std::fprintf(stderr, "unknown kind '%s' (exr, exr-diff, obj, scene, recipe, thresholds)\n",
+    std::fprintf(stderr,
+                 "unknown kind '%s' (exr, exr-diff, obj, scene, recipe, thresholds, gltf)\n",
                  name.c_str());
     std::exit(2);
   }
@@ -442,7 +463,7 @@ Setup makeKind(const std::string& name, int count, std::mt19937& rng) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
-                 "usage: %s KIND [COUNT] (kinds: exr exr-diff obj scene recipe thresholds)\n",
+                 "usage: %s KIND [COUNT] (kinds: exr exr-diff obj scene recipe thresholds gltf)\n",
                  argv[0]);
     return 2;
   }
