@@ -385,6 +385,20 @@ TEST(GltfFile, WronglyTypedValuesAreErrorsAtTheirGltfPointer) {
          b.doc["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = "0";
        },
        "at /nodes/1/extensions/KHR_lights_punctual/light: invalid glTF: expected an integer"},
+      {[](B& b) {
+         b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "spot"}}};
+       },
+       "at /extensions/KHR_lights_punctual/lights/0: invalid glTF: a spot light needs `spot`"},
+      {[](B& b) {  // was refused later by the texture cache, naming no value of the file
+         b.doc["images"] = {{{"uri", "missing.png"}}};
+         b.doc["textures"] = {{{"source", 0}}};
+         b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+       },
+       "at /images/0/uri: invalid glTF: the image file \""},
+      {[](B& b) {
+         b.doc["images"] = {{{"mimeType", "image/png"}}};
+       },
+       "at /images/0: invalid glTF: an image needs a `uri` or a `bufferView`"},
   };
   for (const Case& c : cases) {
     bool located = false;
@@ -455,6 +469,50 @@ TEST(GltfFile, GlbContainerVersionAndVersionsOtherThan2AreRefused) {
     EXPECT_EQ(std::string(e.what()), path +
                                          ": invalid glTF: GLB container version 1 (at byte 4); "
                                          "passforge reads version 2 only");
+  }
+}
+
+TEST(GltfFile, TextThatIsNotJsonIsLocatedLikeASceneFile) {
+  test::TempDir dir("pf-gltf-");
+  std::ofstream(dir.file("s.gltf")) << "{\"asset\": {\"version\": \"2.0\"},\n \"nodes\": [1, 2,,]}";
+  try {
+    GltfFile file(dir.file("s.gltf"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 17);
+    EXPECT_EQ(e.message().rfind("invalid glTF: invalid JSON: syntax error", 0), 0u) << e.what();
+  }
+}
+
+TEST(GltfFile, NestingDeeperThanTheJsonLimitIsRefusedBeforeTinygltf) {
+  // 100 000 nested arrays in `extras`: tinygltf's recursive conversion overflowed the stack.
+  test::TempDir dir("pf-gltf-");
+  test::GltfBuilder b = hierarchy();
+  b.doc["extras"] = "@";
+  std::string text = b.doc.dump();
+  text.replace(text.find("\"@\""), 3, std::string(100000, '[') + std::string(100000, ']'));
+  std::ofstream(dir.file("deep.gltf")) << text;
+  try {
+    GltfFile file(dir.file("deep.gltf"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(static_cast<size_t>(e.where().column),
+              text.find('[', text.find("extras")) + 256);  // the 256th '[' opens level 257
+    EXPECT_EQ(e.message(), "invalid glTF: nesting deeper than 256 levels of arrays and objects");
+  }
+  // In a .glb, by its byte offset.
+  b.doc["extras"] = json::array();
+  json* deep = &b.doc["extras"];
+  for (int i = 0; i < 300; ++i) deep = &(*deep)[0];
+  try {
+    GltfFile file(b.writeGlb(dir.path().string(), "deep"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("nesting deeper than 256 levels of arrays and objects (at byte "),
+              std::string::npos)
+        << e.what();
   }
 }
 

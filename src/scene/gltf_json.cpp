@@ -53,6 +53,8 @@ class FieldCheck {
     each("textures",
          [&](const json& t, const std::string& p) { indexAt(t, p, "source", "images"); });
     each("images", [&](const json& i, const std::string& p) {
+      if (!member(i, "uri") && !member(i, "bufferView"))
+        g_.fail(p, "an image needs a `uri` or a `bufferView`");
       stringAt(i, p, "uri");
       stringAt(i, p, "mimeType");
       indexAt(i, p, "bufferView", "bufferViews");
@@ -137,9 +139,11 @@ class FieldCheck {
     // An unsigned value past INT64_MAX is past any range here.
     const bool over = v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX);
     const int64_t i = over ? INT64_MAX : v.get<int64_t>();
-    if (i < min || i > max)
-      g_.fail(p, max == INT64_MAX ? fmt::format("{} is negative, expected at least {}", i, min)
-                                  : fmt::format("{} is not between {} and {}", i, min, max));
+    if (i >= min && i <= max) return;
+    if (max != INT64_MAX)
+      g_.fail(p, fmt::format("{} is not between {} and {}", jsonExcerpt(v), min, max));
+    g_.fail(p, fmt::format("{} is {}, expected at least {}", jsonExcerpt(v),
+                           i < 0 ? "negative" : "too small", min));
   }
   void unsignedAt(const json& o, const std::string& p, const char* key, bool required = false,
                   int64_t min = 0) const {
@@ -339,6 +343,8 @@ class FieldCheck {
     numbersAt(l, p, "color", 3);
     numberAt(l, p, "intensity");
     numberAt(l, p, "range");
+    if (const json* type = member(l, "type"); *type == "spot" && !member(l, "spot"))
+      g_.fail(p, "a spot light needs `spot`, its cone angles");
     if (const json* s = objectAt(l, p, "spot", "the spot cone"))
       for (const char* key : {"innerConeAngle", "outerConeAngle"}) numberAt(*s, at(p, "spot"), key);
   }
@@ -384,6 +390,15 @@ GltfJson::GltfJson(std::string path, std::string fileBytes)
   } else {
     textSize_ = bytes.size();
   }
+  // tinygltf converts JSON values recursively: 100 000 nested arrays in `extras` overflowed
+  // the stack (SIGSEGV). The limit of every JSON reader here applies (kMaxJsonDepth).
+  if (const size_t deep = findTooDeepNesting(text()); deep != SIZE_MAX) {
+    if (!binary_) JsonSource(std::string(text()), path_, "invalid glTF: ");  // throws, located
+    throw InputError(SourceLocation{path_, "", 0, 0},
+                     fmt::format("invalid glTF: nesting deeper than {} levels of arrays and "
+                                 "objects (at byte {} of the file)",
+                                 kMaxJsonDepth, textStart_ + deep));
+  }
 }
 
 GltfJson::~GltfJson() = default;
@@ -409,7 +424,13 @@ void GltfJson::checkFields() const {
   // Parsed here and dropped after: the model tinygltf makes is what the reader keeps.
   const std::string_view t = text();
   const json root = json::parse(t.begin(), t.end(), nullptr, false);
-  if (!root.is_discarded()) FieldCheck(*this, root).all();
+  if (!root.is_discarded()) {
+    FieldCheck(*this, root).all();
+    return;
+  }
+  // Not JSON: JsonSource says where (line:column), and why, as for a scene file; what it
+  // accepts (comments) is left to tinygltf to refuse.
+  if (!binary_) JsonSource(std::string(t), path_, "invalid glTF: invalid JSON: ");
 }
 
 }  // namespace pf
