@@ -86,20 +86,28 @@ foreach(case
     render_exr_named_png render_output_fifo render_output_directory
     render_writes_through_a_symlink comp_output_is_the_input comp_output_is_the_input_with_force
     comp_output_fifo diff_outputs_checked_before_comparing diff_outputs_that_are_inputs
-    bake_output_not_exr)
+    bake_output_not_exr comp_recipe_operations_over_the_limit
+    comp_20000_operations_in_bounded_memory comp_long_attribute_names
+    text_output_escapes_control_characters diff_layer_name_not_utf8 many_layers_sheet_diff_info)
   add_test(NAME hostile_${case}
     COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
+            -DMANY_LAYERS=$<TARGET_FILE:many_layers_exr>
             -DWORK=${CMAKE_BINARY_DIR}/test-out/hostile/${case} -DCASE=${case}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_cli.cmake
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# Writes EXRs of many small layers (hostile_many_layers_*, and measurements: docs/reliability.md).
+add_executable(many_layers_exr many_layers/many_layers_exr.cpp)
+target_link_libraries(many_layers_exr PRIVATE pf_io)
 
 # Under AddressSanitizer `ulimit -v` cannot work (its shadow memory reserves terabytes of
 # address space), so the two cases that limit the address space are disabled there: ctest
 # lists them as "Not Run (Disabled)". The Release suite runs them.
 if(PASSFORGE_SANITIZE MATCHES "address")
   set_tests_properties(hostile_render_memory_estimate_refuses_at_once
-    hostile_render_out_of_memory_exits_1 PROPERTIES DISABLED TRUE)
+    hostile_render_out_of_memory_exits_1 hostile_comp_20000_operations_in_bounded_memory
+    hostile_many_layers_sheet_diff_info PROPERTIES DISABLED TRUE)
 endif()
 
 # passforge merge refusing tiles that do not make one frame (exit 2, naming the file).

@@ -267,6 +267,144 @@ elseif(CASE STREQUAL "bake_output_not_exr")
       bake "${SOURCE}/examples/bake-bent-normals.json" --instance floor --resolution 8
       -o "${W}/floor.png")
   expect_absent("${W}/floor.png")
+# --- issue #31, round two: comp, many layers, foreign EXRs, text -------------------------
+elseif(CASE STREQUAL "comp_recipe_operations_over_the_limit")
+  # 100 001 operations (5.4 MB): refused where the first one over the limit is, before any
+  # is parsed, naming the limit and how to raise it.
+  make_good_exr()
+  string(REPEAT "{\"op\": \"gain\", \"in\": \"diffuse\", \"gain\": 1},\n" 100000 ops)
+  file(WRITE "${W}/r.json" "{\"operations\": [\n${ops}{\"op\": \"gain\", \"in\": \"diffuse\", \"gain\": 1}]}")
+  run(2 "r.json:100002:1: at /operations/100000: the recipe has 100001 operations, more than the recipe_operations limit of 100000; raise it with --limit recipe_operations=<operations> \\(or PASSFORGE_LIMIT_RECIPE_OPERATIONS\\)"
+      comp "${W}/good.exr" --recipe "${W}/r.json" -o "${OUT}")
+  expect_absent("${OUT}")
+  run(2 "r.json:4:1: at /operations/2: the recipe has 100001 operations, more than the recipe_operations limit of 2;"
+      --limit recipe_operations=2 comp "${W}/good.exr" --recipe "${W}/r.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "comp_20000_operations_in_bounded_memory")
+  # Every result used to keep its own strip buffer: 20 000 operations on 256x256 needed
+  # ~3 GB. Dead results give their buffer away now: 1.5 GB of address space is plenty.
+  execute_process(COMMAND "${PASSFORGE}" render "${CORNELL}" --resolution 256x256 --samples 1
+                  --quiet --preview none -o "${W}/good.exr" RESULT_VARIABLE rc)
+  string(REPEAT "{\"op\": \"gain\", \"in\": \"diffuse\", \"gain\": 1.0001},\n" 19999 ops)
+  file(WRITE "${W}/r.json" "{\"operations\": [\n${ops}{\"op\": \"copy_alpha\", \"in\": \"diffuse\", \"out\": \"comp\"}]}")
+  execute_process(COMMAND sh -c "ulimit -v 1500000 && exec \"$0\" comp \"$1\" --recipe \"$2\" -o \"$3\" -q"
+                          "${PASSFORGE}" "${W}/good.exr" "${W}/r.json" "${OUT}"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "20 000 operations under 1.5 GB of address space: exit ${rc}\n${err}")
+  endif()
+  expect_exr("${OUT}")
+elseif(CASE STREQUAL "comp_long_attribute_names")
+  # Blender's Cycles writes attributes such as cycles.ViewLayer.synchronization_time (37
+  # bytes): legal since OpenEXR 2 with the long-names flag. comp used to do all the work
+  # and then fail writing the header (exit 1); the names are carried through now.
+  # No Exif:/oiio: attributes (oiiotool's own), which made comp write through OpenImageIO.
+  sh("oiiotool --nosoftwareattrib --create 8x6 4 --chnames R,G,B,A --fill:color=0.5,0.25,0.125,1 0,0,8,6 --attrib cycles.ViewLayer.synchronization_time 00:00.01 --attrib:type=float cycles.ViewLayer.render_time_of_this_frame 1.5 -d half -o '${W}/blender.exr'")
+  file(WRITE "${W}/blender.json" "{\"operations\": [{\"op\": \"plus\", \"inputs\": [\"beauty\"], \"out\": \"comp\"}]}")
+  run(0 ".*" comp "${W}/blender.exr" --recipe "${W}/blender.json" -o "${OUT}" -q)
+  expect_exr("${OUT}")
+  file(READ "${OUT}" version OFFSET 4 LIMIT 4 HEX)
+  if(NOT version STREQUAL "02040000")  # version 2, long-names flag (0x400)
+    message(FATAL_ERROR "version field ${version}: the long-names flag is not set")
+  endif()
+  execute_process(COMMAND "${PASSFORGE}" info "${OUT}" OUTPUT_VARIABLE info RESULT_VARIABLE rc)
+  if(NOT info MATCHES "cycles.ViewLayer.synchronization_time +string +00:00.01" OR
+     NOT info MATCHES "cycles.ViewLayer.render_time_of_this_frame +float +1.5")
+    message(FATAL_ERROR "the long attributes were not carried through:\n${info}")
+  endif()
+  # A header of short names keeps the plain version field (readers before 1.7 read it).
+  sh("oiiotool --nosoftwareattrib --create 8x6 4 --chnames R,G,B,A -d half -o '${W}/short.exr'")
+  run(0 ".*" comp "${W}/short.exr" --recipe "${W}/blender.json" -o "${W}/short-out.exr" -q)
+  file(READ "${W}/short-out.exr" version OFFSET 4 LIMIT 4 HEX)
+  if(NOT version STREQUAL "02000000")
+    message(FATAL_ERROR "version field ${version} for short names")
+  endif()
+elseif(CASE STREQUAL "text_output_escapes_control_characters")
+  # Layer names and header strings with ESC, BEL, CR and bytes that are not UTF-8 are shown
+  # escaped by info, diff and comp's messages; they used to reach the terminal as they are.
+  string(ASCII 27 esc)
+  string(ASCII 7 bel)
+  string(ASCII 13 cr)
+  string(ASCII 233 latin1)  # é in Latin-1: not UTF-8
+  set(title "${esc}]0;pwned${bel}")
+  execute_process(COMMAND oiiotool --create 4x4 6
+                  --chnames "R,G,B,x${esc}[2J.R,caf${latin1}.R,caf${latin1}.G"
+                  --attrib comment "${title}line${cr}over" -d half -o "${W}/odd.exr"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "oiiotool could not write the test file")
+  endif()
+  foreach(command "info;${W}/odd.exr" "diff;${W}/odd.exr;${W}/odd.exr")
+    execute_process(COMMAND "${PASSFORGE}" ${command} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                    ERROR_VARIABLE err TIMEOUT 60)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "passforge ${command}: exit ${rc}\n${out}${err}")
+    endif()
+    foreach(raw "${esc}" "${bel}" "${cr}" "${latin1}")
+      string(FIND "${out}${err}" "${raw}" at)
+      if(NOT at EQUAL -1)
+        message(FATAL_ERROR "passforge ${command} printed a raw control character or byte:\n${out}")
+      endif()
+    endforeach()
+    if(NOT out MATCHES "x\\\\x1b\\[2J" OR NOT out MATCHES "caf\\\\xe9")
+      message(FATAL_ERROR "passforge ${command}: the names are not shown escaped:\n${out}")
+    endif()
+  endforeach()
+  execute_process(COMMAND "${PASSFORGE}" info "${W}/odd.exr" OUTPUT_VARIABLE out)
+  if(NOT out MATCHES "\\\\x1b\\]0;pwned\\\\x07line\\\\x0dover")
+    message(FATAL_ERROR "info: the comment is not shown escaped:\n${out}")
+  endif()
+  # An error message that lists the file's layers (comp, a layer the file lacks).
+  file(WRITE "${W}/r.json" "{\"operations\": [{\"op\": \"plus\", \"inputs\": [\"nope\"], \"out\": \"x\"}]}")
+  run(2 "no layer or result named \"nope\" in '[^']*odd.exr'; the file has: beauty \\(R,G,B\\), caf\\\\xe9 \\(R,G\\), x\\\\x1b\\[2J \\(R\\)"
+      comp "${W}/odd.exr" --recipe "${W}/r.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "diff_layer_name_not_utf8")
+  # diff of a file with itself whose layer name is Latin-1: compared (exit 0), the name
+  # shown escaped (was: exit 4 with nlohmann's "[json.exception.type_error.316] ...").
+  string(ASCII 233 latin1)
+  execute_process(COMMAND oiiotool --create 4x4 6 --chnames "R,G,B,caf${latin1}.R,caf${latin1}.G,caf${latin1}.B"
+                  -d half -o "${W}/latin1.exr" RESULT_VARIABLE rc)
+  foreach(report "" "--json;${W}/report.json" "--html;${W}/html")
+    execute_process(COMMAND "${PASSFORGE}" diff "${W}/latin1.exr" "${W}/latin1.exr" ${report}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "PASS caf\\\\xe9 " OR err MATCHES "json.exception")
+      message(FATAL_ERROR "diff ${report}: exit ${rc}\n${out}${err}")
+    endif()
+  endforeach()
+  file(READ "${W}/report.json" json)
+  # JSON text is UTF-8: the invalid byte is written as U+FFFD, as `info --json` does.
+  if(json MATCHES "json.exception" OR NOT json MATCHES "\"name\": \"caf[^\"]+\"")
+    message(FATAL_ERROR "the JSON report does not name the layer:\n${json}")
+  endif()
+elseif(CASE STREQUAL "many_layers_sheet_diff_info")
+  # 10 000 layers of 16x16 (16 MB, one part): sheet took 46 s and 4.2 GB, diff --html more
+  # than 30 s (searches per channel, quadratic in the channel count). Each must now end well
+  # within the timeout, sheet under 1 GB of address space.
+  execute_process(COMMAND "${MANY_LAYERS}" "${W}/many.exr" 10000 RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "many_layers_exr failed (${rc})")
+  endif()
+  execute_process(COMMAND sh -c "ulimit -v 2000000 && exec \"$0\" sheet \"$1\" -o \"$2\" -q"
+                          "${PASSFORGE}" "${W}/many.exr" "${W}/sheet.png"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sheet of 10 000 layers under 2 GB: exit ${rc}\n${err}")
+  endif()
+  file(READ "${W}/sheet.png" magic LIMIT 4 HEX)
+  if(NOT magic STREQUAL "89504e47")
+    message(FATAL_ERROR "the sheet is not a PNG")
+  endif()
+  run(0 ".*" diff "${W}/many.exr" "${W}/many.exr" --html "${W}/html" --json "${W}/report.json" -q)
+  file(READ "${W}/report.json" json)
+  if(NOT json MATCHES "\"layer09999\"")
+    message(FATAL_ERROR "the diff report lacks the last layer")
+  endif()
+  execute_process(COMMAND "${PASSFORGE}" info "${W}/many.exr" OUTPUT_VARIABLE info
+                  RESULT_VARIABLE rc TIMEOUT 60)
+  if(NOT rc EQUAL 0 OR NOT info MATCHES "layers: 10001")
+    message(FATAL_ERROR "info: exit ${rc}")
+  endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()

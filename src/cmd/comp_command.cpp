@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cmd/command.h"
+#include "core/printable_text.h"
 #include "comp/comp_runner.h"
 
 namespace pf {
@@ -58,9 +59,11 @@ CommandAction setupCompCommand(CLI::App& sub) {
     CompReport report = runComp(*options);
     if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!*quiet)
-      fmt::print("wrote {} ({}x{}, {}) with {}; read {}\n", options->output, report.width,
-                 report.height, fmt::join(report.channels, ","), report.recipeOrigin,
-                 fmt::join(report.layersRead, ", "));
+      // Channel and layer names come from the files (core/printable_text.h).
+      fmt::print("{}", printableLines(fmt::format(
+                           "wrote {} ({}x{}, {}) with {}; read {}\n", options->output,
+                           report.width, report.height, fmt::join(report.channels, ","),
+                           report.recipeOrigin, fmt::join(report.layersRead, ", "))));
     return 0;
   };
 }

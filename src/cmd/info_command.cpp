@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cmd/command.h"
+#include "core/printable_text.h"
 #include "io/exr_describe.h"
 
 namespace pf {
@@ -37,7 +38,7 @@ CommandAction setupInfoCommand(CLI::App& sub) {
       // Header strings of older tools may be Latin-1: invalid UTF-8 bytes print as U+FFFD.
       fmt::print("{}\n", description.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
     else
-      fmt::print("{}", formatExrDescription(description));
+      fmt::print("{}", printableLines(formatExrDescription(description)));
     return 0;
   };
 }

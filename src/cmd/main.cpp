@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/interrupt_cleanup.h"
 #include "core/limits.h"
+#include "core/printable_text.h"
 
 namespace {
 
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
         return action();
       }
   } catch (const pf::InputError& e) {
-    fmt::print(stderr, "passforge: error: {}\n", e.what());
+    // Messages quote names from files: a layer name must not drive the terminal.
+    fmt::print(stderr, "passforge: error: {}\n", pf::printableLines(e.what()));
     return usageErrorCode(command);
   } catch (const std::bad_alloc&) {
     fmt::print(stderr,
@@ -137,11 +139,12 @@ int main(int argc, char** argv) {
                command);
     return runtimeFailureCode(command);
   } catch (const pf::RuntimeError& e) {
-    fmt::print(stderr, "passforge: error: {}\n", e.what());
+    fmt::print(stderr, "passforge: error: {}\n", pf::printableLines(e.what()));
     return runtimeFailureCode(command);
   } catch (const std::exception& e) {
     // A library's exception that no room translated: say so rather than show it bare.
-    fmt::print(stderr, "passforge: error: while running '{}': {}\n", command, e.what());
+    fmt::print(stderr, "passforge: error: while running '{}': {}\n", command,
+               pf::printableLines(e.what()));
     return runtimeFailureCode(command);
   }
   return 2;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cmd/command.h"
+#include "core/printable_text.h"
 #include "comp/contact_sheet.h"
 
 namespace pf {
@@ -46,8 +47,8 @@ CommandAction setupSheetCommand(CLI::App& sub) {
                  "passforge: warning: no font could be loaded, the sheet has no labels "
                  "(install fonts-dejavu-core)\n");
     if (!*quiet)
-      fmt::print("wrote {} ({}x{}, {} layers)\n", options->output, report.width, report.height,
-                 report.layers);
+      fmt::print("{}", printableLines(fmt::format("wrote {} ({}x{}, {} layers)\n", options->output,
+                                                  report.width, report.height, report.layers)));
     return 0;
   };
 }

@@ -3,6 +3,7 @@ pf_add_room(comp ROOMS render io core SOURCES
   recipe_parse.cpp
   operations.cpp
   comp_program.cpp
+  result_slots.cpp
   recipe_source.cpp
   comp_output.cpp
   comp_runner.cpp

@@ -510,8 +510,8 @@ CompProgram compileRecipe(const Recipe& recipe, const LayerCatalog& catalog,
 namespace {
 
 ChannelView viewOf(const CompiledValue& v, const CompProgram& program,
-                   const std::vector<float*>& fileStrips,
-                   const std::vector<std::vector<float>>& results) {
+                   const std::vector<float*>& fileStrips, const ResultSlots& slots,
+                   const std::vector<std::vector<float>>& buffers) {
   ChannelView view;
   view.offset = v.channels;
   switch (v.kind) {
@@ -523,7 +523,7 @@ ChannelView viewOf(const CompiledValue& v, const CompProgram& program,
       break;
     }
     case Kind::Result:
-      view.base = results[v.index].data();
+      view.base = buffers[size_t(slots.slotOf[size_t(v.index)])].data();
       view.stride = program.resultChannels[v.index].size();
       break;
     case Kind::Constant:
@@ -545,15 +545,18 @@ const float* StripEvaluator::run(const std::vector<float*>& fileStrips, size_t n
     for (size_t p = 0; p < n; ++p)
       for (size_t c = 0; c < s.scale.size(); ++c) base[p * stride + c] *= s.scale[c];
   }
-  results_.resize(prog.resultNames.size());
+  buffers_.resize(slots_.slotChannels.size());
   std::vector<ChannelView> views;
   for (const CompiledStep& step : prog.steps) {
     const int nch = static_cast<int>(prog.resultChannels[step.result].size());
-    std::vector<float>& out = results_[step.result];
-    if (out.size() < n * nch) out.resize(n * nch);
+    const size_t slot = size_t(slots_.slotOf[size_t(step.result)]);
+    std::vector<float>& out = buffers_[slot];
+    // Sized once for the largest result the slot holds: no reallocation between steps.
+    const size_t need = n * size_t(slots_.slotChannels[slot]);
+    if (out.size() < need) out.resize(need);
     views.clear();
     for (const CompiledValue& v : step.inputs)
-      views.push_back(viewOf(v, prog, fileStrips, results_));
+      views.push_back(viewOf(v, prog, fileStrips, slots_, buffers_));
     switch (step.kind) {
       case OpKind::Plus:
         weightedSum(views, step.weights, out.data(), nch, n);
@@ -586,7 +589,7 @@ const float* StripEvaluator::run(const std::vector<float*>& fileStrips, size_t n
         break;  // lowered to Plus / Shuffle by the compiler
     }
   }
-  return results_[prog.output].data();
+  return buffers_[size_t(slots_.slotOf[size_t(prog.output)])].data();
 }
 
 }  // namespace pf

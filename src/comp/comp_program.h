@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "comp/recipe.h"
+#include "comp/result_slots.h"
 
 namespace pf {
 
@@ -86,17 +87,20 @@ struct CompProgram {
 CompProgram compileRecipe(const Recipe& recipe, const LayerCatalog& catalog,
                           const std::vector<PassGain>& gains = {});
 
-// Runs a program on strips; holds the intermediate buffers, so use one per thread.
+// Runs a program on strips; holds the intermediate buffers, so use one per thread. A result's
+// buffer is reused once its last reader ran (result_slots.h).
 class StripEvaluator {
  public:
-  explicit StripEvaluator(const CompProgram& program) : program_(program) {}
+  explicit StripEvaluator(const CompProgram& program)
+      : program_(program), slots_(assignResultSlots(program)) {}
   // fileStrips[f]: n pixels of program.fileChannels[f] interleaved (gains are applied to it
   // in place). Returns n pixels of the output channels, valid until the next call.
   const float* run(const std::vector<float*>& fileStrips, size_t n);
 
  private:
   const CompProgram& program_;
-  std::vector<std::vector<float>> results_;
+  ResultSlots slots_;
+  std::vector<std::vector<float>> buffers_;  // per slot
 };
 
 }  // namespace pf

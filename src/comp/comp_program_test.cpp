@@ -1,6 +1,7 @@
 // Every operation against hand-computed pixels, on in-memory layers of two pixels.
 #include "comp/comp_program.h"
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -302,6 +303,50 @@ TEST(CompErrors, UnknownChannelAndOutput) {
       R"({"operations": [{"op": "plus", "inputs": ["diffuse"], "out": "x"}], "output": "y"})",
       "r.json");
   EXPECT_THROW(compileRecipe(recipe, catalog), InputError);
+}
+
+// Issue #31: a result's buffer is given to a later result once its last reader ran, so a
+// long chain needs a few buffers, not one per operation (20 000 operations took 5.7 GB).
+TEST(CompLiveness, AChainOfOperationsReusesTwoBuffers) {
+  std::string ops = R"({"op": "plus", "inputs": ["diffuse"], "out": "r0"})";
+  for (int i = 1; i < 2000; ++i)
+    ops += fmt::format(R"(, {{"op": "plus", "inputs": ["r{}", 0.001], "out": "r{}"}})", i - 1, i);
+  MemCatalog catalog = sampleCatalog();
+  const CompProgram program = compileRecipe(parseRecipe("{\"operations\": [" + ops + "]}", "r.json"), catalog);
+  const ResultSlots slots = assignResultSlots(program);
+  ASSERT_EQ(slots.slotOf.size(), 2000u);
+  EXPECT_EQ(slots.slotChannels.size(), 2u);
+  const std::vector<float> pixels = run(program, catalog);
+  ASSERT_EQ(pixels.size(), 6u);
+  EXPECT_NEAR(pixels[0], 1.f + 1999 * 0.001f, 1e-3f);
+  EXPECT_NEAR(pixels[5], 0.f + 1999 * 0.001f, 1e-3f);
+}
+
+TEST(CompLiveness, AResultReadLaterKeepsItsBufferAndNoStepWritesWhatItReads) {
+  // "keep" is read by the last step: the buffers of a, b, c may be reused, not keep's.
+  Comp c = comp(R"({"op": "gain", "in": "diffuse", "gain": 2, "out": "keep"},
+                   {"op": "plus", "inputs": ["specular", 1], "out": "a"},
+                   {"op": "plus", "inputs": ["a", "a"], "out": "b"},
+                   {"op": "multiply", "inputs": ["b", 0.5], "out": "c"},
+                   {"op": "subtract", "a": "keep", "b": "c", "out": "x"})");
+  // keep = 2 x diffuse; c = specular + 1
+  EXPECT_EQ(c.pixels, (V{0.5f, 2.5f, 4.5f, -0.25f, -0.75f, -1.25f}));
+  MemCatalog catalog = sampleCatalog();
+  const CompProgram program = compileRecipe(
+      parseRecipe(R"({"operations": [{"op": "gain", "in": "diffuse", "gain": 2, "out": "keep"},
+                   {"op": "plus", "inputs": ["specular", 1], "out": "a"},
+                   {"op": "plus", "inputs": ["a", "a"], "out": "b"},
+                   {"op": "multiply", "inputs": ["b", 0.5], "out": "c"},
+                   {"op": "subtract", "a": "keep", "b": "c", "out": "x"}]})",
+                  "r.json"),
+      catalog);
+  const ResultSlots slots = assignResultSlots(program);
+  for (const CompiledStep& step : program.steps)
+    for (const CompiledValue& v : step.inputs)
+      if (v.kind == CompiledValue::Kind::Result) {
+        EXPECT_NE(slots.slotOf[size_t(v.index)], slots.slotOf[size_t(step.result)]);
+      }
+  EXPECT_EQ(slots.slotChannels.size(), 3u);  // keep, and two for the chain a -> b -> c -> x
 }
 
 TEST(CompErrors, MappedLayerMissing) {

@@ -177,7 +177,9 @@ void describeOutput(const CompOptions& options, const ChosenRecipe& recipe,
                     {"class", "beauty"},
                     {"channels", channels},
                     {"type", allFloat ? "float" : "half"}});
-  spec.metadata.strings["passforge/passes"] = passes.dump();
+  // Channel names can come from the input's layers, which may not be UTF-8.
+  spec.metadata.strings["passforge/passes"] =
+      passes.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   spec.metadata.strings["passforge/comp/input"] = options.input;
   spec.metadata.strings["passforge/comp/recipeOrigin"] = recipe.recipe.origin;
   spec.metadata.strings["passforge/comp/recipe"] = recipe.json;
@@ -265,7 +267,8 @@ int stripRowsFor(const CompOptions& options, const CompProgram& program,
                  const std::vector<FileReader>& readers, const CompOutput& output) {
   size_t channelsPerPixel = program.outputChannels().size();
   for (const auto& refs : program.fileChannels) channelsPerPixel += refs.size();
-  for (const auto& rc : program.resultChannels) channelsPerPixel += rc.size();
+  // Results share buffers once dead (result_slots.h): count the buffers, not the results.
+  for (int channels : assignResultSlots(program).slotChannels) channelsPerPixel += size_t(channels);
   int chunk = 1;  // chunk heights are 1, 16, 32 or 256: the largest is a multiple of the others
   for (const FileReader& r : readers)
     for (const ChannelInfo* c : r.channels)

@@ -12,11 +12,13 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include "comp/chunk_rows.h"
 #include "comp/thumbnail.h"
 #include "core/error.h"
+#include "core/printable_text.h"
 #include "core/progress.h"
 #include "io/color_manager.h"
 #include "io/display_image.h"
@@ -212,8 +214,12 @@ void finishTile(LayerTile& tile, const ColorConversion& displayView) {
 // Draws text into an RGBA float canvas with the first font OIIO can load; false when none can.
 class Labeler {
  public:
-  Labeler(std::vector<float>& canvas, int width, int height)
-      : canvas_(canvas), width_(width), height_(height) {}
+  // Draws into `canvas` (width x height RGBA floats) from now on; the font found stays.
+  void target(std::vector<float>& canvas, int width, int height) {
+    canvas_ = &canvas;
+    width_ = width;
+    height_ = height;
+  }
 
   bool draw(int x, int y, std::string text, int size, int maxWidth,
             const std::array<float, 4>& color) {
@@ -227,7 +233,7 @@ class Labeler {
         shown = shown.substr(0, shown.size() - 4) + "...";
         shownWidth = library.textWidth(shown, size, kFonts[f]);
       }
-      if (library.drawText(canvas_.data(), width_, height_, x, y, shown, size, kFonts[f],
+      if (library.drawText(canvas_->data(), width_, height_, x, y, shown, size, kFonts[f],
                            color.data())) {
         font_ = f;
         return true;
@@ -238,11 +244,13 @@ class Labeler {
   }
 
  private:
-  // DejaVu comes with Debian's fonts-dejavu-core; "" lets OIIO pick a system font.
+  // DejaVu comes with Debian's fonts-dejavu-core; "" lets OIIO pick a system font. The file
+  // first: OIIO resolves a font name by listing the font folders at every call, which cost
+  // ~4 ms a label (40 s for 10 000 layers).
   static inline const std::vector<std::string> kFonts = {
-      "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", ""};
-  std::vector<float>& canvas_;
-  int width_, height_;
+      "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "DejaVuSans", ""};
+  std::vector<float>* canvas_ = nullptr;
+  int width_ = 0, height_ = 0;
   size_t font_ = 0;
 };
 
@@ -271,13 +279,15 @@ SheetReport runSheet(const SheetOptions& options) {
   // Group layers by data window; size each thumbnail from its window.
   std::vector<LayerTile> tiles;
   std::vector<ReadGroup> groups;
+  // Window -> group, so 10 000 layers in as many parts find their group without a search.
+  std::map<std::array<int, 4>, int> groupOf;
   for (const LayerInfo& layer : file->layers()) {
     const PartInfo& part = file->parts()[layer.channels[0].part];
     const Box2i& window = layer.dataWindow;  // its part's; the union should it span parts
-    int g = 0;
-    for (; g < int(groups.size()); ++g)
-      if (groups[g].window == window) break;
-    if (g == int(groups.size())) groups.push_back({window, part.compression, {}});
+    const auto [known, added] = groupOf.emplace(
+        std::array<int, 4>{window.minX, window.minY, window.maxX, window.maxY}, int(groups.size()));
+    const int g = known->second;
+    if (added) groups.push_back({window, part.compression, {}});
     LayerTile tile;
     tile.layer = &layer;
     tile.kind = tileKind(layer);
@@ -302,12 +312,9 @@ SheetReport runSheet(const SheetOptions& options) {
   ProgressReporter progress("sheet", totalRows, options.progress, "rows");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    for (size_t g = 0; g < groups.size(); ++g) {
-      std::vector<LayerTile*> members;
-      for (LayerTile& t : tiles)
-        if (t.group == int(g)) members.push_back(&t);
-      readGroup(*file, groups[g], members, progress);
-    }
+    std::vector<std::vector<LayerTile*>> members(groups.size());
+    for (LayerTile& t : tiles) members[size_t(t.group)].push_back(&t);
+    for (size_t g = 0; g < groups.size(); ++g) readGroup(*file, groups[g], members[g], progress);
     progress.finish();
     tbb::parallel_for(size_t(0), tiles.size(),
                       [&](size_t i) { finishTile(tiles[i], *displayView); });
@@ -329,42 +336,52 @@ SheetReport runSheet(const SheetOptions& options) {
   const int width = 2 * kMargin + columns * cellWidth + (columns - 1) * kGap;
   const int height = kHeader + kMargin + rowsOfCells * cellHeight + (rowsOfCells - 1) * kGap;
 
-  std::vector<float> canvas(size_t(width) * height * 4);
-  for (size_t p = 0; p < canvas.size(); p += 4) {
-    canvas[p] = canvas[p + 1] = canvas[p + 2] = 0.13f;
-    canvas[p + 3] = 1.f;
-  }
-  for (int i = 0; i < count; ++i) {
-    const LayerTile& t = tiles[i];
-    const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
-    const int y0 = kHeader + (i / columns) * (cellHeight + kGap);
-    const int w = t.thumbnail->width(), h = t.thumbnail->height();
-    for (int y = 0; y < h; ++y)
-      std::copy_n(&t.rgba[size_t(y) * w * 4], size_t(w) * 4,
-                  &canvas[(size_t(y0 + y) * width + x0) * 4]);
-  }
-
-  Labeler labeler(canvas, width, height);
-  const PartInfo& first = file->parts()[0];
-  std::string title = fmt::format("{}  |  {}x{} data window of {}x{}  |  {} layers",
-                                  std::filesystem::path(options.input).filename().string(),
-                                  first.dataWindow.width(), first.dataWindow.height(),
-                                  first.displayWindow.width(), first.displayWindow.height(), count);
-  bool labeled = labeler.draw(kMargin, 24, title, 17, width - 2 * kMargin, {1.f, 1.f, 1.f, 1.f});
-  for (int i = 0; labeled && i < count; ++i) {
-    const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
-    const int y0 = kHeader + (i / columns) * (cellHeight + kGap) + tiles[i].thumbnail->height();
-    labeled =
-        labeler.draw(x0, y0 + 17, layerLabel(*tiles[i].layer), kNameSize, cellWidth,
-                     {1.f, 1.f, 1.f, 1.f}) &&
-        labeler.draw(x0, y0 + 33, tiles[i].caption, kTextSize, cellWidth, {0.7f, 0.7f, 0.7f, 1.f});
-  }
-
+  // The sheet is drawn and written one row of cells at a time (the header with the first):
+  // memory follows one band, not the sheet (10 000 layers make a sheet of 700 x 170 000).
   QuantizeOptions quantize;
   quantize.bits = options.bits;
   quantize.dither = true;
-  writeDisplayImage(options.output,
-                    makeDisplayImage(canvas.data(), width, height, NoColorConversion(), quantize));
+  DisplayImageStream sheet(options.output, width, height, quantize);
+  const PartInfo& first = file->parts()[0];
+  const std::string title = fmt::format(
+      "{}  |  {}x{} data window of {}x{}  |  {} layers",
+      printableText(std::filesystem::path(options.input).filename().string()),
+      first.dataWindow.width(), first.dataWindow.height(), first.displayWindow.width(),
+      first.displayWindow.height(), count);
+  bool labeled = true;
+  Labeler labeler;
+  std::vector<float> band;
+  for (int row = 0; row < rowsOfCells; ++row) {
+    const int bandTop = row == 0 ? 0 : kHeader + row * (cellHeight + kGap);
+    const int bandBottom = row + 1 == rowsOfCells ? height : kHeader + (row + 1) * (cellHeight + kGap);
+    const int bandHeight = bandBottom - bandTop;
+    band.resize(size_t(width) * size_t(bandHeight) * 4);
+    for (size_t p = 0; p < band.size(); p += 4) {
+      band[p] = band[p + 1] = band[p + 2] = 0.13f;
+      band[p + 3] = 1.f;
+    }
+    labeler.target(band, width, bandHeight);
+    if (row == 0)
+      labeled = labeler.draw(kMargin, 24, title, 17, width - 2 * kMargin, {1.f, 1.f, 1.f, 1.f});
+    for (int i = row * columns; i < std::min(count, (row + 1) * columns); ++i) {
+      LayerTile& t = tiles[i];
+      const int x0 = kMargin + (i % columns) * (cellWidth + kGap);
+      const int y0 = kHeader + row * (cellHeight + kGap) - bandTop;
+      const int w = t.thumbnail->width(), h = t.thumbnail->height();
+      for (int y = 0; y < h; ++y)
+        std::copy_n(&t.rgba[size_t(y) * w * 4], size_t(w) * 4,
+                    &band[(size_t(y0 + y) * width + x0) * 4]);
+      std::vector<float>().swap(t.rgba);  // drawn: its pixels are no longer needed
+      // Names come from the file: escaped like every text passforge prints.
+      if (labeled)
+        labeled = labeler.draw(x0, y0 + h + 17, printableText(layerLabel(*t.layer)), kNameSize,
+                               cellWidth, {1.f, 1.f, 1.f, 1.f}) &&
+                  labeler.draw(x0, y0 + h + 33, printableText(t.caption), kTextSize, cellWidth,
+                               {0.7f, 0.7f, 0.7f, 1.f});
+    }
+    sheet.writeRows(bandTop, bandBottom, band.data());
+  }
+  sheet.commit();
   SheetReport report{width, height, count, labeled, {}, describeReadFallbacks(*file)};
   for (int i = 0; i < count; ++i)
     report.tiles.push_back({layerLabel(*tiles[i].layer), tiles[i].caption,

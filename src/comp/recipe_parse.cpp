@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/json_source.h"
+#include "core/limits.h"
 
 namespace pf {
 
@@ -95,6 +96,8 @@ class Parser {
     if (!root.has("operations")) fail(root, "missing \"operations\"");
     const JsonNode ops = root["operations"];
     if (!ops.json().is_array() || ops.json().empty()) fail(ops, "expected a non-empty array");
+    checkOperationCount(ops);
+    recipe.operations.reserve(ops.size());
     for (size_t i = 0; i < ops.size(); ++i) recipe.operations.push_back(operation(ops[i]));
     recipe.output = root.has("output") ? string(root["output"]) : recipe.operations.back().out;
     if (recipe.output.empty()) fail("/output", "must name a result");
@@ -102,6 +105,16 @@ class Parser {
   }
 
  private:
+  // Before any operation is parsed: each one costs a compiled step, and its result a buffer.
+  void checkOperationCount(const JsonNode& ops) const {
+    const double limit = limitValue(Limit::RecipeOperations);
+    if (double(ops.size()) <= limit) return;
+    const size_t first = size_t(limit);  // the first operation over the limit
+    fail(ops[first], fmt::format("the recipe has {} operations, more than the {} limit of {}; {}",
+                                 ops.size(), limitDef(Limit::RecipeOperations).name, first,
+                                 limitHint(Limit::RecipeOperations)));
+  }
+
   void checkKeys(const JsonNode& obj, const std::set<std::string>& allowed) const {
     std::vector<std::string> keys(allowed.begin(), allowed.end());
     if (std::optional<std::string> key = obj.unknownKey(keys))

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "render/default_recipe.h"
@@ -18,6 +19,25 @@ std::string errorOf(const std::string& json) {
     return e.what();
   }
   return "no error";
+}
+
+TEST(RecipeParse, OperationsPastTheLimitAreRefusedWhereTheFirstOneIsBeforeParsingThem) {
+  std::string ops;
+  for (int i = 0; i < 6; ++i)
+    ops += std::string(i ? ",\n" : "") + R"({"op": "gain", "in": "diffuse", "gain": 2})";
+  setenv("PASSFORGE_LIMIT_RECIPE_OPERATIONS", "5", 1);
+  const std::string e = errorOf("{\"operations\": [" + ops + "]}");
+  const std::string wrongOp = errorOf("{\"operations\": [" + ops + R"(, {"op": "nope"}]})");
+  setenv("PASSFORGE_LIMIT_RECIPE_OPERATIONS", "6", 1);
+  const std::string fits = errorOf("{\"operations\": [" + ops + "]}");
+  unsetenv("PASSFORGE_LIMIT_RECIPE_OPERATIONS");
+  EXPECT_EQ(e,
+            "r.json:6:1: at /operations/5: the recipe has 6 operations, more than the "
+            "recipe_operations limit of 5; raise it with --limit recipe_operations=<operations> "
+            "(or PASSFORGE_LIMIT_RECIPE_OPERATIONS)");
+  // Counted before any operation is read: a bad one past the limit is not reached.
+  EXPECT_NE(wrongOp.find("the recipe has 7 operations"), std::string::npos) << wrongOp;
+  EXPECT_EQ(fits, "no error");
 }
 
 TEST(RecipeParse, DefaultRecipeSumsPassesInTheGivenOrderThenCopiesAlpha) {

@@ -27,6 +27,7 @@ Unit unitOf(const LimitDef& def) {
   const std::string u = def.unit;
   if (u == "MiB") return {"MiB", double(uint64_t(1) << 20), double(uint64_t(1) << 30)};
   if (u == "GiB") return {"GiB", double(uint64_t(1) << 30), double(uint64_t(1) << 20)};
+  if (u == "operations") return {"operations", 1.0, 1e9};
   return {"pixels", 1.0, 65536.0 * 65536.0};  // the resolution limit per side squared
 }
 
@@ -62,6 +63,8 @@ const std::vector<LimitDef>& limitTable() {
       {Limit::RenderMemory, "render_memory", "GiB", 0,
        "a render's pass buffers, estimated before rendering; 0: the memory this process can "
        "get (MemAvailable, and RLIMIT_AS when set)"},
+      {Limit::RecipeOperations, "recipe_operations", "operations", 100000,
+       "operations in one comp recipe, counted before they are parsed; 20 000 take ~1 s"},
   };
   return table;
 }

@@ -19,12 +19,13 @@ enum class Limit {
   Pixels,        // megapixels of one frame (width x height)
   ImageMemory,   // GiB: one EXR part decoded to float, when it is read
   RenderMemory,  // GiB: a render's pass buffers; 0 = the memory this process can get
+  RecipeOperations,  // operations in one comp recipe
 };
 
 struct LimitDef {
   Limit id;
   const char* name;  // as typed after --limit
-  const char* unit;  // "MiB", "GiB", "megapixels"
+  const char* unit;  // "MiB", "GiB", "pixels", "operations"
   double defaultValue;
   const char* doc;
 };

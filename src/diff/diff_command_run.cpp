@@ -7,6 +7,7 @@
 
 #include "core/atomic_output.h"
 #include "core/error.h"
+#include "core/printable_text.h"
 #include "diff/diff_engine.h"
 #include "diff/html_report.h"
 #include "diff/json_report.h"
@@ -91,10 +92,10 @@ int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream&
       checkWholeExr(o.actual);
       copyOverReference(o.actual, o.reference);
     } catch (const RuntimeError& e) {
-      err << "passforge diff: error: " << e.what() << "\n";
+      err << "passforge diff: error: " << printableLines(e.what()) << "\n";
       return kDiffUnreadable;
     }
-    if (!o.quiet) out << fmt::format("created reference {} from {}\n", o.reference, o.actual);
+    if (!o.quiet) out << printableLines(fmt::format("created reference {} from {}\n", o.reference, o.actual));
     return kDiffPass;
   }
 
@@ -110,29 +111,30 @@ int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream&
   const DiffOutputs d = runDiff(options, thresholds);
   const DiffResult& r = d.result;
 
-  if (!o.quiet) out << diffTextReport(r, o.warnIsError, o.verbose);
-  if (!r.readable) err << "passforge diff: error: " << r.error << "\n";
+  // Names and header strings come from the files: escaped, so they cannot drive the terminal.
+  if (!o.quiet) out << printableLines(diffTextReport(r, o.warnIsError, o.verbose));
+  if (!r.readable) err << "passforge diff: error: " << printableLines(r.error) << "\n";
 
   try {
     writeOutputs(o, d);
   } catch (const RuntimeError& e) {
-    err << "passforge diff: error: " << e.what() << "\n";
+    err << "passforge diff: error: " << printableLines(e.what()) << "\n";
     return kDiffUnreadable;
   }
 
   if (o.update) {
     if (!r.readable) return kDiffUnreadable;
     if (!referenceNeedsUpdate(r, referenceExists)) {
-      if (!o.quiet) out << fmt::format("reference {} is up to date\n", o.reference);
+      if (!o.quiet) out << printableLines(fmt::format("reference {} is up to date\n", o.reference));
       return kDiffPass;
     }
     try {
       copyOverReference(o.actual, o.reference);
     } catch (const RuntimeError& e) {
-      err << "passforge diff: error: " << e.what() << "\n";
+      err << "passforge diff: error: " << printableLines(e.what()) << "\n";
       return kDiffUnreadable;
     }
-    if (!o.quiet) out << fmt::format("updated reference {} from {}\n", o.reference, o.actual);
+    if (!o.quiet) out << printableLines(fmt::format("updated reference {} from {}\n", o.reference, o.actual));
     return kDiffPass;
   }
   return diffExitCode(r, o.warnIsError);

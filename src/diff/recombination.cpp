@@ -17,14 +17,27 @@ std::vector<std::string> beautySumTerms(const ImageMetadata& metadata, std::stri
     note = "no passforge/passes attribute";
     return {};
   }
-  std::vector<std::string> terms;
-  try {
-    const nlohmann::json passes = nlohmann::json::parse(it->second);
-    for (const auto& p : passes)
-      if (p.value("class", "") == "lighting") terms.push_back(p.at("name").get<std::string>());
-  } catch (const nlohmann::json::exception& e) {
-    note = fmt::format("unreadable passforge/passes attribute: {}", e.what());
+  // Said in our words: a note must not carry nlohmann's "[json.exception...]" text.
+  const nlohmann::json passes = nlohmann::json::parse(it->second, nullptr, false);
+  if (passes.is_discarded()) {
+    note = "unreadable passforge/passes attribute: it is not JSON";
     return {};
+  }
+  if (!passes.is_array()) {
+    note = "unreadable passforge/passes attribute: it is not a JSON array of passes";
+    return {};
+  }
+  std::vector<std::string> terms;
+  for (const nlohmann::json& p : passes) {
+    const auto name = p.is_object() ? p.find("name") : p.end();
+    const auto passClass = p.is_object() ? p.find("class") : p.end();
+    if (!p.is_object() || name == p.end() || !name->is_string() ||
+        (passClass != p.end() && !passClass->is_string())) {
+      note = "unreadable passforge/passes attribute: an entry is not {\"name\": ..., \"class\": ...}";
+      return {};
+    }
+    if (passClass != p.end() && passClass->get<std::string>() == "lighting")
+      terms.push_back(name->get<std::string>());
   }
   if (terms.empty()) note = "no lighting passes listed in passforge/passes";
   return terms;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
+#include <string_view>
 
 #include "io/exr_window_read.h"
 
@@ -37,6 +39,13 @@ StripPairReader::StripPairReader(const ExrFile& reference, const ExrFile& actual
       newChannels_(std::move(newChannels)),
       frame_(frame) {
   if (!compareChunks) return;
+  // Reference slots by (part, channel name), once: a search per channel was quadratic in
+  // the channel count (30 000 channels: 4.5e8 name comparisons).
+  std::map<std::pair<int, std::string_view>, size_t> referenceSlot;
+  for (size_t r = 0; r < referenceChannels_.size(); ++r)
+    if (const ChannelInfo* candidate = referenceChannels_[r])
+      referenceSlot.emplace(std::pair<int, std::string_view>{candidate->part, candidate->fullName},
+                            r);
   for (size_t slot = 0; slot < newChannels_.size(); ++slot) {
     const ChannelInfo* channel = newChannels_[slot];
     if (!channel || channel->part < 0 || channel->part >= int(actual.parts().size())) continue;
@@ -53,14 +62,8 @@ StripPairReader::StripPairReader(const ExrFile& reference, const ExrFile& actual
       pair = pairs_.end() - 1;
     }
     // The same channel of the matching part, if the reference reads it too.
-    for (size_t r = 0; r < referenceChannels_.size(); ++r) {
-      const ChannelInfo* candidate = referenceChannels_[r];
-      if (candidate && candidate->part == pair->referencePart &&
-          candidate->fullName == channel->fullName) {
-        pair->copies.push_back({slot, r});
-        break;
-      }
-    }
+    const auto r = referenceSlot.find({pair->referencePart, channel->fullName});
+    if (r != referenceSlot.end()) pair->copies.push_back({slot, r->second});
   }
   std::erase_if(pairs_, [](const PartPair& p) { return p.copies.empty(); });
 }

@@ -6,22 +6,25 @@
 
 #include <algorithm>
 
+#include "core/printable_text.h"
 #include "diff/json_report.h"
 
 namespace pf {
 
 namespace {
 
+// Names and header values come from the files: each is escaped on its own
+// (core/printable_text.h), so a name cannot even start a new line of the report.
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + printableText(x);
   return s;
 }
 
 std::string shortened(const std::optional<std::string>& s) {
   if (!s) return "(absent)";
-  if (s->size() <= 60) return "'" + *s + "'";
-  return "'" + s->substr(0, 57) + "...'";
+  if (s->size() <= 60) return "'" + printableText(*s) + "'";
+  return "'" + printableText(s->substr(0, 57)) + "...'";
 }
 
 // PASS, WARN, FAIL, SKIP: four letters, so the columns line up.
@@ -33,7 +36,8 @@ std::string upper(DiffStatus s) {
 
 std::string layerLine(const LayerResult& l, size_t nameWidth) {
   std::string head =
-      fmt::format("  {} {:<{}} {:<11}", upper(l.status), l.name, nameWidth, toString(l.passClass));
+      fmt::format("  {} {:<{}} {:<11}", upper(l.status), printableText(l.name), nameWidth,
+                  toString(l.passClass));
   if (l.status == DiffStatus::Skipped) return head + " skipped by the thresholds config";
   if (l.identical) return head + " identical";
   double meanAbs = 0, rmse = 0;
@@ -43,7 +47,8 @@ std::string layerLine(const LayerResult& l, size_t nameWidth) {
   }
   const double failPercent = l.pixels ? 100.0 * double(l.failPixels) / double(l.pixels) : 0;
   std::string worst = l.worst.x >= 0 ? fmt::format("{:.4g} at ({}, {}) {}", l.worst.error,
-                                                   l.worst.x, l.worst.y, l.worst.channel)
+                                                   l.worst.x, l.worst.y,
+                                                   printableText(l.worst.channel))
                                      : "0";
   return head + fmt::format(" max {}  mean {:.3g}  rmse {:.3g}  over fail {} px ({:.3g}%)", worst,
                             meanAbs, rmse, l.failPixels, failPercent);
@@ -65,20 +70,21 @@ std::string diffTextReport(const DiffResult& r, bool warnIsError, bool verbose) 
       s += fmt::format("  added in new: {}{}\n", joined(lay.addedLayers),
                        r.allowAddedLayers ? " (allowed)" : "");
     for (const ChannelMismatch& m : lay.channelMismatches)
-      s += fmt::format("  channel mismatch in {}: reference [{}], new [{}]\n", m.layer,
+      s += fmt::format("  channel mismatch in {}: reference [{}], new [{}]\n", printableText(m.layer),
                        joined(m.reference), joined(m.actual));
     for (const MetadataDifference& d : r.metadata)
-      s += fmt::format("  metadata {}{}: {} -> {}\n", d.key, d.failing ? " (FAIL)" : "",
+      s += fmt::format("  metadata {}{}: {} -> {}\n", printableText(d.key), d.failing ? " (FAIL)" : "",
                        shortened(d.reference), shortened(d.actual));
 
     size_t nameWidth = 8;
-    for (const LayerResult& l : r.layers) nameWidth = std::max(nameWidth, l.name.size());
+    for (const LayerResult& l : r.layers)
+      nameWidth = std::max(nameWidth, printableText(l.name).size());
     for (const LayerResult& l : r.layers) {
       s += layerLine(l, nameWidth) + "\n";
       const bool show = verbose || l.status == DiffStatus::Fail || l.status == DiffStatus::Warn;
       if (show)
         for (const std::string& reason : l.reasons)
-          s += fmt::format("      {} {}: {}\n", upper(l.status), l.name, reason);
+          s += fmt::format("      {} {}: {}\n", upper(l.status), printableText(l.name), reason);
       if (verbose)
         for (const std::string& note : l.notes) s += fmt::format("      note: {}\n", note);
     }

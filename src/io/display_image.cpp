@@ -33,6 +33,22 @@ uint16_t quantize(float v, float maxValue, float threshold) {
   return static_cast<uint16_t>(std::min(std::floor(v * maxValue + threshold), maxValue));
 }
 
+// Rows [y0, y1) of an image `width` wide: RGBA floats to `channels` quantized values each.
+// The dither is keyed by the position in the whole image, so bands match the whole.
+template <typename T>
+void quantizeRows(const float* rgba, int width, int y0, int y1, const QuantizeOptions& options,
+                  int channels, T* out) {
+  const float maxValue = options.bits == 8 ? 255.f : 65535.f;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const float threshold = options.dither ? (kBayer8[y % 8][x % 8] + 0.5f) / 64.f : 0.5f;
+      const size_t p = static_cast<size_t>(y - y0) * width + x;
+      for (int c = 0; c < channels; ++c)
+        out[p * channels + c] = static_cast<T>(quantize(rgba[p * 4 + c], maxValue, threshold));
+    }
+  }
+}
+
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -61,16 +77,7 @@ DisplayImage makeDisplayImage(const float* rgba, int width, int height,
   image.channels = options.keepAlpha ? 4 : 3;
   image.bits = options.bits;
   image.values.resize(pixelCount * image.channels);
-  const float maxValue = options.bits == 8 ? 255.f : 65535.f;
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const float threshold = options.dither ? (kBayer8[y % 8][x % 8] + 0.5f) / 64.f : 0.5f;
-      const size_t p = static_cast<size_t>(y) * width + x;
-      for (int c = 0; c < image.channels; ++c) {
-        image.values[p * image.channels + c] = quantize(display[p * 4 + c], maxValue, threshold);
-      }
-    }
-  }
+  quantizeRows(display.data(), width, 0, height, options, image.channels, image.values.data());
   return image;
 }
 
@@ -89,6 +96,28 @@ void checkDisplayImagePath(const std::string& path, int bits) {
   }
 }
 
+namespace {
+
+// The file's layout: JPEG drops alpha.
+oiio::ImageLayout displayLayout(int width, int height, int channels, int bits, bool jpeg) {
+  const OIIO::TypeDesc format = bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  oiio::ImageLayout layout;
+  layout.width = layout.fullWidth = width;
+  layout.height = layout.fullHeight = height;
+  layout.format = format;
+  // OIIO's default names: Y for one channel, else R, G, B, A.
+  for (int c = 0; c < channels; ++c)
+    layout.channelNames.push_back(channels == 1 ? "Y" : std::string(1, "RGBA"[c]));
+  if (channels == 4) layout.alphaChannel = 3;
+  layout.attributes.attribute("Software", "passforge " PASSFORGE_VERSION);
+  if (jpeg) layout.attributes.attribute("Compression", "jpeg:95");
+  // Values are written exactly as given: stop OIIO from un-premultiplying PNG RGBA.
+  if (channels == 4) layout.attributes.attribute("oiio:UnassociatedAlpha", 1);
+  return layout;
+}
+
+}  // namespace
+
 void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   checkDisplayImagePath(path, image.bits);
   const bool jpeg = isJpeg(lowerExtension(path));
@@ -100,19 +129,8 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   if (!out) throw RuntimeError(fmt::format("'{}': {}", path, error));
   AtomicOutput output(path);  // checks the destination before anything is written
 
-  const OIIO::TypeDesc format = image.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
-  oiio::ImageLayout layout;
-  layout.width = layout.fullWidth = image.width;
-  layout.height = layout.fullHeight = image.height;
-  layout.format = format;
-  // OIIO's default names: Y for one channel, else R, G, B, A.
-  for (int c = 0; c < channels; ++c)
-    layout.channelNames.push_back(channels == 1 ? "Y" : std::string(1, "RGBA"[c]));
-  if (channels == 4) layout.alphaChannel = 3;
-  layout.attributes.attribute("Software", "passforge " PASSFORGE_VERSION);
-  if (jpeg) layout.attributes.attribute("Compression", "jpeg:95");
-  // Values are written exactly as given: stop OIIO from un-premultiplying PNG RGBA.
-  if (channels == 4) layout.attributes.attribute("oiio:UnassociatedAlpha", 1);
+  const oiio::ImageLayout layout = displayLayout(image.width, image.height, channels, image.bits, jpeg);
+  const OIIO::TypeDesc format = layout.format;
 
   // OIIO converts between integer types by rescaling, so hand it the exact type.
   std::vector<uint8_t> bytes;
@@ -133,6 +151,80 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   }
   out.reset();
   output.commit();
+}
+
+struct DisplayImageStream::Impl {
+  std::string path;
+  int width = 0, height = 0, channels = 3, nextRow = 0;
+  QuantizeOptions options;
+  std::unique_ptr<oiio::ImageWriter> out;
+  std::unique_ptr<AtomicOutput> output;
+  std::vector<uint8_t> bytes8;
+  std::vector<uint16_t> bytes16;
+
+  [[noreturn]] void fail(const std::string& what) {
+    const std::string why = out ? out->error() : "";
+    out.reset();
+    output->discard();
+    throw RuntimeError(fmt::format("cannot write '{}': {}{}", path, what, why.empty() ? "" : ": " + why));
+  }
+};
+
+DisplayImageStream::DisplayImageStream(const std::string& path, int width, int height,
+                                       const QuantizeOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  checkDisplayImagePath(path, options.bits);
+  Impl& impl = *impl_;
+  impl.path = path;
+  impl.width = width;
+  impl.height = height;
+  impl.options = options;
+  const bool jpeg = isJpeg(lowerExtension(path));
+  impl.channels = jpeg ? 3 : options.keepAlpha ? 4 : 3;
+  std::string error;
+  impl.out = oiioLibrary().createWriter(path, error);
+  if (!impl.out) throw RuntimeError(fmt::format("'{}': {}", path, error));
+  impl.output = std::make_unique<AtomicOutput>(path);  // checks the destination first
+  if (!impl.out->open(impl.output->tempPath(),
+                      {displayLayout(width, height, impl.channels, options.bits, jpeg)}))
+    impl.fail("cannot open");
+}
+
+DisplayImageStream::~DisplayImageStream() {
+  if (impl_ && impl_->out) {
+    impl_->out.reset();
+    impl_->output->discard();
+  }
+}
+
+void DisplayImageStream::writeRows(int y0, int y1, const float* rgba) {
+  Impl& impl = *impl_;
+  if (!impl.out || y0 != impl.nextRow || y1 < y0 || y1 > impl.height)
+    throw RuntimeError(fmt::format("'{}': rows {}-{} written out of order (next is {})", impl.path,
+                                   y0, y1, impl.nextRow));
+  const size_t values = size_t(impl.width) * size_t(y1 - y0) * size_t(impl.channels);
+  bool ok;
+  if (impl.options.bits == 16) {
+    impl.bytes16.resize(values);
+    quantizeRows(rgba, impl.width, y0, y1, impl.options, impl.channels, impl.bytes16.data());
+    ok = impl.out->writeScanlines(y0, y1, OIIO::TypeDesc::UINT16, impl.bytes16.data());
+  } else {
+    impl.bytes8.resize(values);
+    quantizeRows(rgba, impl.width, y0, y1, impl.options, impl.channels, impl.bytes8.data());
+    ok = impl.out->writeScanlines(y0, y1, OIIO::TypeDesc::UINT8, impl.bytes8.data());
+  }
+  if (!ok) impl.fail(fmt::format("rows {}-{}", y0, y1));
+  impl.nextRow = y1;
+}
+
+void DisplayImageStream::commit() {
+  Impl& impl = *impl_;
+  if (!impl.out || impl.nextRow != impl.height)
+    throw RuntimeError(fmt::format("'{}': only {} of {} rows were written", impl.path,
+                                   impl.nextRow, impl.height));
+  if (!impl.out->close()) impl.fail("closing");
+  impl.out.reset();
+  impl.output->commit();
 }
 
 }  // namespace pf

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,28 @@ void checkDisplayImagePath(const std::string& path, int bits);
 // directory, then rename). JPEG drops alpha. InputError for a bad extension,
 // RuntimeError for I/O failures.
 void writeDisplayImage(const std::string& path, const DisplayImage& image);
+
+// Writes a display image a band of rows at a time, for images too large to hold whole (the
+// contact sheet of 10 000 layers is 700 x 170 000 pixels: 1.9 GB as RGBA floats). The same
+// quantization and dither as makeDisplayImage (keyed by the row in the whole image); the
+// file appears only on commit(), atomically; destroyed uncommitted, nothing is left.
+class DisplayImageStream {
+ public:
+  // Checks the name and the destination (InputError) before anything is written.
+  DisplayImageStream(const std::string& path, int width, int height,
+                     const QuantizeOptions& options);
+  ~DisplayImageStream();
+  DisplayImageStream(const DisplayImageStream&) = delete;
+  DisplayImageStream& operator=(const DisplayImageStream&) = delete;
+
+  // Rows [y0, y1) as display-referred RGBA floats (no conversion), each band after the last.
+  void writeRows(int y0, int y1, const float* rgba);
+  // After the last row: closes the file and renames it over the destination.
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace pf

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/printable_text.h"
 
 namespace pf {
 namespace {
@@ -68,15 +69,18 @@ std::string valueText(const json& attribute) {
   return fmt::format("{}", fmt::join(numbers, " "));
 }
 
+// Every name and string printed below comes from the file: printableText (core) escapes
+// what a terminal would act on. The JSON form escapes them itself.
 std::string partLabel(const json& part) {
-  std::string name = part.at("name").get<std::string>();
+  std::string name = printableText(part.at("name").get<std::string>());
   return name.empty() ? fmt::format("part {}", part.at("index").get<int>())
                       : fmt::format("part {} \"{}\"", part.at("index").get<int>(), name);
 }
 
 // "diffuse", or "diffuse (right)" for a layer of a view.
 std::string layerText(const json& layer) {
-  return layerLabel(layer.at("name").get<std::string>(), layer.value("view", std::string()));
+  return printableText(
+      layerLabel(layer.at("name").get<std::string>(), layer.value("view", std::string())));
 }
 
 std::string windowText(const json& w) {
@@ -90,7 +94,7 @@ std::string channelsText(const json& channels) {
   for (const json& c : channels) types.insert(c.at("type").get<std::string>());
   std::vector<std::string> items;
   for (const json& c : channels) {
-    std::string name = c.at("name").get<std::string>();
+    std::string name = printableText(c.at("name").get<std::string>());
     items.push_back(
         types.size() == 1 ? name : fmt::format("{} ({})", name, c.at("type").get<std::string>()));
   }
@@ -110,17 +114,19 @@ void appendMetadata(std::string& text, const json& metadata, const json* referen
   for (const json* m : {&metadata, reference})
     if (m)
       for (const auto& [name, attr] : m->items()) {
-        width = std::max(width, name.size());
+        width = std::max(width, printableText(name).size());
         typeWidth = std::max(typeWidth, attr.at("type").get<std::string>().size());
       }
   for (const auto& [name, attr] : metadata.items()) {
     if (reference && reference->contains(name) && reference->at(name) == attr) continue;
-    text += fmt::format("  {:<{}}  {:<{}}  {}\n", name, width, attr.at("type").get<std::string>(),
-                        typeWidth, valueText(attr));
+    text += fmt::format("  {:<{}}  {:<{}}  {}\n", printableText(name), width,
+                        printableText(attr.at("type").get<std::string>()), typeWidth,
+                        printableText(valueText(attr)));
   }
   if (reference)
     for (const auto& [name, attr] : reference->items())
-      if (!metadata.contains(name)) text += fmt::format("  {:<{}}  (absent)\n", name, width);
+      if (!metadata.contains(name))
+        text += fmt::format("  {:<{}}  (absent)\n", printableText(name), width);
 }
 
 }  // namespace
@@ -176,19 +182,21 @@ json describeExr(const ExrFile& file) {
 }
 
 std::string formatExrDescription(const json& description) {
-  std::string text = fmt::format("{}\n", description.at("file").get<std::string>());
+  std::string text = fmt::format("{}\n", printableText(description.at("file").get<std::string>()));
   const json& parts = description.at("parts");
 
   text += fmt::format("parts: {}\n", parts.size());
   for (const json& part : parts)
     text += fmt::format(
         "  {}: {}{}, {}, data window {}, display window {}, {} channels\n", partLabel(part),
-        part.contains("view") ? "view " + part.at("view").get<std::string>() + ", " : "",
+        part.contains("view") ? "view " + printableText(part.at("view").get<std::string>()) + ", "
+                              : "",
         part.at("compression").get<std::string>(),
         part.at("tiled").get<bool>() ? "tiled" : "scanline", windowText(part.at("dataWindow")),
         windowText(part.at("displayWindow")), part.at("channels").size());
   if (description.contains("views")) {
     std::vector<std::string> views = description.at("views").get<std::vector<std::string>>();
+    for (std::string& view : views) view = printableText(view);
     views[0] += " (default)";
     text += fmt::format("views: {}\n", fmt::join(views, ", "));
   }

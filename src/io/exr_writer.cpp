@@ -164,7 +164,8 @@ std::string passesJson(const RenderImage& image) {
                       {"class", toString(layer.passClass)},
                       {"channels", layer.channels},
                       {"type", toString(writtenType(layer))}});
-  return passes.dump();
+  // Layer names merged from other files may not be UTF-8: JSON has no other text.
+  return passes.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 // A part's primaries. OpenEXR takes chromaticities as shared by all parts of a multi-part

@@ -4,6 +4,7 @@
 #include <OpenImageIO/paramlist.h>
 #include <openexr.h>
 
+#include <algorithm>
 #include <cstring>
 #include <ctime>
 #include <vector>
@@ -221,6 +222,21 @@ bool setCoreAttributes(exr_context_t context, int part, const ImageMetadata& met
                        const std::map<std::string, AttributeText>& other,
                        std::string& unsupported) {
   return context && setAll(context, part, metadata, other, unsupported);
+}
+
+size_t longestCoreAttributeName(const ImageMetadata& metadata,
+                                const std::map<std::string, AttributeText>& other) {
+  size_t longest = 0;
+  auto see = [&](const std::string& oiioName) {
+    longest = std::max(longest, exrAttributeNameFor(oiioName).size());
+  };
+  for (const auto& entry : other) see(entry.first);
+  for (const auto& entry : metadata.strings) see(entry.first);
+  for (const auto& entry : metadata.ints) see(entry.first);
+  for (const auto& entry : metadata.floats) see(entry.first);
+  for (const auto& entry : metadata.matrices) see(entry.first);
+  for (const auto& entry : metadata.rationals) see(entry.first);
+  return longest;
 }
 
 bool coreAttributesSupported(const ImageMetadata& metadata,

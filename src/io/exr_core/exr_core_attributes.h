@@ -24,6 +24,11 @@ std::string exrAttributeNameFor(const std::string& oiioName);
 bool setCoreAttributes(exr_context_t context, int part, const ImageMetadata& metadata,
                        const std::map<std::string, AttributeText>& other, std::string& unsupported);
 
+// The longest EXR name setCoreAttributes would write (after exrAttributeNameFor), in bytes:
+// over 31 needs the long-names flag (exr_set_longname_support) before any attribute is set.
+size_t longestCoreAttributeName(const ImageMetadata& metadata,
+                                const std::map<std::string, AttributeText>& other);
+
 // The same check without a context: whether setCoreAttributes would succeed.
 bool coreAttributesSupported(const ImageMetadata& metadata,
                              const std::map<std::string, AttributeText>& other,

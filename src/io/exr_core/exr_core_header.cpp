@@ -12,6 +12,7 @@
 #include <map>
 #include <numeric>
 #include <string_view>
+#include <unordered_map>
 
 #include "io/exr_metadata_params.h"
 
@@ -247,13 +248,19 @@ bool readChannels(const exr_attr_chlist_t& list, ExrPartHeader& part, std::strin
     ch.suffix = dot == std::string_view::npos ? ch.name : ch.name.substr(dot + 1);
     ch.type = entry.pixel_type == EXR_PIXEL_HALF ? PixelType::Half : PixelType::Float;
   }
-  auto has = [&](std::string_view layer, std::string_view suffix) {
-    return std::any_of(channels.begin(), channels.end(), [&](const SortedChannel& ch) {
-      return ch.layer == layer && OIIO::Strutil::iequals(ch.suffix, suffix);
-    });
-  };
+  // Which of X, Y, Z each layer has, in one pass: searching the list per channel was
+  // quadratic (a part of 10 000 layers: 2.7e9 comparisons).
+  enum : unsigned { kHasX = 1, kHasY = 2, kHasZ = 4 };
+  std::unordered_map<std::string_view, unsigned> axes;
+  for (const SortedChannel& ch : channels) {
+    unsigned& flags = axes[ch.layer];
+    if (OIIO::Strutil::iequals(ch.suffix, "X")) flags |= kHasX;
+    if (OIIO::Strutil::iequals(ch.suffix, "Y")) flags |= kHasY;
+    if (OIIO::Strutil::iequals(ch.suffix, "Z")) flags |= kHasZ;
+  }
   for (SortedChannel& ch : channels) {
-    const bool position = has(ch.layer, "X") && (has(ch.layer, "Y") || has(ch.layer, "Z"));
+    const unsigned flags = axes[ch.layer];
+    const bool position = (flags & kHasX) && (flags & (kHasY | kHasZ));
     ch.special = specialIndex(ch.suffix, position);
   }
   std::sort(channels.begin(), channels.end(), [](const SortedChannel& a, const SortedChannel& b) {

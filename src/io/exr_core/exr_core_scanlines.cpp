@@ -17,6 +17,8 @@
 #include <bit>
 #include <cstring>
 #include <mutex>
+#include <string>
+#include <unordered_map>
 
 #include "io/exr_core/exr_core_error.h"
 #include "io/exr_core/exr_core_header.h"
@@ -38,6 +40,9 @@ struct PartLayout {
   exr_compression_t compression = EXR_COMPRESSION_NONE;
   int dataX = 0, dataY = 0, width = 0, height = 0, linesPerChunk = 1;
   std::vector<PartChannel> channels;  // in file (alphabetical) order, as Core numbers them
+  // Name -> index into `channels`: reads look channels up by name, and a part of 30 000
+  // channels (10 000 layers) made a linear search per channel quadratic in every strip.
+  std::unordered_map<std::string, int> channelIndex;
 };
 
 // ZIP/ZIPS chunk: zlib stream -> predictor-coded bytes split in two halves -> pixel bytes.
@@ -143,9 +148,8 @@ class CoreScanlines final : public ExrCoreScanlines {
   }
 
   static int channelIndex(const PartLayout& layout, const std::string& name) {
-    for (size_t c = 0; c < layout.channels.size(); ++c)
-      if (layout.channels[c].name == name) return int(c);
-    return -1;
+    const auto it = layout.channelIndex.find(name);
+    return it == layout.channelIndex.end() ? -1 : it->second;
   }
 
   std::unique_ptr<DecodeBuffers> takeBuffers() const {
@@ -306,6 +310,7 @@ std::unique_ptr<ExrCoreScanlines> ExrCoreScanlines::open(const std::string& path
       const exr_attr_chlist_entry_t& entry = list->entries[c];
       layout.channels.push_back({std::string(entry.name.str, size_t(entry.name.length)),
                                  entry.pixel_type, entry.x_sampling != 1 || entry.y_sampling != 1});
+      layout.channelIndex.emplace(layout.channels.back().name, c);  // the first of a name
     }
   }
   return std::make_unique<CoreScanlines>(context, std::move(parts), headerError);
