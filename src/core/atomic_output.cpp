@@ -51,16 +51,27 @@ std::string hostTag() {
 
 }  // namespace
 
-void removeStaleTempFiles(const std::string& target) {
-  const fs::path t(target);
-  const std::string prefix = fmt::format(".{}.tmp-{}-", t.filename().string(), hostTag());
+namespace {
+
+// Removes the entries of `dir` whose name is `.NAME.tmp-HOST-PID-...` with this HOST and a
+// PID that no longer exists, for NAME `only` (every NAME when `only` is null).
+void removeStaleTemporaries(const fs::path& dir, const std::string* only) {
+  const std::string marker = fmt::format(".tmp-{}-", hostTag());
   std::error_code ec;
-  const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    size_t at;
+    if (only) {
+      const std::string prefix = "." + *only + marker;
+      if (name.compare(0, prefix.size(), prefix) != 0) continue;
+      at = prefix.size();
+    } else {
+      const size_t found = name.size() > 1 && name[0] == '.' ? name.rfind(marker) : std::string::npos;
+      if (found == std::string::npos || found == 0) continue;
+      at = found + marker.size();
+    }
     long pid = 0;
-    const char* first = name.data() + prefix.size();
+    const char* first = name.data() + at;
     const auto [rest, error] = std::from_chars(first, name.data() + name.size(), pid);
     if (error != std::errc() || rest == first || *rest != '-' || pid <= 0) continue;
     // Only a process of this machine that is gone: a live one may still be writing it.
@@ -68,6 +79,18 @@ void removeStaleTempFiles(const std::string& target) {
     std::error_code ignored;
     fs::remove(it->path(), ignored);
   }
+}
+
+}  // namespace
+
+void removeStaleTempFiles(const std::string& target) {
+  const fs::path t(target);
+  const std::string name = t.filename().string();
+  removeStaleTemporaries(t.parent_path().empty() ? fs::path(".") : t.parent_path(), &name);
+}
+
+void removeStaleTempFilesIn(const std::string& dir) {
+  removeStaleTemporaries(dir.empty() ? fs::path(".") : fs::path(dir), nullptr);
 }
 
 std::string resolveOutputPath(const std::string& path) {
@@ -100,13 +123,14 @@ void checkOutputPath(const std::string& path) {
       path, through, kindOf(status.type())));
 }
 
-AtomicOutput::AtomicOutput(const std::string& destination, const std::string& suffix)
+AtomicOutput::AtomicOutput(const std::string& destination, const std::string& suffix,
+                           StaleTemporaries stale)
     : destination_(destination) {
   checkOutputPath(destination);
   target_ = resolveOutputPath(destination);
   const fs::path target(target_);
   // What a killed (SIGKILL) or crashed run of this machine left for the same file.
-  removeStaleTempFiles(target_);
+  if (stale == StaleTemporaries::Remove) removeStaleTempFiles(target_);
   std::random_device random;
   temp_ = (target.parent_path() / fmt::format(".{}.tmp-{}-{}-{:08x}{}", target.filename().string(),
                                               hostTag(), long(::getpid()), random(), suffix))

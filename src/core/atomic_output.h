@@ -25,13 +25,22 @@ void checkOutputPath(const std::string& path);
 // shared storage) and of live processes stay. AtomicOutput calls it for its target.
 void removeStaleTempFiles(const std::string& target);
 
+// The same for every file of the folder `dir`, in one listing: for a writer of many files
+// into one folder (diff --html writes three thumbnails per layer), which then opens each
+// with StaleTemporaries::AlreadyRemoved. A listing per file was quadratic: 30 000
+// thumbnails took 8 minutes.
+void removeStaleTempFilesIn(const std::string& dir);
+
+enum class StaleTemporaries { Remove, AlreadyRemoved };
+
 class AtomicOutput {
  public:
   // Resolves and checks `destination` (checkOutputPath), removes stale temporary files of
   // it (removeStaleTempFiles), then chooses the temporary name `.NAME.tmp-HOST-PID-RANDOM`
   // + `suffix` beside the resolved file and registers it for removal on SIGINT/SIGTERM.
   // Nothing is created yet: the writer creates tempPath().
-  explicit AtomicOutput(const std::string& destination, const std::string& suffix = "");
+  explicit AtomicOutput(const std::string& destination, const std::string& suffix = "",
+                        StaleTemporaries stale = StaleTemporaries::Remove);
   ~AtomicOutput();  // removes the temporary file unless committed
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;

@@ -90,6 +90,39 @@ TEST(AtomicOutput, StaleTemporariesOfDeadProcessesOfThisMachineAreRemoved) {
   EXPECT_EQ(read(dir / "out.exr"), "old");
 }
 
+TEST(AtomicOutput, OneSweepOfAFolderRemovesTheStaleTemporariesOfEveryFile) {
+  const test::TempDir tmp("pf-atomic-output-sweep-");
+  const fs::path& dir = tmp.path();
+  std::string tag;
+  {
+    AtomicOutput probe((dir / "a.png").string());
+    const std::string name = fs::path(probe.tempPath()).filename().string();
+    const std::string rest = name.substr(std::string(".a.png.tmp-").size());
+    tag = rest.substr(0, rest.find('-'));
+  }
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const std::string deadPid = std::to_string(dead);
+  const fs::path staleA = dir / (".00-x-ref.png.tmp-" + tag + "-" + deadPid + "-1");
+  const fs::path staleB = dir / (".01-y.tmp-z-new.png.tmp-" + tag + "-" + deadPid + "-2.png");
+  const fs::path live = dir / (".02-x.png.tmp-" + tag + "-" + std::to_string(getppid()) + "-3");
+  const fs::path otherHost = dir / (".03-x.png.tmp-farmnode07-" + deadPid + "-4");
+  const fs::path plain = dir / "04-x.png";
+  for (const fs::path& p : {staleA, staleB, live, otherHost, plain}) write(p, "x");
+  removeStaleTempFilesIn(dir.string());
+  EXPECT_FALSE(fs::exists(staleA));
+  EXPECT_FALSE(fs::exists(staleB));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(otherHost));
+  EXPECT_TRUE(fs::exists(plain));
+  // Written after the sweep, a file skips the listing of its folder.
+  AtomicOutput output((dir / "a.png").string(), "", StaleTemporaries::AlreadyRemoved);
+  write(output.tempPath(), "new");
+  output.commit();
+  EXPECT_EQ(read(dir / "a.png"), "new");
+}
+
 TEST(AtomicOutput, AnUncommittedOutputLeavesNothingAndTheOldFileAsItWas) {
   const test::TempDir tmp("pf-atomic-output-discard-");
   const fs::path& dir = tmp.path();

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/atomic_output.h"
 #include "diff/atomic_text.h"
 #include "diff/json_report.h"
 #include "diff/verdict.h"
@@ -130,6 +131,9 @@ void writeDiffHtml(const std::string& dir, const HtmlReportInputs& in) {
   const fs::path root(dir);
   std::error_code ec;
   fs::create_directories(root / "thumbs", ec);
+  // Three thumbnails a layer: one sweep of the folder for what killed runs left, not one
+  // per file (quadratic: 30 000 thumbnails took 8 minutes).
+  removeStaleTempFilesIn((root / "thumbs").string());
 
   std::map<std::string, const LayerThumbnail*> thumbs;
   if (in.thumbnails)
@@ -192,7 +196,7 @@ void writeDiffHtml(const std::string& dir, const HtmlReportInputs& in) {
           const std::string rel = fmt::format("{}-{}.png", base, suffix[k]);
           DisplayImage image = k == 2 ? renderHeatMap(t, in.geometry)
                                       : renderThumbnail(t, in.geometry, k == 0, *in.displayView);
-          writeDisplayImage((root / rel).string(), image);
+          writeDisplayImage((root / rel).string(), image, StaleTemporaries::AlreadyRemoved);
           images[k] =
               fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{} {}\">", rel,
                           in.geometry.width, in.geometry.height, htmlEscape(l.name), suffix[k]);

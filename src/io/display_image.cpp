@@ -118,7 +118,8 @@ oiio::ImageLayout displayLayout(int width, int height, int channels, int bits, b
 
 }  // namespace
 
-void writeDisplayImage(const std::string& path, const DisplayImage& image) {
+void writeDisplayImage(const std::string& path, const DisplayImage& image,
+                       StaleTemporaries stale) {
   checkDisplayImagePath(path, image.bits);
   const bool jpeg = isJpeg(lowerExtension(path));
   const int channels = jpeg ? 3 : image.channels;
@@ -127,7 +128,7 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image) {
   std::string error;
   std::unique_ptr<oiio::ImageWriter> out = oiioLibrary().createWriter(path, error);
   if (!out) throw RuntimeError(fmt::format("'{}': {}", path, error));
-  AtomicOutput output(path);  // checks the destination before anything is written
+  AtomicOutput output(path, "", stale);  // checks the destination before anything is written
 
   const oiio::ImageLayout layout = displayLayout(image.width, image.height, channels, image.bits, jpeg);
   const OIIO::TypeDesc format = layout.format;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_output.h"
 #include "io/color_manager.h"
 
 namespace pf {
@@ -39,7 +40,9 @@ void checkDisplayImagePath(const std::string& path, int bits);
 // Writes the file format given by the extension, atomically (temp file in the same
 // directory, then rename). JPEG drops alpha. InputError for a bad extension,
 // RuntimeError for I/O failures.
-void writeDisplayImage(const std::string& path, const DisplayImage& image);
+// `stale`: AlreadyRemoved when the caller swept the folder (removeStaleTempFilesIn).
+void writeDisplayImage(const std::string& path, const DisplayImage& image,
+                       StaleTemporaries stale = StaleTemporaries::Remove);
 
 // Writes a display image a band of rows at a time, for images too large to hold whole (the
 // contact sheet of 10 000 layers is 700 x 170 000 pixels: 1.9 GB as RGBA floats). The same
