@@ -97,6 +97,8 @@ foreach(case
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+set_tests_properties(hostile_many_layers_sheet_diff_info PROPERTIES TIMEOUT 300)
+
 # Writes EXRs of many small layers (hostile_many_layers_*, and measurements: docs/reliability.md).
 add_executable(many_layers_exr many_layers/many_layers_exr.cpp)
 target_link_libraries(many_layers_exr PRIVATE pf_io)

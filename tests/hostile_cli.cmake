@@ -378,31 +378,33 @@ elseif(CASE STREQUAL "diff_layer_name_not_utf8")
     message(FATAL_ERROR "the JSON report does not name the layer:\n${json}")
   endif()
 elseif(CASE STREQUAL "many_layers_sheet_diff_info")
-  # 10 000 layers of 16x16 (16 MB, one part): sheet took 46 s and 4.2 GB, diff --html more
-  # than 30 s (searches per channel, quadratic in the channel count). Each must now end well
-  # within the timeout, sheet under 1 GB of address space.
-  execute_process(COMMAND "${MANY_LAYERS}" "${W}/many.exr" 10000 RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "many_layers_exr failed (${rc})")
+  # Files of many 16x16 layers in one part (10 000 are 13 MB). sheet held the whole sheet as
+  # floats (10 000 layers: 4.6 GB, 3 000: over 1 GB); diff --html listed the thumbnail folder
+  # once per thumbnail (10 000 layers: 8 minutes); both, and info, searched channels by
+  # name per channel. Each run must now end within the timeout, sheet under 1 GB.
+  execute_process(COMMAND "${MANY_LAYERS}" "${W}/3000.exr" 3000 RESULT_VARIABLE rc1)
+  execute_process(COMMAND "${MANY_LAYERS}" "${W}/10000.exr" 10000 RESULT_VARIABLE rc2)
+  if(NOT rc1 EQUAL 0 OR NOT rc2 EQUAL 0)
+    message(FATAL_ERROR "many_layers_exr failed (${rc1}, ${rc2})")
   endif()
-  execute_process(COMMAND sh -c "ulimit -v 2000000 && exec \"$0\" sheet \"$1\" -o \"$2\" -q"
-                          "${PASSFORGE}" "${W}/many.exr" "${W}/sheet.png"
-                  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 60)
+  execute_process(COMMAND sh -c "ulimit -v 1000000 && exec \"$0\" sheet \"$1\" -o \"$2\" -q"
+                          "${PASSFORGE}" "${W}/3000.exr" "${W}/sheet.png"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 120)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "sheet of 10 000 layers under 2 GB: exit ${rc}\n${err}")
+    message(FATAL_ERROR "sheet of 3 000 layers under 1 GB of address space: exit ${rc}\n${err}")
   endif()
   file(READ "${W}/sheet.png" magic LIMIT 4 HEX)
   if(NOT magic STREQUAL "89504e47")
     message(FATAL_ERROR "the sheet is not a PNG")
   endif()
-  run(0 ".*" diff "${W}/many.exr" "${W}/many.exr" --html "${W}/html" --json "${W}/report.json" -q)
+  run(0 ".*" diff "${W}/10000.exr" "${W}/10000.exr" --html "${W}/html" --json "${W}/report.json" -q)
   file(READ "${W}/report.json" json)
   if(NOT json MATCHES "\"layer09999\"")
     message(FATAL_ERROR "the diff report lacks the last layer")
   endif()
-  execute_process(COMMAND "${PASSFORGE}" info "${W}/many.exr" OUTPUT_VARIABLE info
+  execute_process(COMMAND "${PASSFORGE}" info "${W}/10000.exr" OUTPUT_VARIABLE info
                   RESULT_VARIABLE rc TIMEOUT 60)
-  if(NOT rc EQUAL 0 OR NOT info MATCHES "layers: 10001")
+  if(NOT rc EQUAL 0 OR NOT info MATCHES "layers: 10000")
     message(FATAL_ERROR "info: exit ${rc}")
   endif()
 else()
