@@ -361,11 +361,12 @@ elseif(CASE STREQUAL "text_output_escapes_control_characters")
   expect_absent("${OUT}")
 elseif(CASE STREQUAL "diff_layer_name_not_utf8")
   # diff of a file with itself whose layer name is Latin-1: compared (exit 0), the name
-  # shown escaped (was: exit 4 with nlohmann's "[json.exception.type_error.316] ...").
+  # shown escaped (was: printed raw, and with --diff-exr exit 4 with nlohmann's
+  # "[json.exception.type_error.316] ..." from the difference image's passes attribute).
   string(ASCII 233 latin1)
   execute_process(COMMAND oiiotool --create 4x4 6 --chnames "R,G,B,caf${latin1}.R,caf${latin1}.G,caf${latin1}.B"
                   -d half -o "${W}/latin1.exr" RESULT_VARIABLE rc)
-  foreach(report "" "--json;${W}/report.json" "--html;${W}/html")
+  foreach(report "" "--json;${W}/report.json" "--html;${W}/html" "--diff-exr;${W}/difference.exr")
     execute_process(COMMAND "${PASSFORGE}" diff "${W}/latin1.exr" "${W}/latin1.exr" ${report}
                     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
     if(NOT rc EQUAL 0 OR NOT out MATCHES "PASS caf\\\\xe9 " OR err MATCHES "json.exception")
@@ -377,6 +378,7 @@ elseif(CASE STREQUAL "diff_layer_name_not_utf8")
   if(json MATCHES "json.exception" OR NOT json MATCHES "\"name\": \"caf[^\"]+\"")
     message(FATAL_ERROR "the JSON report does not name the layer:\n${json}")
   endif()
+  expect_exr("${W}/difference.exr")
 elseif(CASE STREQUAL "many_layers_sheet_diff_info")
   # Files of many 16x16 layers in one part (10 000 are 13 MB). sheet held the whole sheet as
   # floats (10 000 layers: 4.6 GB, 3 000: over 1 GB); diff --html listed the thumbnail folder

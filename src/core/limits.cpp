@@ -64,7 +64,8 @@ const std::vector<LimitDef>& limitTable() {
        "a render's pass buffers, estimated before rendering; 0: the memory this process can "
        "get (MemAvailable, and RLIMIT_AS when set)"},
       {Limit::RecipeOperations, "recipe_operations", "operations", 100000,
-       "operations in one comp recipe, counted before they are parsed; 20 000 take ~1 s"},
+       "operations in one comp recipe, counted before any is parsed (20 000 on a 512x512 "
+       "render: ~15 s, 100 MB)"},
   };
   return table;
 }
