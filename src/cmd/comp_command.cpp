@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "cmd/command.h"
-#include "core/printable_text.h"
 #include "comp/comp_runner.h"
+#include "core/printable_text.h"
 
 namespace pf {
 
@@ -60,10 +60,10 @@ CommandAction setupCompCommand(CLI::App& sub) {
     if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!*quiet)
       // Channel and layer names come from the files (core/printable_text.h).
-      fmt::print("{}", printableLines(fmt::format(
-                           "wrote {} ({}x{}, {}) with {}; read {}\n", options->output,
-                           report.width, report.height, fmt::join(report.channels, ","),
-                           report.recipeOrigin, fmt::join(report.layersRead, ", "))));
+      fmt::print("{}", printableLines(
+                           fmt::format("wrote {} ({}x{}, {}) with {}; read {}\n", options->output,
+                                       report.width, report.height, fmt::join(report.channels, ","),
+                                       report.recipeOrigin, fmt::join(report.layersRead, ", "))));
     return 0;
   };
 }

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "cmd/command.h"
-#include "core/printable_text.h"
 #include "core/error.h"
+#include "core/printable_text.h"
 #include "io/exr_writer.h"
 #include "render/tile_merge.h"
 
@@ -35,10 +35,10 @@ int runMerge(const MergeArgs& args) {
   if (!parent.empty()) fs::create_directories(parent, ec);
   writeExr(args.output, frame, ExrWriteOptions{compression, multipart});
   if (!args.quiet)
-    fmt::print("{}", printableLines(fmt::format(
-                         "merged {} tiles into {} ({}x{}, {} layers)\n", args.tiles.size(),
-                         args.output, frame.displayWindow.width(), frame.displayWindow.height(),
-                         frame.layers.size())));
+    fmt::print(
+        "{}", printableLines(fmt::format(
+                  "merged {} tiles into {} ({}x{}, {} layers)\n", args.tiles.size(), args.output,
+                  frame.displayWindow.width(), frame.displayWindow.height(), frame.layers.size())));
   return 0;
 }
 

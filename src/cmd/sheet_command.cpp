@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "cmd/command.h"
-#include "core/printable_text.h"
 #include "comp/contact_sheet.h"
+#include "core/printable_text.h"
 
 namespace pf {
 

@@ -343,17 +343,18 @@ SheetReport runSheet(const SheetOptions& options) {
   quantize.dither = true;
   DisplayImageStream sheet(options.output, width, height, quantize);
   const PartInfo& first = file->parts()[0];
-  const std::string title = fmt::format(
-      "{}  |  {}x{} data window of {}x{}  |  {} layers",
-      printableText(std::filesystem::path(options.input).filename().string()),
-      first.dataWindow.width(), first.dataWindow.height(), first.displayWindow.width(),
-      first.displayWindow.height(), count);
+  const std::string title =
+      fmt::format("{}  |  {}x{} data window of {}x{}  |  {} layers",
+                  printableText(std::filesystem::path(options.input).filename().string()),
+                  first.dataWindow.width(), first.dataWindow.height(), first.displayWindow.width(),
+                  first.displayWindow.height(), count);
   bool labeled = true;
   Labeler labeler;
   std::vector<float> band;
   for (int row = 0; row < rowsOfCells; ++row) {
     const int bandTop = row == 0 ? 0 : kHeader + row * (cellHeight + kGap);
-    const int bandBottom = row + 1 == rowsOfCells ? height : kHeader + (row + 1) * (cellHeight + kGap);
+    const int bandBottom =
+        row + 1 == rowsOfCells ? height : kHeader + (row + 1) * (cellHeight + kGap);
     const int bandHeight = bandBottom - bandTop;
     band.resize(size_t(width) * size_t(bandHeight) * 4);
     for (size_t p = 0; p < band.size(); p += 4) {

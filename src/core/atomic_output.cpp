@@ -66,7 +66,8 @@ void removeStaleTemporaries(const fs::path& dir, const std::string* only) {
       if (name.compare(0, prefix.size(), prefix) != 0) continue;
       at = prefix.size();
     } else {
-      const size_t found = name.size() > 1 && name[0] == '.' ? name.rfind(marker) : std::string::npos;
+      const size_t found =
+          name.size() > 1 && name[0] == '.' ? name.rfind(marker) : std::string::npos;
       if (found == std::string::npos || found == 0) continue;
       at = found + marker.size();
     }

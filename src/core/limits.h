@@ -13,12 +13,12 @@
 namespace pf {
 
 enum class Limit {
-  SceneFile,     // MiB: a scene (or farm job) file read whole
-  TextFile,      // MiB: a recipe or a thresholds file
-  ObjFile,       // MiB: an OBJ, MTL or glTF file, or a glTF buffer
-  Pixels,        // megapixels of one frame (width x height)
-  ImageMemory,   // GiB: one EXR part decoded to float, when it is read
-  RenderMemory,  // GiB: a render's pass buffers; 0 = the memory this process can get
+  SceneFile,         // MiB: a scene (or farm job) file read whole
+  TextFile,          // MiB: a recipe or a thresholds file
+  ObjFile,           // MiB: an OBJ, MTL or glTF file, or a glTF buffer
+  Pixels,            // megapixels of one frame (width x height)
+  ImageMemory,       // GiB: one EXR part decoded to float, when it is read
+  RenderMemory,      // GiB: a render's pass buffers; 0 = the memory this process can get
   RecipeOperations,  // operations in one comp recipe
 };
 

@@ -14,10 +14,14 @@ size_t utf8Length(std::string_view text, size_t i) {
   size_t n = 0;
   unsigned lowest = 0;
   if (b < 0x80) return 1;
-  if (b >= 0xC2 && b <= 0xDF) n = 2, lowest = 0x80;
-  else if (b >= 0xE0 && b <= 0xEF) n = 3, lowest = 0x800;
-  else if (b >= 0xF0 && b <= 0xF4) n = 4, lowest = 0x10000;
-  else return 0;
+  if (b >= 0xC2 && b <= 0xDF)
+    n = 2, lowest = 0x80;
+  else if (b >= 0xE0 && b <= 0xEF)
+    n = 3, lowest = 0x800;
+  else if (b >= 0xF0 && b <= 0xF4)
+    n = 4, lowest = 0x10000;
+  else
+    return 0;
   if (i + n > text.size()) return 0;
   unsigned cp = b & (0x7F >> n);
   for (size_t k = 1; k < n; ++k) {

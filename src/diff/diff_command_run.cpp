@@ -95,7 +95,8 @@ int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream&
       err << "passforge diff: error: " << printableLines(e.what()) << "\n";
       return kDiffUnreadable;
     }
-    if (!o.quiet) out << printableLines(fmt::format("created reference {} from {}\n", o.reference, o.actual));
+    if (!o.quiet)
+      out << printableLines(fmt::format("created reference {} from {}\n", o.reference, o.actual));
     return kDiffPass;
   }
 
@@ -134,7 +135,8 @@ int runDiffCommand(const DiffCommandOptions& o, std::ostream& out, std::ostream&
       err << "passforge diff: error: " << printableLines(e.what()) << "\n";
       return kDiffUnreadable;
     }
-    if (!o.quiet) out << printableLines(fmt::format("updated reference {} from {}\n", o.reference, o.actual));
+    if (!o.quiet)
+      out << printableLines(fmt::format("updated reference {} from {}\n", o.reference, o.actual));
     return kDiffPass;
   }
   return diffExitCode(r, o.warnIsError);

@@ -33,7 +33,8 @@ std::vector<std::string> beautySumTerms(const ImageMetadata& metadata, std::stri
     const auto passClass = p.is_object() ? p.find("class") : p.end();
     if (!p.is_object() || name == p.end() || !name->is_string() ||
         (passClass != p.end() && !passClass->is_string())) {
-      note = "unreadable passforge/passes attribute: an entry is not {\"name\": ..., \"class\": ...}";
+      note =
+          "unreadable passforge/passes attribute: an entry is not {\"name\": ..., \"class\": ...}";
       return {};
     }
     if (passClass != p.end() && passClass->get<std::string>() == "lighting")

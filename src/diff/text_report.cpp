@@ -35,9 +35,8 @@ std::string upper(DiffStatus s) {
 }
 
 std::string layerLine(const LayerResult& l, size_t nameWidth) {
-  std::string head =
-      fmt::format("  {} {:<{}} {:<11}", upper(l.status), printableText(l.name), nameWidth,
-                  toString(l.passClass));
+  std::string head = fmt::format("  {} {:<{}} {:<11}", upper(l.status), printableText(l.name),
+                                 nameWidth, toString(l.passClass));
   if (l.status == DiffStatus::Skipped) return head + " skipped by the thresholds config";
   if (l.identical) return head + " identical";
   double meanAbs = 0, rmse = 0;
@@ -46,10 +45,10 @@ std::string layerLine(const LayerResult& l, size_t nameWidth) {
     rmse = std::max(rmse, c.rmse);
   }
   const double failPercent = l.pixels ? 100.0 * double(l.failPixels) / double(l.pixels) : 0;
-  std::string worst = l.worst.x >= 0 ? fmt::format("{:.4g} at ({}, {}) {}", l.worst.error,
-                                                   l.worst.x, l.worst.y,
-                                                   printableText(l.worst.channel))
-                                     : "0";
+  std::string worst = l.worst.x >= 0
+                          ? fmt::format("{:.4g} at ({}, {}) {}", l.worst.error, l.worst.x,
+                                        l.worst.y, printableText(l.worst.channel))
+                          : "0";
   return head + fmt::format(" max {}  mean {:.3g}  rmse {:.3g}  over fail {} px ({:.3g}%)", worst,
                             meanAbs, rmse, l.failPixels, failPercent);
 }
@@ -70,11 +69,11 @@ std::string diffTextReport(const DiffResult& r, bool warnIsError, bool verbose) 
       s += fmt::format("  added in new: {}{}\n", joined(lay.addedLayers),
                        r.allowAddedLayers ? " (allowed)" : "");
     for (const ChannelMismatch& m : lay.channelMismatches)
-      s += fmt::format("  channel mismatch in {}: reference [{}], new [{}]\n", printableText(m.layer),
-                       joined(m.reference), joined(m.actual));
+      s += fmt::format("  channel mismatch in {}: reference [{}], new [{}]\n",
+                       printableText(m.layer), joined(m.reference), joined(m.actual));
     for (const MetadataDifference& d : r.metadata)
-      s += fmt::format("  metadata {}{}: {} -> {}\n", printableText(d.key), d.failing ? " (FAIL)" : "",
-                       shortened(d.reference), shortened(d.actual));
+      s += fmt::format("  metadata {}{}: {} -> {}\n", printableText(d.key),
+                       d.failing ? " (FAIL)" : "", shortened(d.reference), shortened(d.actual));
 
     size_t nameWidth = 8;
     for (const LayerResult& l : r.layers)

@@ -118,8 +118,7 @@ oiio::ImageLayout displayLayout(int width, int height, int channels, int bits, b
 
 }  // namespace
 
-void writeDisplayImage(const std::string& path, const DisplayImage& image,
-                       StaleTemporaries stale) {
+void writeDisplayImage(const std::string& path, const DisplayImage& image, StaleTemporaries stale) {
   checkDisplayImagePath(path, image.bits);
   const bool jpeg = isJpeg(lowerExtension(path));
   const int channels = jpeg ? 3 : image.channels;
@@ -130,7 +129,8 @@ void writeDisplayImage(const std::string& path, const DisplayImage& image,
   if (!out) throw RuntimeError(fmt::format("'{}': {}", path, error));
   AtomicOutput output(path, "", stale);  // checks the destination before anything is written
 
-  const oiio::ImageLayout layout = displayLayout(image.width, image.height, channels, image.bits, jpeg);
+  const oiio::ImageLayout layout =
+      displayLayout(image.width, image.height, channels, image.bits, jpeg);
   const OIIO::TypeDesc format = layout.format;
 
   // OIIO converts between integer types by rescaling, so hand it the exact type.
@@ -167,7 +167,8 @@ struct DisplayImageStream::Impl {
     const std::string why = out ? out->error() : "";
     out.reset();
     output->discard();
-    throw RuntimeError(fmt::format("cannot write '{}': {}{}", path, what, why.empty() ? "" : ": " + why));
+    throw RuntimeError(
+        fmt::format("cannot write '{}': {}{}", path, what, why.empty() ? "" : ": " + why));
   }
 };
 
@@ -221,8 +222,8 @@ void DisplayImageStream::writeRows(int y0, int y1, const float* rgba) {
 void DisplayImageStream::commit() {
   Impl& impl = *impl_;
   if (!impl.out || impl.nextRow != impl.height)
-    throw RuntimeError(fmt::format("'{}': only {} of {} rows were written", impl.path,
-                                   impl.nextRow, impl.height));
+    throw RuntimeError(
+        fmt::format("'{}': only {} of {} rows were written", impl.path, impl.nextRow, impl.height));
   if (!impl.out->close()) impl.fail("closing");
   impl.out.reset();
   impl.output->commit();

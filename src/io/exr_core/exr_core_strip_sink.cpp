@@ -30,7 +30,7 @@ exr_attr_box2i_t exrBox(const Box2i& box) {
   return {{{box.minX, box.minY}}, {{box.maxX - 1, box.maxY - 1}}};
 }
 
-constexpr int kDefaultZipLevel = 4;  // OpenEXR 3.1's (Imf::Header::zipCompressionLevel)
+constexpr int kDefaultZipLevel = 4;      // OpenEXR 3.1's (Imf::Header::zipCompressionLevel)
 constexpr size_t kShortNameLength = 31;  // EXR names without the long-names flag
 
 struct Compression {
@@ -174,8 +174,10 @@ ExrCoreStripSink::ExrCoreStripSink(const std::string& path, const std::string& d
   // OpenEXR 2 but need the long-names flag, which Core refuses them without. Set only then,
   // as OpenEXR's own writer does: readers before 1.7 refuse a file with the flag.
   size_t longestName = longestCoreAttributeName(spec.metadata, spec.otherAttributes);
-  for (const std::string& name : spec.channelNames) longestName = std::max(longestName, name.size());
-  if (longestName > kShortNameLength && exr_set_longname_support(impl.context, 1) != EXR_ERR_SUCCESS)
+  for (const std::string& name : spec.channelNames)
+    longestName = std::max(longestName, name.size());
+  if (longestName > kShortNameLength &&
+      exr_set_longname_support(impl.context, 1) != EXR_ERR_SUCCESS)
     impl.fail("cannot allow names longer than 31 bytes");
   int part = 0;
   const exr_attr_box2i_t data = exrBox(spec.dataWindow);
