@@ -86,7 +86,11 @@ foreach(case
     render_exr_named_png render_output_fifo render_output_directory
     render_writes_through_a_symlink comp_output_is_the_input comp_output_is_the_input_with_force
     comp_output_fifo diff_outputs_checked_before_comparing diff_outputs_that_are_inputs
-    bake_output_not_exr)
+    bake_output_not_exr render_light_group_name_too_long render_light_groups_pass_without_groups
+    recipe_shuffle_channel_name_empty numeric_options_are_decimal_only
+    limit_values_are_decimal_and_limit frame_patterns_that_cannot_be_meant merge_input_not_an_exr
+    output_folder_cannot_be_created threads_over_the_cores_say_it_once unknown_command_is_named
+    scene_sequence_missing_frame_file)
   add_test(NAME hostile_${case}
     COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
             -DWORK=${CMAKE_BINARY_DIR}/test-out/hostile/${case} -DCASE=${case}

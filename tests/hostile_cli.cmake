@@ -71,6 +71,24 @@ set(W "${WORK}")
 set(NEST "nesting deeper than 256 levels of arrays and objects")
 set(OUT "${W}/out.exr")
 
+# --- Issue #31, round two: names, parsing, exit codes, friction --------------------------
+# A small self-contained scene; @GROUP@ and @PASSES@ are filled in per case.
+set(TINY_SCENE [=[{
+  "options": {"width": 8, "height": 6, "samples": 1},
+  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "fov": 40},
+  "lights": [{"name": "key", "type": "point", "position": [0, 5, 5]@GROUP@}],
+  "objects": [{"name": "ball", "type": "sphere", "radius": 1}],
+  "instances": [{"name": "b", "object": "ball"}],
+  "outputs": {"exr": "out.exr", "passes": [@PASSES@]}
+}
+]=])
+function(write_tiny_scene path group passes)
+  string(REPLACE "@GROUP@" "${group}" text "${TINY_SCENE}")
+  string(REPLACE "@PASSES@" "${passes}" text "${text}")
+  file(WRITE "${path}" "${text}")
+endfunction()
+
+
 # --- JSON readers ----------------------------------------------------------------------
 if(CASE STREQUAL "scene_nested_100000_deep")
   write_nested("${W}/deep.json" 100000)
@@ -267,6 +285,135 @@ elseif(CASE STREQUAL "bake_output_not_exr")
       bake "${SOURCE}/examples/bake-bent-normals.json" --instance floor --resolution 8
       -o "${W}/floor.png")
   expect_absent("${W}/floor.png")
+elseif(CASE STREQUAL "render_light_group_name_too_long")
+  # Was: the whole frame rendered, then exit 1 "cannot add channel 'diffuse_aaa...'".
+  string(REPEAT "a" 300 long)
+  write_tiny_scene("${W}/lg.json" ", \"group\": \"${long}\"" "\"beauty\", \"light_groups\"")
+  run(2 "lg.json:4:[0-9]+: at /lights/0/group: light 'key': the light group name is 300 bytes long; the channel names made of it take 11 more, and an EXR channel name is at most 255 bytes, so it may have at most 244"
+      render "${W}/lg.json" -o "${OUT}" --quiet)
+  expect_absent("${OUT}")
+  expect_absent("${W}/out.png")
+  string(REPEAT "a" 244 longest)  # the longest that fits renders
+  write_tiny_scene("${W}/lg244.json" ", \"group\": \"${longest}\"" "\"beauty\", \"light_groups\"")
+  run(0 ".*" render "${W}/lg244.json" -o "${OUT}" --preview none --quiet)
+  expect_exr("${OUT}")
+elseif(CASE STREQUAL "render_light_groups_pass_without_groups")
+  # Was: "unknown pass 'light_groups' (valid: ..., light_groups, ...)".
+  write_tiny_scene("${W}/ng.json" "" "\"beauty\", \"light_groups\"")
+  run(2 "ng.json:7:[0-9]+: at /outputs/passes/1: the pass group \"light_groups\" is empty: the scene has no light groups"
+      render "${W}/ng.json" -o "${OUT}" --quiet)
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "recipe_shuffle_channel_name_empty")
+  # Was: exit 1 "Channel name must not be empty" from OpenEXR, after compositing.
+  make_good_exr()
+  file(WRITE "${W}/r.json" "{\"operations\": [\n  {\"op\": \"shuffle\", \"in\": \"beauty\", \"channels\": [\"R\"], \"names\": [\"\"], \"out\": \"x\"}]}\n")
+  run(2 "r.json:2:[0-9]+: at /operations/0/names/0: the channel name is empty"
+      comp "${W}/good.exr" --recipe "${W}/r.json" -o "${OUT}")
+  expect_absent("${OUT}")
+  string(REPEAT "n" 256 long)
+  file(WRITE "${W}/r.json" "{\"operations\": [\n  {\"op\": \"shuffle\", \"in\": \"beauty\", \"channels\": [\"R\"], \"names\": [\"${long}\"], \"out\": \"x\"}]}\n")
+  run(2 "r.json:2:[0-9]+: at /operations/0/names/0: the channel name is 256 bytes long; an EXR channel name is at most 255"
+      comp "${W}/good.exr" --recipe "${W}/r.json" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "numeric_options_are_decimal_only")
+  # CLI11 converts with strtoll's base 0: --frame 0x10 was frame 16, --threads 010 was 8.
+  set(NOT_WHOLE "is not a whole number: expected decimal digits")
+  run(2 "--frame: '0x10' ${NOT_WHOLE}" render "${CORNELL}" ${SMALL} --frame 0x10 -o "${OUT}")
+  run(2 "--threads: '4x' ${NOT_WHOLE}" render "${CORNELL}" ${SMALL} --threads 4x -o "${OUT}")
+  run(2 "--samples: '1e3' ${NOT_WHOLE}" render "${CORNELL}" --samples 1e3 -o "${OUT}")
+  run(2 "--samples: '99999999999' is out of range" render "${CORNELL}" --samples 99999999999
+      -o "${OUT}")
+  run(2 "--region: '0x10' ${NOT_WHOLE}" render "${CORNELL}" ${SMALL} --region 0 0 0x10 8
+      -o "${OUT}")
+  run(2 "--frames '0x10-0x20' is not a frame range" render "${CORNELL}" ${SMALL}
+      --frames 0x10-0x20 -o "${OUT}")
+  run(2 "--resolution '0x10x8' is not WIDTHxHEIGHT" render "${CORNELL}" --resolution 0x10x8
+      -o "${OUT}")
+  run(2 "tile '0x1/2' is not I/N" render "${CORNELL}" ${SMALL} --tile 0x1/2 -o "${OUT}")
+  expect_absent("${OUT}")
+  run(2 "--resolution: '0x10' ${NOT_WHOLE}" bake "${SOURCE}/examples/bake-bent-normals.json"
+      --instance floor --resolution 0x10 -o "${OUT}")
+  expect_absent("${OUT}")
+  make_good_exr()
+  run(2 "--threads: '0x2' ${NOT_WHOLE}" comp "${W}/good.exr" --threads 0x2 -o "${W}/c.exr")
+  run(2 "--columns: '\\+2' ${NOT_WHOLE}" sheet "${W}/good.exr" --columns +2 -o "${W}/s.png")
+  run(5 "--thumbnail-size: '0x40' ${NOT_WHOLE}" diff "${W}/good.exr" "${W}/good.exr"
+      --thumbnail-size 0x40)
+  expect_absent("${W}/c.exr")
+  expect_absent("${W}/s.png")
+elseif(CASE STREQUAL "limit_values_are_decimal_and_limit")
+  # 1e-30 GiB rounded to 0 bytes, which was "no limit".
+  run(2 "--limit render_memory: '1e-30' is not a number of GiB for the render_memory limit: expected a decimal number \\(0: what is available\\) or one from 9.53674e-07 \\(1 KiB\\)"
+      --limit render_memory=1e-30 render "${CORNELL}" ${SMALL} -o "${OUT}")
+  run(2 "--limit image_memory: '0x10' is not a number of GiB" info "${CORNELL}"
+      --limit image_memory=0x10)
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "frame_patterns_that_cannot_be_meant")
+  # '%%04d' was written as '%1001'; $F2147483648 as $F21 then the text '47483648'.
+  run(2 "'[^']*shot.%%04d.exr': the frame placeholder '%%04d' is not one: '%%' before it is not supported \\(accepted: ####"
+      render "${CORNELL}" ${SMALL} --frame 1001 -o "${W}/shot.%%04d.exr")
+  run(2 "the frame placeholder '\\$F2147483648' is too wide \\(accepted: ####, one # per digit; %04d or %d; \\$F4 or \\$F; widths 1 to 10\\)"
+      render "${CORNELL}" ${SMALL} --frames 1-2 -o "${W}/shot.$F2147483648.exr")
+  file(GLOB written "${W}/shot*")
+  if(written)
+    message(FATAL_ERROR "written: ${written}")
+  endif()
+elseif(CASE STREQUAL "merge_input_not_an_exr")
+  # merge exited 1 here, where info, comp and sheet exit 2.
+  file(WRITE "${W}/tile.exr" "not an EXR file\n")
+  run(2 "tile.exr" merge "${W}/tile.exr" -o "${OUT}")
+  run(2 "missing.exr': no such file" merge "${W}/missing.exr" -o "${OUT}")
+  expect_absent("${OUT}")
+elseif(CASE STREQUAL "output_folder_cannot_be_created")
+  # Was exit 1 for render and merge (and comp, sheet, bake after their work).
+  set(NOPE "output '/proc/nope/x[.a-z]*': cannot create its folder '/proc/nope'")
+  run(2 "${NOPE}" render "${CORNELL}" ${SMALL} -o /proc/nope/x.exr)
+  run(2 "${NOPE}" bake "${SOURCE}/examples/bake-bent-normals.json" --instance floor
+      --resolution 8 -o /proc/nope/x.exr)
+  make_good_exr()
+  run(2 "${NOPE}" comp "${W}/good.exr" -o /proc/nope/x.exr)
+  run(2 "${NOPE}" sheet "${W}/good.exr" -o /proc/nope/x.png)
+  execute_process(COMMAND "${PASSFORGE}" render "${CORNELL}" ${SMALL} --preview none
+                  --tile 0/1 -o "${W}/t0.exr" RESULT_VARIABLE rc)
+  run(2 "${NOPE}" merge "${W}/t0.exr" -o /proc/nope/x.exr)
+  file(WRITE "${W}/file" "a file where a folder should be")
+  run(2 "cannot create its folder '[^']*file'" render "${CORNELL}" ${SMALL} -o "${W}/file/x.exr")
+  # Missing folders that can be made still are.
+  run(0 ".*" comp "${W}/good.exr" -o "${W}/new/folder/c.exr" -q)
+  expect_exr("${W}/new/folder/c.exr")
+elseif(CASE STREQUAL "threads_over_the_cores_say_it_once")
+  # Was TBB's own "The number of workers is currently limited to 1..." even with -q.
+  execute_process(COMMAND "${PASSFORGE}" render "${CORNELL}" ${SMALL} --threads 1024
+                  --preview none -o "${OUT}" RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc EQUAL 0 OR err MATCHES "TBB|number of workers|passforge: note")
+    message(FATAL_ERROR "with -q: exit ${rc}, stderr:\n${err}")
+  endif()
+  execute_process(COMMAND "${PASSFORGE}" render "${CORNELL}" --resolution 16x12 --samples 1
+                  --threads 1024 --preview none -o "${OUT}" RESULT_VARIABLE rc
+                  ERROR_VARIABLE err OUTPUT_QUIET TIMEOUT 60)
+  string(REGEX MATCHALL "passforge: note:" notes "${err}")
+  list(LENGTH notes count)
+  if(NOT rc EQUAL 0 OR NOT count EQUAL 1 OR err MATCHES "TBB|number of workers" OR
+     NOT err MATCHES "note: --threads 1024 is more than the [0-9]+ cores this process may use. using [0-9]+")
+    message(FATAL_ERROR "expected one note of ours: exit ${rc}, stderr:\n${err}")
+  endif()
+elseif(CASE STREQUAL "unknown_command_is_named")
+  # Was "A subcommand is required".
+  run(2 "passforge: error: unknown command 'bogus' \\(commands: render, merge, farm, bake, info, diff, comp, sheet, shaders, lights, passes"
+      bogus)
+  run(2 "unknown command 'rendr'; did you mean 'render'\\?" rendr "${CORNELL}")
+  run(2 "unknown command 'scene.json'" --limit image_memory=4 scene.json)
+elseif(CASE STREQUAL "scene_sequence_missing_frame_file")
+  # Was: frames 1-3 rendered, then frame 4 failed.
+  foreach(f 1 2 3)
+    write_tiny_scene("${W}/shot.000${f}.json" "" "\"beauty\"")
+  endforeach()
+  run(2 "frame 4: [^\n]*shot.0004.json: cannot read the scene file: No such file or directory"
+      render "${W}/shot.####.json" --frames 1-4 -o "${W}/out.####.exr" --quiet)
+  file(GLOB written "${W}/out.*")
+  if(written)
+    message(FATAL_ERROR "frames were rendered before the check: ${written}")
+  endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()

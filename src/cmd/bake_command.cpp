@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "cmd/command.h"
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/input_file.h"
 #include "io/exr_writer.h"
@@ -40,6 +41,7 @@ int instanceIndex(const SceneDesc& desc, const std::string& name) {
 int runBake(const BakeArgs& args) {
   checkInputFile(args.scene, "scene file", Limit::SceneFile);
   checkExrOutputPath(args.output, "the bake output (-o)");  // before any baking
+  createOutputFolder(args.output);
   const auto start = std::chrono::steady_clock::now();
   SceneDesc desc = loadSceneFile(args.scene, args.overrides, builtinShaders(), builtinLights());
   const int instance = instanceIndex(desc, args.instance);
@@ -58,7 +60,7 @@ int runBake(const BakeArgs& args) {
   BakeSettings settings;
   settings.resolution = args.resolution;
   settings.dilation = args.dilation;
-  settings.threads = args.threads;
+  settings.threads = workerThreads(args.threads, args.quiet);
   settings.pixelType = args.half ? PixelType::Half : PixelType::Float;
   settings.progress = !args.quiet;
   BakeResult result = bakeInstance(*built.scene, instance, *shader, settings);
@@ -92,16 +94,20 @@ CommandAction setupBakeCommand(CLI::App& sub) {
   sub.add_option("--instance", args->instance, "The instance whose uv space is baked")->required();
   sub.add_option("-o,--output", args->output, "Output EXR (RGBA, raw data)")->required();
   sub.add_option("--resolution", args->resolution, "Texels per side (default 512)")
+      ->check(decimalInteger())
       ->check(CLI::Range(1, 16384));
   sub.add_option("--shader", args->shader,
                  "Shader node of the scene to bake (default: a mib_amb_occlusion with "
                  "output_mode 2 and occlusion_in_alpha: bent normals, occlusion in alpha)");
   sub.add_option("--samples", args->samples,
-                 "Probe rays of the default bake shader (default 64; ignored with --shader)");
+                 "Probe rays of the default bake shader (default 64; ignored with --shader)")
+      ->check(decimalInteger());
   sub.add_option("--dilate", args->dilation,
                  "Rings of empty texels filled across uv seams (default 4)")
+      ->check(decimalInteger())
       ->check(CLI::Range(0, 1024));
   sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
+      ->check(decimalInteger())
       ->check(CLI::Range(0, 1024));
   sub.add_flag("--half", args->half,
                "Write half floats (half the size; bent normals and "

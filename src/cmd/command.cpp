@@ -2,8 +2,47 @@
 #include "cmd/command.h"
 
 #include <fmt/core.h>
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <charconv>
+#include <string>
 
 namespace pf {
+
+const CLI::Validator& decimalInteger() {
+  static const CLI::Validator validator(
+      [](const std::string& text) -> std::string {
+        const char* first = text.data();
+        const char* end = first + text.size();
+        const char* digits = first + (text.size() > 1 && text[0] == '-');
+        int value = 0;
+        const auto [stop, ec] = std::from_chars(first, end, value);
+        const bool decimal =
+            digits != end && std::all_of(digits, end, [](char c) { return c >= '0' && c <= '9'; });
+        if (!decimal)
+          return "'" + text +
+                 "' is not a whole number: expected decimal digits, e.g. 8 or -8 (no hex, no '+', "
+                 "no "
+                 "fraction or units)";
+        if (ec == std::errc::result_out_of_range || stop != end)
+          return "'" + text + "' is out of range (at most 2147483647)";
+        return "";
+      },
+      "", "decimal integer");
+  return validator;
+}
+
+int workerThreads(int requested, bool quiet) {
+  const int cores = tbb::info::default_concurrency();  // the affinity mask's, as TBB counts
+  if (requested <= cores) return requested;
+  if (!quiet)
+    fmt::print(
+        stderr,
+        "passforge: note: --threads {} is more than the {} cores this process may use; using {}\n",
+        requested, cores, cores);
+  return cores;
+}
 
 void printFastPathNotes(const std::vector<std::string>& notes) {
   for (const std::string& note : notes) fmt::print(stderr, "note: {}\n", note);

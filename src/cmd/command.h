@@ -12,6 +12,16 @@ namespace pf {
 // Returns the process exit code (see docs/cli.md).
 using CommandAction = std::function<int()>;
 
+// The check of every whole-number option: an optional '-' and decimal digits that fit an
+// int. CLI11 alone converts with strtoll's base 0, so "--frame 0x10" was frame 16 and
+// "--threads 010" was 8.
+const CLI::Validator& decimalInteger();
+
+// The worker threads to ask TBB for: `requested` (0: every core), capped to the cores this
+// process may use. TBB itself caps larger arenas, printing its own warning even under -q;
+// passforge says it once in its words instead, unless `quiet`.
+int workerThreads(int requested, bool quiet);
+
 // Under --verbose: where EXR reads left the fast path for OpenImageIO, and why.
 void printFastPathNotes(const std::vector<std::string>& notes);
 

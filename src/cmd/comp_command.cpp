@@ -6,6 +6,7 @@
 
 #include "cmd/command.h"
 #include "comp/comp_runner.h"
+#include "core/atomic_output.h"
 
 namespace pf {
 
@@ -26,17 +27,21 @@ CommandAction setupCompCommand(CLI::App& sub) {
                  "PASS=STOPS or PASS=R,G,B: scale a layer as it is read (repeatable), e.g. "
                  "--gain diffuse=1 --gain key=1,0.9,0.8")
       ->take_all();
-  sub.add_option("--display", options->display, "OCIO display for image outputs (default: sRGB)");
+  sub.add_option("--display", options->display,
+                 "OCIO display for image outputs (default: the config's, 'sRGB - Display')");
   sub.add_option("--view", options->view, "OCIO view for image outputs (default: the display's)");
   sub.add_option("--ocio", options->colorConfig,
                  "OCIO config (default: $OCIO, else the bundled config/passforge.ocio)");
   sub.add_option("--bits", options->bits,
                  "Bits per channel of image outputs: 8 or 16 "
-                 "(default 8; 16 for TIFF)");
+                 "(default 8; 16 for TIFF)")
+      ->check(decimalInteger());
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
+      ->check(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--strip-rows", options->stripRows,
                  "Scanlines processed at once (default: chosen from the file)")
+      ->check(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("--force", options->force,
                "Allow -o to replace one of the files read (the input, a recipe's plate); "
@@ -49,12 +54,14 @@ CommandAction setupCompCommand(CLI::App& sub) {
       "Reads only the channels the recipe uses, a strip of scanlines at a time, and writes the\n"
       "result atomically (nothing is left behind on failure). An output that is one of the\n"
       "inputs is refused unless --force.\n"
-      "Exit codes: 0 success, 1 runtime failure (e.g. cannot write the output), 2 bad input\n"
-      "(unreadable or non-EXR input, bad recipe, unknown layer, channel-count mismatch, an\n"
-      "output that is an input); 130/143 interrupted by SIGINT/SIGTERM.");
+      "Exit codes: 0 success, 1 runtime failure (e.g. a full disk), 2 bad input (unreadable or\n"
+      "non-EXR input, bad recipe, unknown layer, channel-count mismatch, an output that is an\n"
+      "input or whose folder cannot be created); 130/143 interrupted by SIGINT/SIGTERM.");
 
   return [options, quiet, verbose] {
     options->progress = !*quiet;
+    options->threads = workerThreads(options->threads, *quiet);
+    createOutputFolder(options->output);  // a folder that cannot be made is bad input (exit 2)
     CompReport report = runComp(*options);
     if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!*quiet)

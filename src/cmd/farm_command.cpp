@@ -272,7 +272,8 @@ CommandAction setupFarmCommand(CLI::App& sub) {
   CLI::App* submit = sub.add_subcommand("submit", "Write a job folder and submit it to Slurm");
   submit->add_option("scene", args->scene, "Scene file ('shot.####.json': one per frame)");
   submit->add_option("--frames", args->frames, "Frames START-END[xSTEP]")->type_name("A-B[xS]");
-  submit->add_option("--tiles", args->tiles, "Bands per frame, merged after (default 1)");
+  submit->add_option("--tiles", args->tiles, "Bands per frame, merged after (default 1)")
+      ->check(decimalInteger());
   submit->add_option("-o,--output", args->output,
                      "Merged frames, e.g. shot.####.exr (default: JOB/frames/SCENE.####.exr)");
   submit->add_option("--job-dir", args->jobDir, "The job folder (default: ./farm-SCENE)");
@@ -281,8 +282,10 @@ CommandAction setupFarmCommand(CLI::App& sub) {
                    "Resubmit only the failed or missing tasks of job folder DIR")
       ->type_name("DIR");
   submit->add_option("--partition", args->sbatch.partition, "Slurm partition");
-  submit->add_option("--cpus-per-task", args->sbatch.cpusPerTask,
-                     "CPUs per task (the task's --threads)");
+  submit
+      ->add_option("--cpus-per-task", args->sbatch.cpusPerTask,
+                   "CPUs per task (the task's --threads)")
+      ->check(decimalInteger());
   submit->add_option("--mem", args->sbatch.mem, "Memory per task, e.g. 8G");
   submit->add_option("--time", args->sbatch.time, "Time limit per task, e.g. 2:00:00");
   submit
@@ -292,22 +295,25 @@ CommandAction setupFarmCommand(CLI::App& sub) {
   submit->add_option("--set", args->overrides, "Scene override for every frame (as render)")
       ->type_name("KEY=VALUE");
   submit->add_option("--resolution", args->resolution, "As render --resolution")->type_name("WxH");
-  submit->add_option("--samples", args->samples, "As render --samples");
+  submit->add_option("--samples", args->samples, "As render --samples")->check(decimalInteger());
   submit->add_flag("--dry-run", args->dryRun, "Print the scripts and sbatch calls, submit nothing");
 
   CLI::App* status = sub.add_subcommand("status", "Frames done, running, pending or failed");
   status->add_option("dir", args->statusDir, "The job folder")->required();
   status->add_flag("--wait", args->wait, "Wait until nothing is running or pending");
-  status->add_option("--timeout", args->timeout, "With --wait: give up after S seconds");
+  status->add_option("--timeout", args->timeout, "With --wait: give up after S seconds")
+      ->check(decimalInteger());
 
   CLI::App* task = sub.add_subcommand("task", "Render array task N of a job (run by Slurm)");
   task->add_option("dir", args->taskDir, "The job folder")->required();
-  task->add_option("index", args->taskIndex, "SLURM_ARRAY_TASK_ID")->required();
+  task->add_option("index", args->taskIndex, "SLURM_ARRAY_TASK_ID")
+      ->check(decimalInteger())
+      ->required();
 
   CLI::App* merge =
       sub.add_subcommand("merge", "Merge the tiles of frame F of a job (run by Slurm)");
   merge->add_option("dir", args->mergeDir, "The job folder")->required();
-  merge->add_option("frame", args->mergeFrame, "The frame")->required();
+  merge->add_option("frame", args->mergeFrame, "The frame")->check(decimalInteger())->required();
 
   sub.footer(
       "Examples:\n"

@@ -1,5 +1,6 @@
 // passforge: multi-pass renderer, compositor and pass-wise diff.
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <cstdio>
 #include <exception>
@@ -10,6 +11,7 @@
 #include "cmd/command.h"
 #include "core/error.h"
 #include "core/interrupt_cleanup.h"
+#include "core/json_source.h"
 #include "core/limits.h"
 
 namespace {
@@ -71,6 +73,21 @@ std::string commandOf(int argc, char** argv) {
   return "";
 }
 
+// An unknown first word, which CLI11 reports as "A subcommand is required": name it, with
+// the nearest command when one is close. "" when the word is a command (or there is none).
+std::string unknownCommandMessage(const std::string& word) {
+  if (word.empty()) return "";
+  std::vector<std::string> names;
+  for (const CommandEntry& entry : kCommands) {
+    if (word == entry.name) return "";
+    names.push_back(entry.name);
+  }
+  const std::string nearest = pf::closestMatch(word, names);
+  return fmt::format("unknown command '{}'{} (commands: {}; passforge --help describes them)", word,
+                     nearest.empty() ? "" : "; did you mean '" + nearest + "'?",
+                     fmt::join(names, ", "));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,6 +128,10 @@ int main(int argc, char** argv) {
     commands.emplace_back(sub, entry.setup(*sub));
   }
 
+  if (const std::string unknown = unknownCommandMessage(commandOf(argc, argv)); !unknown.empty()) {
+    fmt::print(stderr, "passforge: error: {}\n", unknown);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

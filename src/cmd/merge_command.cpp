@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cmd/command.h"
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/exr_writer.h"
 #include "render/tile_merge.h"
@@ -27,11 +28,11 @@ int runMerge(const MergeArgs& args) {
   for (const std::string& t : args.tiles)
     if (fs::equivalent(t, args.output, ec))
       throw InputError("-o '" + args.output + "' is one of the tiles; name another file");
+  checkOutputPath(args.output);
   std::string compression;
   bool multipart = false;
   RenderImage frame = mergeTiles(args.tiles, compression, multipart);
-  const fs::path parent = fs::path(args.output).parent_path();
-  if (!parent.empty()) fs::create_directories(parent, ec);
+  createOutputFolder(args.output);
   writeExr(args.output, frame, ExrWriteOptions{compression, multipart});
   if (!args.quiet)
     fmt::print("merged {} tiles into {} ({}x{}, {} layers)\n", args.tiles.size(), args.output,
@@ -57,8 +58,9 @@ CommandAction setupMergeCommand(CLI::App& sub) {
       "  passforge render shot.json --frame 1001 --tile 0/2 -o t0.exr\n"
       "  passforge render shot.json --frame 1001 --tile 1/2 -o t1.exr\n"
       "  passforge merge t0.exr t1.exr -o shot.1001.exr\n"
-      "Exit codes: 0 merged, 1 unreadable tile or I/O failure, 2 tiles that do not belong\n"
-      "together or do not cover the frame (the message names the file and its rows).");
+      "Exit codes: 0 merged, 1 I/O failure, 2 a missing, unreadable or non-EXR tile, tiles\n"
+      "that do not belong together or do not cover the frame (the message names the file\n"
+      "and its rows), an output that cannot be written as asked.");
   return [args] { return runMerge(*args); };
 }
 

@@ -6,6 +6,7 @@
 
 #include "cmd/command.h"
 #include "comp/contact_sheet.h"
+#include "core/atomic_output.h"
 
 namespace pf {
 
@@ -16,17 +17,22 @@ CommandAction setupSheetCommand(CLI::App& sub) {
   sub.add_option("input", options->input, "Multilayer OpenEXR (single- or multi-part, any writer)")
       ->required();
   sub.add_option("-o,--output", options->output, "Sheet image: .png, .jpg or .tif")->required();
-  sub.add_option("--display", options->display, "OCIO display for lighting passes (default: sRGB)");
+  sub.add_option("--display", options->display,
+                 "OCIO display for lighting passes (default: the config's, 'sRGB - Display')");
   sub.add_option("--view", options->view, "OCIO view for lighting passes (default: the display's)");
   sub.add_option("--ocio", options->colorConfig,
                  "OCIO config (default: $OCIO, else the bundled config/passforge.ocio)");
   sub.add_option("--tile-width", options->tileWidth,
                  "Largest thumbnail width in pixels (default 320)")
+      ->check(decimalInteger())
       ->check(CLI::PositiveNumber);
   sub.add_option("--columns", options->columns, "Thumbnails per row (default: up to 4)")
+      ->check(decimalInteger())
       ->check(CLI::NonNegativeNumber);
-  sub.add_option("--bits", options->bits, "8 or 16 bits per channel (default 8)");
+  sub.add_option("--bits", options->bits, "8 or 16 bits per channel (default 8)")
+      ->check(decimalInteger());
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
+      ->check(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
   sub.add_flag("-v,--verbose", *verbose,
@@ -39,6 +45,8 @@ CommandAction setupSheetCommand(CLI::App& sub) {
 
   return [options, quiet, verbose] {
     options->progress = !*quiet;
+    options->threads = workerThreads(options->threads, *quiet);
+    createOutputFolder(options->output);  // a folder that cannot be made is bad input (exit 2)
     SheetReport report = runSheet(*options);
     if (*verbose) printFastPathNotes(report.fastPathNotes);
     if (!report.labeled)

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/exr_names.h"
 #include "core/input_file.h"
 #include "core/json_source.h"
 
@@ -305,7 +306,12 @@ class Parser {
           const JsonNode names = v["names"];
           if (!names.json().is_array() || names.size() != ch.size())
             fail(names, fmt::format("expected {} channel names, one per channel", ch.size()));
-          for (size_t i = 0; i < names.size(); ++i) op.channelNames.push_back(string(names[i]));
+          for (size_t i = 0; i < names.size(); ++i) {
+            op.channelNames.push_back(string(names[i]));
+            // They name the output's channels: the EXR writer would refuse them after the work.
+            if (const std::string why = exrNameProblem(op.channelNames.back()); !why.empty())
+              fail(names[i], "the channel name " + why);
+          }
         } else if (ch.size() > 4) {
           fail(path + "/names", "more than 4 channels need explicit \"names\"");
         }

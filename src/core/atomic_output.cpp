@@ -100,6 +100,17 @@ void checkOutputPath(const std::string& path) {
       path, through, kindOf(status.type())));
 }
 
+void createOutputFolder(const std::string& path) {
+  const fs::path parent = fs::path(resolveOutputPath(path)).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent, ec))
+    throw InputError(fmt::format("output '{}': cannot create its folder '{}': {}", path,
+                                 parent.string(),
+                                 ec ? ec.message() : std::string("a file is in the way")));
+}
+
 AtomicOutput::AtomicOutput(const std::string& destination, const std::string& suffix)
     : destination_(destination) {
   checkOutputPath(destination);

@@ -19,6 +19,12 @@ std::string resolveOutputPath(const std::string& path);
 // cannot replace a directory. Call it before the work whose result goes there.
 void checkOutputPath(const std::string& path);
 
+// Creates the missing folders of `path` (as a render farm's outputs need them). InputError
+// (exit 2) naming the folder when one cannot be made (`/proc/nope/x.exr`, a file in the
+// way): the output cannot be written as asked. Call it before the work, after
+// checkOutputPath.
+void createOutputFolder(const std::string& path);
+
 // Removes the hidden temporary files `.NAME.tmp-HOST-PID-RANDOM` of `target` that a process
 // of this machine left when it died without cleaning up (SIGKILL, a crash, a power cut):
 // those whose HOST is this one and whose PID no longer exists. Files of other machines (on

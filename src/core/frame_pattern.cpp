@@ -18,26 +18,62 @@ struct Placeholder {
   int width = 0;
 };
 
+// A frame number has at most 10 digits, so wider placeholders are typing mistakes.
+constexpr int kMaxPlaceholderWidth = 10;
+
+[[noreturn]] void badPlaceholder(const std::string& s, size_t at, size_t length,
+                                 const std::string& why) {
+  throw InputError(fmt::format(
+      "'{}': the frame placeholder '{}' {} (accepted: ####, one # per digit; %04d or %d; "
+      "$F4 or $F; widths 1 to {})",
+      s, s.substr(at, length), why, kMaxPlaceholderWidth));
+}
+
+size_t digitsFrom(const std::string& s, size_t i) {
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  return i;
+}
+
+// The width written as `digits` ("" = natural width), or InputError for a wrong one.
+int placeholderWidth(const std::string& s, size_t at, size_t length, std::string_view digits) {
+  if (digits.empty()) return 1;
+  if (digits.size() > 2) badPlaceholder(s, at, length, "is too wide");
+  const int width = (digits[0] - '0') * (digits.size() == 2 ? 10 : 1) +
+                    (digits.size() == 2 ? digits[1] - '0' : 0);
+  if (width < 1 || width > kMaxPlaceholderWidth)
+    badPlaceholder(s, at, length, fmt::format("has width {}", width));
+  return width;
+}
+
+// InputError for a placeholder that cannot mean what it seems to (`%%04d`, `$F21474836`):
+// renders must not write to names nobody asked for.
 Placeholder placeholderAt(const std::string& s, size_t at) {
   if (s[at] == '#') {
     size_t end = at;
     while (end < s.size() && s[end] == '#') ++end;
+    if (end - at > size_t(kMaxPlaceholderWidth)) badPlaceholder(s, at, end - at, "is too wide");
     return {end - at, static_cast<int>(end - at)};
   }
   if (s[at] == '%') {  // %d, %4d, %04d
-    size_t i = at + 1;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-    if (i < s.size() && s[i] == 'd' && i - at <= 4) {
-      const int width = i == at + 1 ? 1 : std::stoi(s.substr(at + 1, i - at - 1));
-      return {i + 1 - at, width};
+    if (at + 1 < s.size() && s[at + 1] == '%') {
+      // printf's escaped '%' would turn '%%04d' into '%1001' here: refuse it.
+      const size_t d = digitsFrom(s, at + 2);
+      if (d < s.size() && s[d] == 'd')
+        badPlaceholder(s, at, d + 1 - at, "is not one: '%%' before it is not supported");
+      return {};
+    }
+    const size_t d = digitsFrom(s, at + 1);
+    if (d < s.size() && s[d] == 'd') {
+      std::string_view digits(s.data() + at + 1, d - at - 1);
+      while (digits.size() > 1 && digits.front() == '0') digits.remove_prefix(1);  // %04d
+      return {d + 1 - at, placeholderWidth(s, at, d + 1 - at, digits)};
     }
     return {};
   }
   if (s[at] == '$' && at + 1 < s.size() && s[at + 1] == 'F') {  // $F, $F4
-    size_t i = at + 2;
-    while (i < s.size() && i < at + 4 && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-    const int width = i == at + 2 ? 1 : std::stoi(s.substr(at + 2, i - at - 2));
-    return {i - at, width};
+    const size_t d = digitsFrom(s, at + 2);
+    std::string_view digits(s.data() + at + 2, d - at - 2);
+    return {d - at, placeholderWidth(s, at, d - at, digits)};
   }
   return {};
 }

@@ -7,7 +7,10 @@
 
 namespace pf {
 
-// Whether `path` holds a frame placeholder (in its file name or folders).
+// Whether `path` holds a frame placeholder (in its file name or folders). Both functions
+// throw InputError, stating the accepted forms, for a placeholder that cannot be meant as
+// written: `%%04d` (printf's escaped '%' before one), widths of 0 or over 10 digits
+// (`$F2147483648`, `%00d`, eleven #).
 bool hasFramePattern(const std::string& path);
 
 // `path` with every placeholder replaced by `frame`, zero-padded to the placeholder's

@@ -26,6 +26,26 @@ TEST(FramePattern, HashesPrintfAndHoudiniForms) {
   EXPECT_EQ(expandFramePattern("100%.exr", 3), "100%.exr");
 }
 
+TEST(FramePattern, RefusesPlaceholdersThatCannotBeMeantAsWritten) {
+  // '%%04d' was '%' then %04d ('%1001'); $F2147483648 was $F21 then the text '47483648'.
+  for (const char* bad :
+       {"a.%%04d.exr", "a.%%d.exr", "a.$F2147483648.exr", "a.$F123.exr", "a.%123d.exr", "a.%0d.exr",
+        "a.$F0.exr", "a.$F11.exr", "a.###########.exr"}) {
+    try {
+      expandFramePattern(bad, 1001);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("'") + bad + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find("accepted: ####"), std::string::npos) << what;
+    }
+    EXPECT_THROW(hasFramePattern(bad), InputError) << bad;
+  }
+  EXPECT_EQ(expandFramePattern("a.%10d.exr", 7), "a.0000000007.exr");
+  EXPECT_EQ(expandFramePattern("a.$F10.exr", 7), "a.0000000007.exr");
+  EXPECT_EQ(expandFramePattern("100%%.exr", 7), "100%%.exr");  // no placeholder follows
+}
+
 TEST(FrameRange, SingleRangeAndStep) {
   EXPECT_EQ(parseFrameRange("1001", "--frames"), std::vector<int>{1001});
   EXPECT_EQ(parseFrameRange("1-4", "--frames"), (std::vector<int>{1, 2, 3, 4}));

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -81,18 +80,41 @@ std::string limitVariable(Limit id) {
 
 namespace {
 
+// Whether `text` is a plain decimal number, "4" or "0.25": strtod alone would also take
+// "0x10", "inf", "1e-30" and leading spaces.
+bool plainDecimal(const std::string& text) {
+  size_t digits = 0, dots = 0;
+  for (char c : text) {
+    if (std::isdigit(static_cast<unsigned char>(c)))
+      ++digits;
+    else if (c == '.' && ++dots == 1)
+      continue;
+    else
+      return false;
+  }
+  return digits > 0 && text.front() != '.' && text.back() != '.';
+}
+
+// The smallest limit that still limits: 1 KiB, or 1 pixel. Below it the amount in bytes
+// rounded to 0, which read as "no limit" (--limit render_memory=1e-30).
+double minimumOf(const Unit& unit) {
+  return unit.bytes == 1.0 ? 1.0 : 1024.0 / unit.bytes;
+}
+
 // A number in the limit's unit, or InputError saying what `source` holds.
 double parseLimit(const LimitDef& def, const std::string& text, const std::string& source) {
   const Unit unit = unitOf(def);
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(value) ||
-      value < 0 || (value == 0 && def.id != Limit::RenderMemory) || value > unit.maxValue)
-    throw InputError(fmt::format("{}: '{}' is not a number of {} for the {} limit ({} to {}{})",
-                                 source, text, unit.name, def.name,
-                                 def.id == Limit::RenderMemory ? "0" : "more than 0", unit.maxValue,
-                                 def.id == Limit::RenderMemory ? "; 0: what is available" : ""));
+  const bool automatic = def.id == Limit::RenderMemory;  // 0: what the process can get
+  const double minimum = minimumOf(unit);
+  const double value = plainDecimal(text) ? std::strtod(text.c_str(), nullptr) : -1;
+  if (!std::isfinite(value) || value < 0 || (value == 0 && !automatic) ||
+      (value > 0 && value < minimum) || value > unit.maxValue)
+    throw InputError(fmt::format(
+        "{}: '{}' is not a number of {} for the {} limit: expected a decimal number{} from "
+        "{:g}{} to {:g}, e.g. {}={}",
+        source, text, unit.name, def.name, automatic ? " (0: what is available) or one" : "",
+        minimum, unit.bytes == 1.0 ? "" : " (1 KiB)", unit.maxValue, def.name,
+        def.defaultValue == 0 ? 4 : def.defaultValue));
   return value;
 }
 

@@ -66,6 +66,24 @@ TEST_F(Limits, TheOptionSetsTheVariableAfterCheckingIt) {
   EXPECT_EQ(limitAmount(Limit::ImageMemory), uint64_t(1) << 29);  // refused values change nothing
 }
 
+TEST_F(Limits, OnlyPlainDecimalsAtLeastTheStatedMinimumAreLimits) {
+  // 1e-30 GiB rounded to 0 bytes, which meant "no limit"; 0x10 was 16 through strtod.
+  for (const char* bad :
+       {"render_memory=1e-30", "render_memory=0.0000000001", "render_memory=0x10",
+        "image_memory=inf", "image_memory= 4", "image_memory=+4", "image_memory=4.",
+        "image_memory=.5", "image_memory=1e3", "pixels=0.5", "text_file=0.0001"})
+    EXPECT_THAT(inputErrorOf([&] { applyLimitOption(bad); }),
+                HasSubstr("expected a decimal number"))
+        << bad;
+  EXPECT_THAT(inputErrorOf([] { applyLimitOption("render_memory=1e-30"); }),
+              HasSubstr("'1e-30' is not a number of GiB for the render_memory limit: expected a "
+                        "decimal number (0: what is available) or one from 9.53674e-07 (1 KiB)"));
+  applyLimitOption("image_memory=0.000001");  // ~1 KiB: the smallest that still limits
+  EXPECT_EQ(limitAmount(Limit::ImageMemory), uint64_t(1073));
+  applyLimitOption("text_file=0.001");
+  EXPECT_EQ(limitAmount(Limit::TextFile), uint64_t(1048));
+}
+
 TEST_F(Limits, ABadVariableIsAnInputErrorNamingIt) {
   ASSERT_EQ(setenv("PASSFORGE_LIMIT_SCENE_FILE", "big", 1), 0);
   EXPECT_THAT(inputErrorOf([] { limitValue(Limit::SceneFile); }),

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/exr_names.h"
 #include "io/exr_reader.h"
 #include "io/exr_test_support.h"
 
@@ -64,6 +65,30 @@ TEST(ExrStripWriter, WritesStripsWithTypesWindowsAndMetadata) {
   ASSERT_EQ(back.size(), pixels.size());
   for (size_t i = 0; i < pixels.size(); ++i)
     EXPECT_EQ(back[i], i % 4 == 3 ? pixels[i] : halfRounded(pixels[i])) << i;
+}
+
+TEST(ExrStripWriter, WritesChannelNamesUpToTheLongNameLimit) {
+  // The names passforge checks up front (core/exr_names.h) are the ones the writer takes:
+  // OpenEXRCore's default of 31 bytes refused a long light group after the render.
+  TempDir dir;
+  const std::string path = dir.file("long.exr");
+  const std::string longest = std::string(kMaxExrNameBytes - 2, 'l') + ".R";
+  ExrStripSpec spec = smallSpec();
+  spec.channelNames = {longest};
+  spec.channelTypes = {PixelType::Float};
+  std::vector<float> pixels(5 * 7, 0.5f);
+  {
+    ExrStripWriter writer(path, spec);
+    EXPECT_EQ(writer.fallbackReason(), "");  // OpenEXRCore's path, the one that refused
+    writer.writeRows(0, 7, pixels.data());
+    writer.commit();
+  }
+  auto file = ExrFile::open(path);
+  const LayerInfo* layer = file->findLayer(longest.substr(0, longest.size() - 2));
+  ASSERT_NE(layer, nullptr);
+  EXPECT_EQ(layer->channels.at(0).shortName, "R");
+  EXPECT_EQ(exrNameProblem(longest), "");
+  EXPECT_NE(exrNameProblem(longest + "x"), "");
 }
 
 TEST(ExrStripWriter, SaysWhyAFileLeavesTheFastPath) {

@@ -30,6 +30,10 @@ PassLayout PassLayout::resolve(const PassLayoutRequest& request) {
         matched = true;
       }
     }
+    if (!matched && name == "light_groups")
+      throw InputError(
+          "pass group 'light_groups' is empty: the scene has no light groups (give lights a "
+          "\"group\", or leave 'light_groups' out of outputs.passes)");
     if (!matched) {
       std::string valid = "lighting, utility, data, light_groups";
       for (const PassDef& p : candidates) valid += ", " + p.name;

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "shading/light_type.h"
 #include "shading/terms.h"
 
 namespace pf {
@@ -60,6 +62,15 @@ TEST(PassRegistry, RowsSplitByLightGroupAreTheTermsWithAGroupShare) {
     EXPECT_EQ(p.group, 3);
     EXPECT_EQ(p.channels, (std::vector<std::string>{"R", "G", "B"}));
   }
+}
+
+TEST(PassRegistry, LightGroupChannelsAddAtMostWhatTheSceneParserReserves) {
+  // Light group names are checked against the EXR name limit with this reserve when read.
+  size_t longest = 0;
+  for (const PassDef& p : lightGroupPasses("g", 0))
+    for (const std::string& c : p.channels)
+      longest = std::max(longest, p.name.size() - 1 + 1 + c.size());
+  EXPECT_EQ(longest, kLightGroupChannelExtraBytes);
 }
 
 TEST(PassRegistry, EveryRowIsDocumented) {

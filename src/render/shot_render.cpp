@@ -5,10 +5,10 @@
 
 #include <charconv>
 #include <chrono>
-#include <filesystem>
 #include <string_view>
 #include <utility>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
@@ -22,7 +22,6 @@
 namespace pf {
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point since) {
@@ -41,18 +40,6 @@ void parseResolution(const std::string& text, int& width, int& height) {
   if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), width) ||
       !whole(std::string_view(text).substr(x + 1), height))
     throw InputError("--resolution '" + text + "' is not WIDTHxHEIGHT with sizes from 1 to 65536");
-}
-
-// Output folders are created like a render farm's would be, before rendering; a path
-// that cannot be a folder (e.g. under a file) is a runtime failure naming it.
-void createParentDirectory(const std::string& file) {
-  fs::path parent = fs::path(file).parent_path();
-  if (parent.empty()) return;
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec)
-    throw RuntimeError("cannot create the output folder '" + parent.string() +
-                       "': " + ec.message());
 }
 
 // One frame's files: the names with the frame put in. Several frames need a placeholder
@@ -102,9 +89,13 @@ std::vector<std::string> renderOptionOverrides(std::vector<std::string> override
   return overrides;
 }
 
-SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides) {
+void checkRenderSceneFile(const std::string& path) {
   // Not /dev/zero, not 40 GB; a glTF scene carries its geometry, so it has the mesh limit.
   checkInputFile(path, "scene file", isGltfPath(path) ? Limit::ObjFile : Limit::SceneFile);
+}
+
+SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides) {
+  checkRenderSceneFile(path);
   return SceneFile::load(path, overrides, builtinShaders(), builtinLights());
 }
 
@@ -129,8 +120,8 @@ RenderedFrame ShotRender::render(const SceneFile& file, int frame, bool sequence
       out.skipped = true;
       return out;
     }
-    createParentDirectory(out.outputs.exr);
-    if (!out.outputs.preview.empty()) createParentDirectory(out.outputs.preview);
+    createOutputFolder(out.outputs.exr);
+    if (!out.outputs.preview.empty()) createOutputFolder(out.outputs.preview);
   }
   const FrameMotion motion = frameMotion(file, desc, writesMotion(desc));
   double parseSeconds = secondsSince(t0);

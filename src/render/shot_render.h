@@ -25,6 +25,10 @@ namespace pf {
 std::vector<std::string> renderOptionOverrides(std::vector<std::string> overrides, int samples,
                                                const std::string& resolution);
 
+// InputError naming `path` unless it is a scene file a render can read: a regular file
+// within the scene-file limit (the mesh limit for glTF). loadRenderScene checks it first.
+void checkRenderSceneFile(const std::string& path);
+
 // The scene file at `path` with `overrides`, checked as an input (not /dev/zero, not 40 GB),
 // against the built-in shaders and lights.
 SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides);

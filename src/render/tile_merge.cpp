@@ -44,7 +44,11 @@ struct Tile {
 Tile openTile(const std::string& path) {
   Tile t;
   t.path = path;
-  t.file = ExrFile::open(path);
+  try {
+    t.file = ExrFile::open(path);
+  } catch (const RuntimeError& e) {
+    throw InputError(e.what());  // a missing or damaged tile is bad input, as for comp and info
+  }
   const PartInfo& part = t.file->parts().front();
   const std::string spec = attributeText(part, "passforge/tile");
   if (spec.empty())

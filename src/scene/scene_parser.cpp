@@ -521,6 +521,16 @@ class SceneParser {
               "no light is in group \"{}\"{}", o.lightGroups[i],
               used.empty() ? " (the scene has no lights)" : didYouMean(o.lightGroups[i], used)));
     }
+    // The group of light-group passes is empty without groups: say so here, located,
+    // rather than as an unknown pass whose list of valid names holds it.
+    const bool grouped = !o.lightGroups.empty() ||
+                         std::any_of(lights.begin(), lights.end(),
+                                     [](const LightDesc& l) { return !l.group().empty(); });
+    for (size_t i = 0; i < o.passes.size() && !grouped; ++i)
+      if (o.passes[i] == "light_groups")
+        n["passes"][i].fail(
+            "the pass group \"light_groups\" is empty: the scene has no light groups (give "
+            "lights a \"group\", or leave \"light_groups\" out of the passes)");
     return o;
   }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/exr_names.h"
 
 namespace pf {
 namespace {
@@ -24,6 +25,12 @@ void checkSharedRules(const LightInputs& in) {
     in.fail("group",
             "a light group name may use only letters, digits and _ (it names passes such as "
             "diffuse_<group>)");
+  const std::string group = in.string("group");
+  if (!group.empty())
+    if (const std::string why = exrNameProblem(group, kLightGroupChannelExtraBytes); !why.empty())
+      in.fail("group", fmt::format("the light group name {} (it names passes such as "
+                                   "specular_<group>.R)",
+                                   why));
   if (in.declares("falloff") && in.string("falloff") == "linear" &&
       !(in.scalar("falloff_stop") > in.scalar("falloff_start")))
     in.fail("falloff_stop", "linear falloff needs falloff_stop greater than falloff_start");

@@ -4,6 +4,7 @@
 // validation, `passforge lights` and docs/light-reference.md.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <memory>
@@ -19,6 +20,11 @@ namespace pf {
 
 class Shader;
 struct LightType;
+
+// What a light group's longest channel name adds to the group's name: "specular_" before
+// it and ".R" after (render/pass_registry_test checks it against the passes). With it the
+// group name is checked to fit an EXR channel name when the light is read.
+inline constexpr size_t kLightGroupChannelExtraBytes = 11;
 
 // One light's values by the names of its table (the common rows, then its
 // type's): what the scene gave, else the row's default. Constructing it checks

@@ -169,6 +169,10 @@ ExrCoreStripSink::ExrCoreStripSink(const std::string& path, const std::string& d
   if (exr_start_write(&impl.context, path.c_str(), EXR_WRITE_FILE_DIRECTLY, &init) !=
       EXR_ERR_SUCCESS)
     impl.fail("cannot create the file");
+  // Names up to 255 bytes, as OpenEXR's C++ writer (and so OpenImageIO) allows: Core's default
+  // of 31 refused a light group's specular_<group>.R past 20 characters, after the render.
+  if (exr_set_longname_support(impl.context, 1) != EXR_ERR_SUCCESS)
+    impl.fail("cannot enable long names");
   int part = 0;
   const exr_attr_box2i_t data = exrBox(spec.dataWindow);
   const exr_attr_box2i_t display = exrBox(spec.displayWindow);
