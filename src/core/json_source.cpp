@@ -252,6 +252,7 @@ std::optional<std::string> JsonSource::indexPositions() {
   const std::string& t = text_;
   const size_t n = t.size();
   positions_.clear();
+  positions_.reserve(n / 16);  // about one value per 16 bytes of a scene; saves rehashing
 
   auto beginValue = [&](size_t at) -> std::string {  // returns the value's pointer
     std::string pointer;
@@ -277,11 +278,20 @@ std::optional<std::string> JsonSource::indexPositions() {
       i = std::min(i + 1, n);
       if (!stack.empty() && stack.back().object && stack.back().expectKey) {
         Frame& f = stack.back();
-        json key = json::parse(t.substr(start, i - start), nullptr, false);  // decodes escapes
-        f.member =
-            f.pointer + "/" + escapeJsonPointer(key.is_string() ? key.get<std::string>() : "");
-        if (positions_.count(f.member) && !duplicate) duplicate = f.member;
-        positions_[f.member] = {start, start};
+        const std::string_view raw(t.data() + start + 1, i - start >= 2 ? i - start - 2 : 0);
+        std::string decoded;
+        if (raw.find('\\') == std::string_view::npos) {
+          decoded = raw;  // most keys: no escape to decode, no parse of their own
+        } else {
+          json key = json::parse(t.substr(start, i - start), nullptr, false);
+          if (key.is_string()) decoded = key.get<std::string>();
+        }
+        f.member = f.pointer + "/" + escapeJsonPointer(decoded);
+        const auto [slot, fresh] = positions_.try_emplace(f.member, Position{start, start});
+        if (!fresh) {
+          if (!duplicate) duplicate = f.member;
+          slot->second = {start, start};
+        }
         f.expectKey = false;
       } else {
         beginValue(start);

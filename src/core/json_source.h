@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -85,7 +86,8 @@ class JsonSource {
   std::string fileName_;
   std::string syntaxPrefix_;
   nlohmann::json root_;
-  std::map<std::string, Position> positions_;
+  // By JSON pointer; hashed: a one-line 200 000-instance scene has 1.8 million of them.
+  std::unordered_map<std::string, Position> positions_;
   std::vector<size_t> lineStarts_;
   std::vector<size_t> codePointCheckpoints_;  // code points before byte k * kCheckpointBytes
   std::vector<Override> overrides_;

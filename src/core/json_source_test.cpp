@@ -26,6 +26,21 @@ JsonNode rootOf(const JsonSource& source) {
   return JsonNode(source, source.root(), "");
 }
 
+TEST(JsonSource, KeysWithEscapesAreLocatedAndComparedDecoded) {
+  // Keys without a backslash are taken as written, the others decoded: "a\u0062" is "ab".
+  const std::string text = "{\"x\": 1,\n \"a\\u0062\": {\"c\\/d\": 2}}";
+  JsonSource source(text, "k.json");
+  EXPECT_EQ(source.locate("/ab").line, 2);
+  EXPECT_EQ(source.locate("/ab").column, 2);
+  EXPECT_EQ(source.locate("/ab/c~1d").column, 14);
+  try {
+    JsonSource duplicate("{\"ab\": 1, \"a\\u0062\": 2}", "d.json");
+    ADD_FAILURE() << "a duplicate key written with an escape was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("duplicate key \"ab\""), std::string::npos) << e.what();
+  }
+}
+
 TEST(JsonSource, LocatesMembersAndArrayItemsByPointer) {
   const JsonSource source("{\n  \"a\": {\"b\": [1,\n    2]},\n  \"c~/d\": true\n}", "f.json");
   SourceLocation b1 = source.locate("/a/b/1");
