@@ -39,8 +39,10 @@ add_test(NAME render_cli_bad_scene_exits_2
   COMMAND sh -c "\"$1\" render tests/bad_scenes/01-syntax-trailing-comma.json -o /tmp/pf-never.exr; test $? -eq 2 && test ! -e /tmp/pf-never.exr"
           sh $<TARGET_FILE:passforge>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME render_cli_unwritable_output_exits_1_and_leaves_nothing
-  COMMAND sh -c "\"$1\" render examples/cornell.json --resolution 8x8 --samples 1 --quiet -o /etc/hostname/x.exr; test $? -eq 1"
+# A folder that cannot be created (under a file) is an output that cannot be written as
+# asked: exit 2 before the render (it was 1, docs/cli.md).
+add_test(NAME render_cli_unwritable_output_exits_2_and_leaves_nothing
+  COMMAND sh -c "\"$1\" render examples/cornell.json --resolution 8x8 --samples 1 --quiet -o /etc/hostname/x.exr; test $? -eq 2"
           sh $<TARGET_FILE:passforge>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME render_cli_bad_resolution_exits_2

@@ -64,7 +64,8 @@ elseif(CASE STREQUAL "skip_existing")
     message(FATAL_ERROR "the damaged frame was not rendered again (${size} bytes)")
   endif()
 elseif(CASE STREQUAL "scene_per_frame")
-  # One exported scene per frame; a missing one stops the sequence naming its frame.
+  # One exported scene per frame; a missing one stops the sequence, naming its frame, before
+  # any frame is rendered.
   file(READ "${SOURCE}/examples/cornell.json" cornell)
   string(REPLACE "../../shared" "${SOURCE}/../shared" cornell "${cornell}")
   foreach(f 1 2)
@@ -76,10 +77,10 @@ elseif(CASE STREQUAL "scene_per_frame")
   pf_run(0 "" render "${WORK}/export.####.json" ${SMALL} --quiet --frames 1-2 -o "${WORK}/r.####.exr")
   expect_exists("${WORK}/r.0001.exr" "${WORK}/r.0002.exr")
   pf_run(0 "passforge/camera/fov +float +32" info "${WORK}/r.0002.exr")
-  pf_run(2 "frame 3: .*export.0003.json" render "${WORK}/export.####.json" ${SMALL} --quiet
-      --frames 1-3 -o "${WORK}/q.####.exr")
-  expect_exists("${WORK}/q.0002.exr")
-  expect_absent("${WORK}/q.0003.exr")
+  # Every frame's file is checked before the first render: none is rendered (issue #31).
+  pf_run(2 "frame 3: .*export.0003.json: cannot read the scene file" render
+      "${WORK}/export.####.json" ${SMALL} --quiet --frames 1-3 -o "${WORK}/q.####.exr")
+  expect_absent("${WORK}/q.0001.exr" "${WORK}/q.0002.exr" "${WORK}/q.0003.exr")
 elseif(CASE STREQUAL "frame_error_names_the_frame")
   # A smooth curve within the limit at its keys overshoots it from frame 5 (180.0 there):
   # frames 3 and 4 are written, then the error names frame 5.

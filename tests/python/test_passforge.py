@@ -217,13 +217,14 @@ class ErrorTest(unittest.TestCase):
             passforge.read(missing_exr)
         self.assertEqual(str(caught.exception), cli_error("info", missing_exr)[0])
 
-    def test_an_unwritable_output_raises_render_error(self):
-        with self.assertRaises(passforge.RenderError) as caught:
+    def test_an_output_folder_that_cannot_be_created_raises_input_error(self):
+        # As on the command line: an output that cannot be written as asked is exit 2.
+        with self.assertRaises(passforge.InputError) as caught:
             passforge.render(CORNELL, output="/etc/hostname/x.exr", resolution="8x8", samples=1)
-        self.assertIsInstance(caught.exception, RuntimeError)
+        self.assertIn("cannot create its folder '/etc/hostname'", str(caught.exception))
         self.assert_same_error(caught.exception,
                                ["render", CORNELL, "--resolution", "8x8", "--samples", "1", "-q",
-                                "-o", "/etc/hostname/x.exr"], passforge.RenderError, 1)
+                                "-o", "/etc/hostname/x.exr"], passforge.InputError, 2)
 
     def test_an_unreadable_diff_input_raises_render_error(self):
         with self.assertRaises(passforge.RenderError):
