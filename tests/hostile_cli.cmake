@@ -376,6 +376,8 @@ elseif(CASE STREQUAL "output_folder_cannot_be_created")
   execute_process(COMMAND "${PASSFORGE}" render "${CORNELL}" ${SMALL} --preview none
                   --tile 0/1 -o "${W}/t0.exr" RESULT_VARIABLE rc)
   run(2 "${NOPE}" merge "${W}/t0.exr" -o /proc/nope/x.exr)
+  run(2 "cannot create its folder '/proc/nope/job/logs'" farm submit "${CORNELL}" --frames 1-2
+      --job-dir /proc/nope/job)
   file(WRITE "${W}/file" "a file where a folder should be")
   run(2 "cannot create its folder '[^']*file'" render "${CORNELL}" ${SMALL} -o "${W}/file/x.exr")
   # Missing folders that can be made still are.

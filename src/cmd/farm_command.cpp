@@ -12,6 +12,7 @@
 
 #include "cmd/command.h"
 #include "cmd/render_run.h"
+#include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "farm/farm_job.h"
@@ -175,9 +176,10 @@ int runSubmit(const FarmArgs& args) {
     submitPlan(job, planSubmission(job, {}, [](const std::string&) { return false; }), slurm, true);
     return 0;
   }
-  fs::create_directories(job.logDirectory());
-  fs::create_directories(job.directory + "/tiles");
-  fs::create_directories(fs::path(job.output).parent_path());
+  // Folders that cannot be made are bad input (exit 2, named), as for every output.
+  createOutputFolder((fs::path(job.logDirectory()) / ".").string());
+  createOutputFolder((fs::path(job.directory) / "tiles" / ".").string());
+  createOutputFolder(job.output);
   writeFile(job.renderScriptPath(), job.renderScript());
   writeFile(job.mergeScriptPath(), job.mergeScript());
   job.save();
