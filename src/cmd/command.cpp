@@ -20,13 +20,13 @@ const CLI::Validator& decimalInteger() {
         const auto [stop, ec] = std::from_chars(first, end, value);
         const bool decimal =
             digits != end && std::all_of(digits, end, [](char c) { return c >= '0' && c <= '9'; });
+        const std::string quoted = "'" + text + "'";
         if (!decimal)
-          return "'" + text +
-                 "' is not a whole number: expected decimal digits, e.g. 8 or -8 (no hex, no '+', "
-                 "no "
-                 "fraction or units)";
+          return quoted +
+                 " is not a whole number: expected decimal digits, e.g. 8 or -8 (no hex, "
+                 "no '+', no fraction or units)";
         if (ec == std::errc::result_out_of_range || stop != end)
-          return "'" + text + "' is out of range (at most 2147483647)";
+          return quoted + " is out of range (-2147483648 to 2147483647)";
         return "";
       },
       "", "decimal integer");
