@@ -331,6 +331,8 @@ elseif(CASE STREQUAL "numeric_options_are_decimal_only")
       -o "${OUT}")
   run(2 "tile '0x1/2' is not I/N" render "${CORNELL}" ${SMALL} --tile 0x1/2 -o "${OUT}")
   expect_absent("${OUT}")
+  run(0 ".*" render "${CORNELL}" ${SMALL} --preview none --frame 010 -o "${W}/f.####.exr")
+  expect_exr("${W}/f.0010.exr")  # decimal ten, not octal 8
   run(2 "--resolution: '0x10' ${NOT_WHOLE}" bake "${SOURCE}/examples/bake-bent-normals.json"
       --instance floor --resolution 0x10 -o "${OUT}")
   expect_absent("${OUT}")

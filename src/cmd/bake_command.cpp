@@ -94,20 +94,20 @@ CommandAction setupBakeCommand(CLI::App& sub) {
   sub.add_option("--instance", args->instance, "The instance whose uv space is baked")->required();
   sub.add_option("-o,--output", args->output, "Output EXR (RGBA, raw data)")->required();
   sub.add_option("--resolution", args->resolution, "Texels per side (default 512)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::Range(1, 16384));
   sub.add_option("--shader", args->shader,
                  "Shader node of the scene to bake (default: a mib_amb_occlusion with "
                  "output_mode 2 and occlusion_in_alpha: bent normals, occlusion in alpha)");
   sub.add_option("--samples", args->samples,
                  "Probe rays of the default bake shader (default 64; ignored with --shader)")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
   sub.add_option("--dilate", args->dilation,
                  "Rings of empty texels filled across uv seams (default 4)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::Range(0, 1024));
   sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::Range(0, 1024));
   sub.add_flag("--half", args->half,
                "Write half floats (half the size; bent normals and "

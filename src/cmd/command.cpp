@@ -12,7 +12,7 @@ namespace pf {
 
 const CLI::Validator& decimalInteger() {
   static const CLI::Validator validator(
-      [](const std::string& text) -> std::string {
+      [](std::string& text) -> std::string {
         const char* first = text.data();
         const char* end = first + text.size();
         const char* digits = first + (text.size() > 1 && text[0] == '-');
@@ -27,6 +27,7 @@ const CLI::Validator& decimalInteger() {
                  "no '+', no fraction or units)";
         if (ec == std::errc::result_out_of_range || stop != end)
           return quoted + " is out of range (-2147483648 to 2147483647)";
+        text = std::to_string(value);  // CLI11 would read "010" as octal 8
         return "";
       },
       "", "decimal integer");

@@ -12,9 +12,10 @@ namespace pf {
 // Returns the process exit code (see docs/cli.md).
 using CommandAction = std::function<int()>;
 
-// The check of every whole-number option: an optional '-' and decimal digits that fit an
-// int. CLI11 alone converts with strtoll's base 0, so "--frame 0x10" was frame 16 and
-// "--threads 010" was 8.
+// The transform of every whole-number option: an optional '-' and decimal digits that fit
+// an int, handed on without leading zeros (->transform, since ->check would not hand the
+// string on). CLI11 alone converts with strtoll's base 0, so "--frame 0x10" was frame 16
+// and "--threads 010" was 8.
 const CLI::Validator& decimalInteger();
 
 // The worker threads to ask TBB for: `requested` (0: every core), capped to the cores this

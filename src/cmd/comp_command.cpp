@@ -35,13 +35,13 @@ CommandAction setupCompCommand(CLI::App& sub) {
   sub.add_option("--bits", options->bits,
                  "Bits per channel of image outputs: 8 or 16 "
                  "(default 8; 16 for TIFF)")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--strip-rows", options->stripRows,
                  "Scanlines processed at once (default: chosen from the file)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("--force", options->force,
                "Allow -o to replace one of the files read (the input, a recipe's plate); "

@@ -30,7 +30,7 @@ CommandAction setupDiffCommand(CLI::App& sub) {
   sub.add_option("--display", o->display, "OCIO display for the HTML thumbnails");
   sub.add_option("--view", o->view, "OCIO view for the HTML thumbnails");
   sub.add_option("--thumbnail-size", o->thumbnailSize, "Longest side of the HTML thumbnails")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::Range(8, 4096));
   sub.footer(
       "Layers are matched by name whatever the part layout. Thresholds depend on the pass\n"

@@ -275,7 +275,7 @@ CommandAction setupFarmCommand(CLI::App& sub) {
   submit->add_option("scene", args->scene, "Scene file ('shot.####.json': one per frame)");
   submit->add_option("--frames", args->frames, "Frames START-END[xSTEP]")->type_name("A-B[xS]");
   submit->add_option("--tiles", args->tiles, "Bands per frame, merged after (default 1)")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
   submit->add_option("-o,--output", args->output,
                      "Merged frames, e.g. shot.####.exr (default: JOB/frames/SCENE.####.exr)");
   submit->add_option("--job-dir", args->jobDir, "The job folder (default: ./farm-SCENE)");
@@ -287,7 +287,7 @@ CommandAction setupFarmCommand(CLI::App& sub) {
   submit
       ->add_option("--cpus-per-task", args->sbatch.cpusPerTask,
                    "CPUs per task (the task's --threads)")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
   submit->add_option("--mem", args->sbatch.mem, "Memory per task, e.g. 8G");
   submit->add_option("--time", args->sbatch.time, "Time limit per task, e.g. 2:00:00");
   submit
@@ -297,25 +297,28 @@ CommandAction setupFarmCommand(CLI::App& sub) {
   submit->add_option("--set", args->overrides, "Scene override for every frame (as render)")
       ->type_name("KEY=VALUE");
   submit->add_option("--resolution", args->resolution, "As render --resolution")->type_name("WxH");
-  submit->add_option("--samples", args->samples, "As render --samples")->check(decimalInteger());
+  submit->add_option("--samples", args->samples, "As render --samples")
+      ->transform(decimalInteger());
   submit->add_flag("--dry-run", args->dryRun, "Print the scripts and sbatch calls, submit nothing");
 
   CLI::App* status = sub.add_subcommand("status", "Frames done, running, pending or failed");
   status->add_option("dir", args->statusDir, "The job folder")->required();
   status->add_flag("--wait", args->wait, "Wait until nothing is running or pending");
   status->add_option("--timeout", args->timeout, "With --wait: give up after S seconds")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
 
   CLI::App* task = sub.add_subcommand("task", "Render array task N of a job (run by Slurm)");
   task->add_option("dir", args->taskDir, "The job folder")->required();
   task->add_option("index", args->taskIndex, "SLURM_ARRAY_TASK_ID")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->required();
 
   CLI::App* merge =
       sub.add_subcommand("merge", "Merge the tiles of frame F of a job (run by Slurm)");
   merge->add_option("dir", args->mergeDir, "The job folder")->required();
-  merge->add_option("frame", args->mergeFrame, "The frame")->check(decimalInteger())->required();
+  merge->add_option("frame", args->mergeFrame, "The frame")
+      ->transform(decimalInteger())
+      ->required();
 
   sub.footer(
       "Examples:\n"

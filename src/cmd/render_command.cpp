@@ -134,12 +134,12 @@ CommandAction setupRenderCommand(CLI::App& sub) {
                  "Preview image (.png/.jpg/.tif; 'none' to skip; default: the EXR name with "
                  ".png); frames as in -o");
   sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::Range(0, 1024));
   sub.add_option("--region", args->region,
                  "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (the EXR data window); "
                  "the pixels equal those of the full frame")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->type_size(4)  // one value of four numbers: help shows "X0 Y0 X1 Y1", not "x 4"
       ->expected(1)
       ->type_name("X0 Y0 X1 Y1");
@@ -151,7 +151,7 @@ CommandAction setupRenderCommand(CLI::App& sub) {
   sub.add_option("--resolution", args->resolution, "Override options.width/height, e.g. 1280x720")
       ->type_name("WxH");
   sub.add_option("--samples", args->samples, "Override options.samples (camera samples per pixel)")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
   sub.add_option("--set", args->overrides,
                  "Override any scene value before parsing, e.g. --set options.shadows=false "
                  "--set shaders.floor.params.exponent=40 (VALUE is JSON, else a string)")
@@ -161,7 +161,7 @@ CommandAction setupRenderCommand(CLI::App& sub) {
                  "options.frames of the scene)")
       ->type_name("A-B[xS]");
   sub.add_option("--frame", args->frame, "Render only frame N of an animated scene")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->type_name("N");
   sub.add_flag("--skip-existing", args->skipExisting,
                "Leave frames alone whose EXR exists and reads back complete");

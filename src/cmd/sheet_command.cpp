@@ -24,15 +24,15 @@ CommandAction setupSheetCommand(CLI::App& sub) {
                  "OCIO config (default: $OCIO, else the bundled config/passforge.ocio)");
   sub.add_option("--tile-width", options->tileWidth,
                  "Largest thumbnail width in pixels (default 320)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::PositiveNumber);
   sub.add_option("--columns", options->columns, "Thumbnails per row (default: up to 4)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--bits", options->bits, "8 or 16 bits per channel (default 8)")
-      ->check(decimalInteger());
+      ->transform(decimalInteger());
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
-      ->check(decimalInteger())
+      ->transform(decimalInteger())
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
   sub.add_flag("-v,--verbose", *verbose,
