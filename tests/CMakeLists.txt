@@ -39,8 +39,10 @@ add_test(NAME render_cli_bad_scene_exits_2
   COMMAND sh -c "\"$1\" render tests/bad_scenes/01-syntax-trailing-comma.json -o /tmp/pf-never.exr; test $? -eq 2 && test ! -e /tmp/pf-never.exr"
           sh $<TARGET_FILE:passforge>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME render_cli_unwritable_output_exits_1_and_leaves_nothing
-  COMMAND sh -c "\"$1\" render examples/cornell.json --resolution 8x8 --samples 1 --quiet -o /etc/hostname/x.exr; test $? -eq 1"
+# A folder that cannot be created (under a file) is an output that cannot be written as
+# asked: exit 2 before the render (it was 1, docs/cli.md).
+add_test(NAME render_cli_unwritable_output_exits_2_and_leaves_nothing
+  COMMAND sh -c "\"$1\" render examples/cornell.json --resolution 8x8 --samples 1 --quiet -o /etc/hostname/x.exr; test $? -eq 2"
           sh $<TARGET_FILE:passforge>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME render_cli_bad_resolution_exits_2
@@ -91,7 +93,12 @@ foreach(case
     gltf_absurd_aspect_ratio_renders_small_with_a_warning gltf_errors_point_into_the_gltf
     gltf_data_uri_5mib_message_is_short comp_recipe_operations_over_the_limit
     comp_20000_operations_in_bounded_memory comp_long_attribute_names
-    text_output_escapes_control_characters diff_layer_name_not_utf8 many_layers_sheet_diff_info)
+    text_output_escapes_control_characters diff_layer_name_not_utf8 many_layers_sheet_diff_info
+    bake_output_not_exr render_light_group_name_too_long render_light_groups_pass_without_groups
+    recipe_shuffle_channel_name_empty numeric_options_are_decimal_only
+    limit_values_are_decimal_and_limit frame_patterns_that_cannot_be_meant merge_input_not_an_exr
+    output_folder_cannot_be_created threads_over_the_cores_say_it_once unknown_command_is_named
+    scene_sequence_missing_frame_file)
   add_test(NAME hostile_${case}
     COMMAND ${CMAKE_COMMAND} -DPASSFORGE=$<TARGET_FILE:passforge> -DSOURCE=${CMAKE_SOURCE_DIR}
             -DMANY_LAYERS=$<TARGET_FILE:many_layers_exr>
