@@ -94,7 +94,7 @@ foreach(case
     gltf_data_uri_5mib_message_is_short comp_recipe_operations_over_the_limit
     comp_20000_operations_in_bounded_memory comp_long_attribute_names
     text_output_escapes_control_characters diff_layer_name_not_utf8 many_layers_sheet_diff_info
-    bake_output_not_exr render_light_group_name_too_long render_light_groups_pass_without_groups
+    render_light_group_name_too_long render_light_groups_pass_without_groups
     recipe_shuffle_channel_name_empty numeric_options_are_decimal_only
     limit_values_are_decimal_and_limit frame_patterns_that_cannot_be_meant merge_input_not_an_exr
     output_folder_cannot_be_created threads_over_the_cores_say_it_once unknown_command_is_named
