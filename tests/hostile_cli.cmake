@@ -618,6 +618,18 @@ elseif(CASE STREQUAL "output_folder_cannot_be_created")
       --job-dir /proc/nope/job)
   file(WRITE "${W}/file" "a file where a folder should be")
   run(2 "cannot create its folder '[^']*file'" render "${CORNELL}" ${SMALL} -o "${W}/file/x.exr")
+  # diff (its usage code, 5): before comparing, so no verdict is printed.
+  foreach(option --json --diff-exr --html)
+    set(target /proc/nope/r.exr)
+    if(option STREQUAL "--html")
+      set(target /proc/nope/html)
+    endif()
+    execute_process(COMMAND "${PASSFORGE}" diff "${W}/good.exr" "${W}/good.exr" ${option} ${target}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+    if(NOT rc EQUAL 5 OR NOT err MATCHES "cannot create its folder '/proc/nope" OR out MATCHES "result:")
+      message(FATAL_ERROR "diff ${option} ${target}: exit ${rc}\n${out}${err}")
+    endif()
+  endforeach()
   # Missing folders that can be made still are.
   run(0 ".*" comp "${W}/good.exr" -o "${W}/new/folder/c.exr" -q)
   expect_exr("${W}/new/folder/c.exr")

@@ -58,7 +58,8 @@ void checkOutputIsNoInput(const DiffCommandOptions& o, const std::string& output
                       option, output, role, input, option));
 }
 
-// Before comparing: outputs that cannot be written as asked are usage errors (exit 2).
+// Before comparing: outputs that cannot be written as asked are usage errors (diff's exit 5),
+// their folders included (`--json /proc/nope/r.json` used to compare, then exit 4).
 void checkOutputPaths(const DiffCommandOptions& o) {
   if (!o.jsonPath.empty()) {
     checkOutputPath(o.jsonPath);
@@ -68,14 +69,19 @@ void checkOutputPaths(const DiffCommandOptions& o) {
     checkExrOutputPath(o.diffExrPath, "--diff-exr");
     checkOutputIsNoInput(o, o.diffExrPath, "--diff-exr");
   }
+  const std::string htmlIndex =
+      o.htmlDir.empty() ? std::string() : (std::filesystem::path(o.htmlDir) / "index.html").string();
   if (!o.htmlDir.empty()) {
     std::error_code ec;
     if (std::filesystem::exists(o.htmlDir, ec) && !std::filesystem::is_directory(o.htmlDir, ec))
       throw InputError(fmt::format("--html '{}' is not a directory", o.htmlDir));
-    checkOutputPath((std::filesystem::path(o.htmlDir) / "index.html").string());
-    checkOutputIsNoInput(o, (std::filesystem::path(o.htmlDir) / "index.html").string(), "--html");
+    checkOutputPath(htmlIndex);
+    checkOutputIsNoInput(o, htmlIndex, "--html");
   }
   if (o.update) checkOutputPath(o.reference);
+  // Only once every check passed, so a refused run makes no folder.
+  for (const std::string& path : {o.jsonPath, o.diffExrPath, htmlIndex})
+    if (!path.empty()) createOutputFolder(path);
 }
 
 }  // namespace
