@@ -330,6 +330,12 @@ Setup makeKind(const std::string& name, int count, std::mt19937& rng) {
   };
   const fs::path corpus = kSource / "fuzz" / "corpus";
   const fs::path render = corpus / "exr" / "seed-passforge-render.exr";
+  // A render of the case at 8x6, one sample, one thread: the scene and glTF kinds.
+  const auto renderSmall = [](const fs::path& in, const fs::path& out) {
+    return std::vector<std::string>{
+        "render",       in.string(), "-o",        out.string(), "--preview", "none", "-q",
+        "--resolution", "8x6",       "--samples", "1",          "--threads", "1"};
+  };
   if (name == "exr") {
     k.inputName = "case.exr";
     k.outputName = "out.png";
@@ -380,11 +386,7 @@ Setup makeKind(const std::string& name, int count, std::mt19937& rng) {
   } else if (name == "scene") {
     k.inputName = "case.json";
     k.outputName = "out.exr";
-    k.args = [](const fs::path& in, const fs::path& out) {
-      return std::vector<std::string>{
-          "render",       in.string(), "-o",        out.string(), "--preview", "none", "-q",
-          "--resolution", "8x6",       "--samples", "1",          "--threads", "1"};
-    };
+    k.args = renderSmall;
     k.valid = isExr;
     // Not textured.json and frosted-glass.json: even undamaged they render for 10-20 s at 8x6
     // here (full-size texture setup, deep refraction), which says nothing about bad input.
@@ -433,11 +435,7 @@ Setup makeKind(const std::string& name, int count, std::mt19937& rng) {
     // A glTF file as the whole scene: the field checks, GLB-less text, deep nesting.
     k.inputName = "case.gltf";
     k.outputName = "out.exr";
-    k.args = [](const fs::path& in, const fs::path& out) {
-      return std::vector<std::string>{
-          "render",       in.string(), "-o",        out.string(), "--preview", "none", "-q",
-          "--resolution", "8x6",       "--samples", "1",          "--threads", "1"};
-    };
+    k.args = renderSmall;
     k.valid = isExr;
     perSeed(seedsOf(corpus / "gltf", "seed-.*\\.gltf"),
             [&](const std::string& n, const std::string& b, int c) {
