@@ -574,6 +574,11 @@ elseif(CASE STREQUAL "numeric_options_are_decimal_only")
   expect_absent("${OUT}")
   make_good_exr()
   run(2 "--threads: '0x2' ${NOT_WHOLE}" comp "${W}/good.exr" --threads 0x2 -o "${W}/c.exr")
+  # Every command's --threads has render's range, 0 to 1024 (comp and sheet took any number).
+  run(2 "--threads: Value 100000 not in range 0 to 1024" comp "${W}/good.exr"
+      --threads 100000 -o "${W}/c.exr")
+  run(2 "--threads: Value 100000 not in range 0 to 1024" sheet "${W}/good.exr"
+      --threads 100000 -o "${W}/s.png")
   run(2 "--columns: '\\+2' ${NOT_WHOLE}" sheet "${W}/good.exr" --columns +2 -o "${W}/s.png")
   run(5 "--thumbnail-size: '0x40' ${NOT_WHOLE}" diff "${W}/good.exr" "${W}/good.exr"
       --thumbnail-size 0x40)

@@ -7,6 +7,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/thread_count.h"
 #include "io/exr_writer.h"
 #include "render/scene_builder.h"
 #include "render/uv_baker.h"
@@ -105,10 +106,10 @@ CommandAction setupBakeCommand(CLI::App& sub) {
   sub.add_option("--dilate", args->dilation,
                  "Rings of empty texels filled across uv seams (default 4)")
       ->transform(decimalInteger())
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, kMaxThreads));
   sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
       ->transform(decimalInteger())
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, kMaxThreads));
   sub.add_flag("--half", args->half,
                "Write half floats (half the size; bent normals and "
                "occlusion keep 3 decimal digits)");

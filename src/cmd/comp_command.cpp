@@ -8,6 +8,7 @@
 #include "comp/comp_runner.h"
 #include "core/atomic_output.h"
 #include "core/printable_text.h"
+#include "core/thread_count.h"
 
 namespace pf {
 
@@ -39,7 +40,7 @@ CommandAction setupCompCommand(CLI::App& sub) {
       ->transform(decimalInteger());
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
       ->transform(decimalInteger())
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxThreads));
   sub.add_option("--strip-rows", options->stripRows,
                  "Scanlines processed at once (default: chosen from the file)")
       ->transform(decimalInteger())

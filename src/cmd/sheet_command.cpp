@@ -8,6 +8,7 @@
 #include "comp/contact_sheet.h"
 #include "core/atomic_output.h"
 #include "core/printable_text.h"
+#include "core/thread_count.h"
 
 namespace pf {
 
@@ -34,7 +35,7 @@ CommandAction setupSheetCommand(CLI::App& sub) {
       ->transform(decimalInteger());
   sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
       ->transform(decimalInteger())
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxThreads));
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
   sub.add_flag("-v,--verbose", *verbose,
                "Also say where EXR reads left the OpenEXRCore fast path for OpenImageIO, and why");
