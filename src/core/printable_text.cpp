@@ -42,7 +42,11 @@ std::string escaped(std::string_view text, bool keepLines) {
       out += fmt::format("\\x{:02x}", b);
       ++i;
     } else if (n == 1) {
-      if ((b < 0x20 || b == 0x7F) && !(keepLines && (b == '\n' || b == '\t')))
+      if (keepLines && (b == '\n' || b == '\t'))
+        out += char(b);
+      else if (b == '\n' || b == '\t')  // as JSON and C write them: a recipe header stays readable
+        out += b == '\n' ? "\\n" : "\\t";
+      else if (b < 0x20 || b == 0x7F)
         out += fmt::format("\\x{:02x}", b);
       else
         out += char(b);

@@ -9,7 +9,8 @@
 
 namespace pf {
 
-// C0 and DEL as \xHH (ESC -> \x1b, BEL -> \x07, CR -> \x0d, LF -> \x0a), C1 as \u0080..\u009f,
+// C0 and DEL as \xHH (ESC -> \x1b, BEL -> \x07, CR -> \x0d) but LF and TAB as \n and \t,
+// C1 as \u0080..\u009f,
 // each byte of an invalid or truncated UTF-8 sequence as \xHH. For one name or value.
 std::string printableText(std::string_view text);
 

@@ -11,7 +11,7 @@ TEST(PrintableText, ControlCharactersAndInvalidUtf8BecomeEscapes) {
   EXPECT_EQ(printableText("caf\xC3\xA9 \xE6\xBC\xA2"), "caf\xC3\xA9 \xE6\xBC\xA2");  // é, 漢
   EXPECT_EQ(printableText("a\x1b[2Jb"), "a\\x1b[2Jb");                               // clear screen
   EXPECT_EQ(printableText("\x1b]0;pwned\x07"), "\\x1b]0;pwned\\x07");  // window title, BEL
-  EXPECT_EQ(printableText("x\ry\nz\t"), "x\\x0dy\\x0az\\x09");
+  EXPECT_EQ(printableText("x\ry\nz\t"), "x\\x0dy\\nz\\t");
   EXPECT_EQ(printableText(std::string("n\0ul", 4)), "n\\x00ul");
   EXPECT_EQ(printableText("del\x7f"), "del\\x7f");
   EXPECT_EQ(printableText("c1\xC2\x9B"
