@@ -9,14 +9,25 @@
 set -euo pipefail
 src=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
+# unshare makes every mount private by changing the propagation of /, which fails inside a
+# chroot (its / is no mount point); there, keep the propagation and make /sys private from
+# inside, so the tmpfs below cannot reach the mounts outside the namespace.
+unshare_args=(-m)
 if ! unshare -m true 2>/dev/null; then
-  echo "SKIPPED: cannot make a private mount namespace here (unshare -m needs CAP_SYS_ADMIN)"
-  exit 77
+  unshare_args=(-m --propagation unchanged)
+  if ! unshare "${unshare_args[@]}" true 2>/dev/null; then
+    echo "SKIPPED: cannot make a private mount namespace here (unshare -m needs CAP_SYS_ADMIN)"
+    exit 77
+  fi
 fi
 # The inner script runs inside the namespace; its daemons are stopped before it leaves.
 cat >"$work/inner.sh" <<'INNER'
 set -euo pipefail
 src=$1 work=$2 cluster=$2/cluster
+if [ "$3" = private-sys ]; then
+  mount --make-rprivate /sys 2>/dev/null || mount --make-rprivate /sys/fs/cgroup 2>/dev/null || {
+    echo "SKIPPED: cannot make /sys private in the mount namespace"; exit 77; }
+fi
 mount -t tmpfs none /sys/fs/cgroup
 set +e
 bash "$src/scripts/slurm-local.sh" start "$cluster" >"$work/start.log" 2>&1
@@ -34,4 +45,6 @@ sbatch --wait -o "$work/job.out" --wrap "echo job-ran-on-\$(hostname -s)" >/dev/
 grep -q "^job-ran-on-" "$work/job.out" || { echo "FAIL: the job did not run"; cat "$work/job.out"; exit 1; }
 echo "a batch job ran on a cluster without cgroups: $(cat "$work/job.out")"
 INNER
-timeout 200 unshare -m bash "$work/inner.sh" "$src" "$work"
+mode=as-is
+[ ${#unshare_args[@]} -eq 1 ] || mode=private-sys
+timeout 200 unshare "${unshare_args[@]}" bash "$work/inner.sh" "$src" "$work" "$mode"
