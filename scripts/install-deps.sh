@@ -23,8 +23,10 @@ base=(
 )
 # libclang-rt-14-dev: clang-14's sanitizer runtimes (libclang_rt.asan*.a), which the sanitized
 # replays link; clang-14 only recommends it, and --no-install-recommends leaves it out.
+# llvm-14: llvm-symbolizer, without which clang's sanitizer reports show bare addresses and
+# LeakSanitizer's suppressions by function name (scripts/sanitizers/lsan.supp) cannot match.
 test_build=(libgtest-dev libgmock-dev libbenchmark-dev openimageio-tools opencolorio-tools time
-            pybind11-dev python3-dev python3-numpy clang-14 libclang-rt-14-dev)
+            pybind11-dev python3-dev python3-numpy clang-14 libclang-rt-14-dev llvm-14)
 test_tools=(blender chromium slurm-wlm munge)
 
 case "${1:-}" in

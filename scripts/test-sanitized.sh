@@ -48,6 +48,11 @@ supp="$(pwd)/scripts/sanitizers"
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+# clang's runtime looks for an unversioned llvm-symbolizer on PATH, which Debian's llvm-14
+# does not install (only llvm-symbolizer-14); name it, so reports and suppressions see names.
+if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
+  export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+fi
 
 if [ "$mode" = corpus ]; then
   targets=(fuzz_scene fuzz_obj fuzz_gltf fuzz_recipe fuzz_thresholds fuzz_exr)
