@@ -16,6 +16,7 @@ pf_add_room(core SOURCES
   sampler.cpp
   sampling.cpp
   thread_count.cpp
+  utf8.cpp
 )
 # The batch warp's loops vectorize only when the compiler may evaluate both sides of a
 # select and call sqrt without errno. Neither changes a value: no FP traps are enabled and
