@@ -100,6 +100,16 @@ std::vector<std::string> gainsArgument(py::handle gains) {
   return options;
 }
 
+// A JSON document given as a dict (into `text`) or as a file (into `path`); None leaves both
+// empty when `optional`, else it is refused as a path.
+void dictOrFileArgument(py::handle value, const std::string& name, bool optional, std::string& text,
+                        std::string& path) {
+  if (isDict(value))
+    text = jsonArgument(value, name);
+  else if (!optional || !value.is_none())
+    path = pathArgument(value, name);
+}
+
 }  // namespace
 
 RenderArguments renderArguments(py::handle scene, py::handle output, py::handle preview,
@@ -107,10 +117,7 @@ RenderArguments renderArguments(py::handle scene, py::handle output, py::handle 
                                 py::handle frame, py::handle region, py::handle set,
                                 py::handle baseDir) {
   RenderArguments a;
-  if (isDict(scene))
-    a.sceneText = jsonArgument(scene, "scene");
-  else
-    a.scenePath = pathArgument(scene, "scene");
+  dictOrFileArgument(scene, "scene", false, a.sceneText, a.scenePath);
   if (!baseDir.is_none()) a.baseDir = pathArgument(baseDir, "base_dir");
   a.output = optionalPath(output, "output");
   a.preview = optionalPath(preview, "preview");
@@ -140,10 +147,7 @@ CompArguments compArguments(py::handle input, py::handle output, py::handle reci
   CompArguments a;
   a.input = pathArgument(input, "input");
   a.output = pathArgument(output, "output");
-  if (isDict(recipe))
-    a.recipeText = jsonArgument(recipe, "recipe");
-  else if (!recipe.is_none())
-    a.recipeFile = pathArgument(recipe, "recipe");
+  dictOrFileArgument(recipe, "recipe", true, a.recipeText, a.recipeFile);
   a.gains = gainsArgument(gains);
   a.display = textArgument(display, "display");
   a.view = textArgument(view, "view");
@@ -159,10 +163,7 @@ DiffArguments diffArguments(py::handle reference, py::handle actual, py::handle 
   DiffArguments a;
   a.reference = pathArgument(reference, "reference");
   a.actual = pathArgument(actual, "new");
-  if (isDict(thresholds))
-    a.thresholdsText = jsonArgument(thresholds, "thresholds");
-  else if (!thresholds.is_none())
-    a.thresholdsFile = pathArgument(thresholds, "thresholds");
+  dictOrFileArgument(thresholds, "thresholds", true, a.thresholdsText, a.thresholdsFile);
   a.warn = flagArgument(warn, "warn");
   return a;
 }
