@@ -11,7 +11,7 @@ add_executable(sampler_bench sampler_bench.cpp)
 target_link_libraries(sampler_bench PRIVATE pf_core)
 
 add_library(passforge_bench_scenes STATIC bench_scenes.cpp ray_replay.cpp)
-target_link_libraries(passforge_bench_scenes PUBLIC pf_passes)
+target_link_libraries(passforge_bench_scenes PUBLIC pf_shaders)
 
 # A render bench: links the shared bench scenes and reads ../shared.
 function(pf_add_render_bench name)

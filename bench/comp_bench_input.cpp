@@ -8,7 +8,7 @@
 #include <exception>
 #include <string>
 
-#include "render/default_recipe.h"
+#include "passes/default_recipe.h"
 #include "io/exr_writer.h"
 
 int main(int argc, char** argv) {

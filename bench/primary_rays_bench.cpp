@@ -11,6 +11,7 @@
 #include "ray_replay.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
+#include "shaders/registry.h"
 
 int main(int argc, char** argv) {
   std::string shared = argc > 1 ? argv[1] : PASSFORGE_SHARED_DIR;

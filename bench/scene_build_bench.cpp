@@ -23,6 +23,7 @@
 #include "render/render_job.h"
 #include "render/render_stats.h"
 #include "render/scene_builder.h"
+#include "shaders/registry.h"
 
 namespace {
 

@@ -11,6 +11,7 @@
 #include "render/scene_builder.h"
 #include "scene/frame_motion.h"
 #include "scene/scene_file.h"
+#include "shaders/registry.h"
 
 namespace {
 

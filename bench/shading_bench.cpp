@@ -15,6 +15,7 @@
 #include "ray_replay.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
+#include "shaders/registry.h"
 
 namespace {
 

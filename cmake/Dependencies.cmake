@@ -25,9 +25,4 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 # libdeflate inflates EXR ZIP chunks ~2.3x faster than zlib (src/io/exr_core_scanlines.cpp).
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
-add_library(passforge_deps INTERFACE)
-add_library(passforge::deps ALIAS passforge_deps)
-target_link_libraries(passforge_deps INTERFACE
-  embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
-  nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads
-  passforge_oiio_util PkgConfig::OCIO PkgConfig::DEFLATE ${CMAKE_DL_LIBS})
+# Each room names the libraries it uses itself (pf_add_room LIBS in its CMakeLists.txt).

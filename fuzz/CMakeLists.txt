@@ -3,7 +3,7 @@
 # every file of its committed corpus, and CTest replays fuzz/corpus/<target> (seeds and
 # every crash reproducer) so GCC builds, with or without sanitizers, check them too.
 set(PF_FUZZ_TARGETS
-  scene      pf_passes
+  scene      pf_shaders
   obj        pf_scene
   gltf       pf_scene
   recipe     pf_comp

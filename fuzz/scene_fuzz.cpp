@@ -9,6 +9,7 @@
 #include "scene/scene_parser.h"
 #include "shading/light_type.h"
 #include "shading/shader.h"
+#include "shaders/registry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

@@ -27,7 +27,7 @@ pybind11_add_module(passforge_python MODULE NO_EXTRAS
   comp_binding.cpp
   diff_binding.cpp
 )
-target_link_libraries(passforge_python PRIVATE pf_passes pf_comp pf_diff)
+target_link_libraries(passforge_python PRIVATE pf_shaders pf_comp pf_diff)
 set_target_properties(passforge_python PROPERTIES
   OUTPUT_NAME passforge
   CXX_VISIBILITY_PRESET hidden

@@ -13,6 +13,7 @@
 #include "shading/light_type.h"
 #include "shading/shader.h"
 #include "shading/shading_context.h"
+#include "shaders/registry.h"
 
 namespace pf::python {
 namespace {
@@ -91,8 +92,8 @@ py::dict render(const py::object& scene, const py::object& output, const py::obj
     const SceneFile file = a.scenePath.empty()
                                ? SceneFile(a.sceneText, "<scene dict>", a.baseDir, overrides,
                                            builtinShaders(), builtinLights())
-                               : loadRenderScene(a.scenePath, overrides);
-    ShotRender shot(std::move(settings));
+                               : loadRenderScene(a.scenePath, overrides, builtinRegistries());
+    ShotRender shot(std::move(settings), builtinRegistries());
     rendered = shot.render(file, a.frame.value_or(file.stillFrame()), false, false);
     if (!rendered.outputs.exr.empty()) shot.write(rendered);
   }

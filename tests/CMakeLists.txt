@@ -69,7 +69,7 @@ add_test(NAME comp_cli_errors
 # Image tests: a real render written to EXR and read back with OpenImageIO, the
 # illumination shaders and lights against their formulas, the pass sums of every
 # example, and OCIO through a textured render.
-pf_add_test(image_test LINKS pf_passes SOURCES
+pf_add_test(image_test LINKS pf_shaders SOURCES
   image/render_exr_test.cpp
   image/illumination_image_test.cpp
   image/example_passes_test.cpp

@@ -14,7 +14,7 @@ add_library(pf_commands OBJECT
   passes_command.cpp
 )
 target_include_directories(pf_commands PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(pf_commands PUBLIC pf_passes pf_comp pf_diff pf_farm)
+target_link_libraries(pf_commands PUBLIC pf_shaders pf_merge pf_comp pf_diff pf_farm CLI11::CLI11 TBB::tbb fmt::fmt)
 add_executable(passforge main.cpp)
 target_link_libraries(passforge PRIVATE pf_commands)
 

@@ -12,6 +12,7 @@
 #include "render/scene_builder.h"
 #include "render/uv_baker.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {

@@ -20,8 +20,9 @@
 #include "farm/slurm.h"
 #include "io/exr_complete.h"
 #include "io/exr_writer.h"
-#include "render/tile_merge.h"
+#include "merge/tile_merge.h"
 #include "scene/scene_file.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {
@@ -251,9 +252,8 @@ int runMergeFrame(const FarmArgs& args) {
   }
   std::vector<std::string> tiles;
   for (int t = 0; t < job.tiles; ++t) tiles.push_back(job.tilePath(args.mergeFrame, t));
-  std::string compression;
-  bool multipart = false;
-  RenderImage frame = mergeTiles(tiles, compression, multipart);
+  ExrWriteOptions writeOptions;
+  RenderImage frame = mergeTiles(tiles, writeOptions);
   auto hash = job.sceneHashes.find(args.mergeFrame);
   const std::string tileHash = frame.metadata.strings["passforge/sceneHash"];
   if (hash != job.sceneHashes.end() && hash->second != tileHash)
@@ -261,7 +261,7 @@ int runMergeFrame(const FarmArgs& args) {
         fmt::format("frame {}: the tiles are of scene {}, the job's is {} (the scene "
                     "changed since submit?)",
                     args.mergeFrame, tileHash, hash->second));
-  writeExr(out, frame, ExrWriteOptions{compression, multipart});
+  writeExr(out, frame, writeOptions);
   fmt::print("merged {} tiles into {}\n", tiles.size(), out);
   return 0;
 }

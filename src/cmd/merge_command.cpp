@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/printable_text.h"
 #include "io/exr_writer.h"
-#include "render/tile_merge.h"
+#include "merge/tile_merge.h"
 
 namespace pf {
 namespace {
@@ -30,11 +30,10 @@ int runMerge(const MergeArgs& args) {
     if (fs::equivalent(t, args.output, ec))
       throw InputError("-o '" + args.output + "' is one of the tiles; name another file");
   checkOutputPath(args.output);
-  std::string compression;
-  bool multipart = false;
-  RenderImage frame = mergeTiles(args.tiles, compression, multipart);
+  ExrWriteOptions writeOptions;
+  RenderImage frame = mergeTiles(args.tiles, writeOptions);
   createOutputFolder(args.output);
-  writeExr(args.output, frame, ExrWriteOptions{compression, multipart});
+  writeExr(args.output, frame, writeOptions);
   if (!args.quiet)
     fmt::print(
         "{}", printableLines(fmt::format(

@@ -3,7 +3,7 @@
 #include <fmt/ranges.h>
 
 #include "cmd/command.h"
-#include "render/pass_registry.h"
+#include "passes/pass_registry.h"
 
 namespace pf {
 namespace {

@@ -4,6 +4,7 @@
 
 #include "cmd/command.h"
 #include "shading/reference_docs.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {

@@ -11,6 +11,7 @@
 #include "core/thread_count.h"
 #include "render/shot_render.h"
 #include "scene/scene_file.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {
@@ -65,7 +66,7 @@ void renderFrame(ShotRender& shot, const RenderArgs& args, const SceneFile& file
 }
 
 SceneFile loadScene(const std::string& path, const RenderArgs& args) {
-  SceneFile file = loadRenderScene(path, renderOverrides(args));
+  SceneFile file = loadRenderScene(path, renderOverrides(args), builtinRegistries());
   for (const std::string& w : file.warnings()) fmt::print(stderr, "passforge: warning: {}\n", w);
   return file;
 }
@@ -105,7 +106,7 @@ int runRender(const RenderArgs& args) {
     frames = framesToRender(args, shared->options());
   }
   const bool sequence = frames.size() > 1;
-  ShotRender shot(shotSettings(args));
+  ShotRender shot(shotSettings(args), builtinRegistries());
   for (int frame : frames) {
     try {
       if (scenePerFrame)

@@ -1,5 +1,5 @@
-# comp: recipes, image operations, the contact sheet. Reads the renderer's default recipe.
-pf_add_room(comp ROOMS render io core SOURCES
+# comp: recipes, image operations, the contact sheet. Reads the pass model's default recipe.
+pf_add_room(comp ROOMS passes io core LIBS TBB::tbb fmt::fmt nlohmann_json::nlohmann_json SOURCES
   recipe_parse.cpp
   operations.cpp
   comp_program.cpp

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "comp/chunk_rows.h"
@@ -24,6 +23,7 @@
 #include "io/color_manager.h"
 #include "io/exr_reader.h"
 #include "io/exr_window_read.h"
+#include "passes/pass_manifest.h"
 
 namespace pf {
 namespace {
@@ -164,7 +164,7 @@ void describeOutput(const CompOptions& options, const ChosenRecipe& recipe,
                     const PartInfo& source, ExrStripSpec& spec) {
   spec.metadata = source.metadata;
   spec.otherAttributes = source.otherAttributes;
-  for (const char* stale : {"name", "passforge/recipe", "passforge/passes", "chunkCount",
+  for (const char* stale : {"name", "passforge/recipe", kPassManifestAttribute, "chunkCount",
                             "openexr:chunkCount", "type", "version"}) {
     spec.metadata.strings.erase(stale);
     spec.metadata.ints.erase(stale);
@@ -172,14 +172,10 @@ void describeOutput(const CompOptions& options, const ChosenRecipe& recipe,
   }
   bool allFloat =
       std::all_of(types.begin(), types.end(), [](PixelType t) { return t == PixelType::Float; });
-  nlohmann::json passes = nlohmann::json::array();
-  passes.push_back({{"name", "beauty"},
-                    {"class", "beauty"},
-                    {"channels", channels},
-                    {"type", allFloat ? "float" : "half"}});
-  // Channel names can come from the input's layers, which may not be UTF-8.
-  spec.metadata.strings["passforge/passes"] =
-      passes.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  PassManifest manifest;
+  manifest.entries.push_back({"beauty", PassClass::Beauty, channels,
+                              allFloat ? PixelType::Float : PixelType::Half});
+  spec.metadata.strings[kPassManifestAttribute] = writePassManifest(manifest);
   spec.metadata.strings["passforge/comp/input"] = options.input;
   spec.metadata.strings["passforge/comp/recipeOrigin"] = recipe.recipe.origin;
   spec.metadata.strings["passforge/comp/recipe"] = recipe.json;

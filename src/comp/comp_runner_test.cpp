@@ -11,7 +11,7 @@
 #include <random>
 
 #include "comp/comp_test_support.h"
-#include "render/default_recipe.h"
+#include "passes/default_recipe.h"
 #include "core/error.h"
 #include "io/exr_reader.h"
 #include "io/exr_writer.h"

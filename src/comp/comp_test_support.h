@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/default_recipe.h"
+#include "passes/default_recipe.h"
 #include "io/image_types.h"
 #include "support/temp_dir.h"
 

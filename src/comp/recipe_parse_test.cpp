@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "render/default_recipe.h"
+#include "passes/default_recipe.h"
 #include "core/error.h"
 
 namespace pf {

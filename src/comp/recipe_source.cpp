@@ -5,7 +5,8 @@
 
 #include <algorithm>
 
-#include "render/default_recipe.h"
+#include "passes/default_recipe.h"
+#include "passes/pass_registry.h"
 #include "comp/recipe_parse.h"
 #include "core/error.h"
 
@@ -31,7 +32,7 @@ std::vector<std::string> lightingPassesOf(const ExrFile& input) {
   for (const LayerInfo& layer : input.layers())
     if (layer.passClass == PassClass::Lighting) lighting.push_back(layer.name);
   std::vector<std::string> ordered;
-  for (const std::string& name : canonicalLightingOrder())
+  for (const std::string& name : lightingPassNamesInSumOrder())
     if (std::find(lighting.begin(), lighting.end(), name) != lighting.end())
       ordered.push_back(name);
   for (const std::string& name : lighting)

@@ -18,7 +18,7 @@ struct ChosenRecipe {
 // InputError for a bad recipe, or for a file without passforge metadata and no recipeFile.
 ChosenRecipe chooseRecipe(const ExrFile& input, const std::string& recipeFile);
 
-// The layers of class lighting in the renderer's summing order (canonicalLightingOrder,
+// The layers of class lighting in the renderer's summing order (lightingPassNamesInSumOrder,
 // then any others in file order).
 std::vector<std::string> lightingPassesOf(const ExrFile& input);
 

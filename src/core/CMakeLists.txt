@@ -1,7 +1,7 @@
 # core: math, the deterministic sampler, errors with locations, the located JSON reader,
 # checked input files, atomic outputs and their cleanup on SIGINT/SIGTERM.
 # Links no other room.
-pf_add_room(core SOURCES
+pf_add_room(core LIBS Imath::Imath fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SOURCES
   atomic_output.cpp
   error.cpp
   exr_names.cpp

@@ -1,5 +1,5 @@
 # diff: the pass-wise diff: layer matching, metrics, thresholds, reports (docs/diff.md).
-pf_add_room(diff ROOMS io core SOURCES
+pf_add_room(diff ROOMS passes io core LIBS TBB::tbb fmt::fmt nlohmann_json::nlohmann_json SOURCES
   thresholds.cpp
   metrics.cpp
   verdict.cpp

@@ -5,40 +5,24 @@
 
 #include <algorithm>
 
-#include <nlohmann/json.hpp>
-
+#include "core/error.h"
 #include "diff/layer_match.h"
+#include "passes/pass_manifest.h"
 
 namespace pf {
 
 std::vector<std::string> beautySumTerms(const ImageMetadata& metadata, std::string& note) {
-  auto it = metadata.strings.find("passforge/passes");
+  auto it = metadata.strings.find(kPassManifestAttribute);
   if (it == metadata.strings.end()) {
     note = "no passforge/passes attribute";
     return {};
   }
-  // Said in our words: a note must not carry nlohmann's "[json.exception...]" text.
-  const nlohmann::json passes = nlohmann::json::parse(it->second, nullptr, false);
-  if (passes.is_discarded()) {
-    note = "unreadable passforge/passes attribute: it is not JSON";
-    return {};
-  }
-  if (!passes.is_array()) {
-    note = "unreadable passforge/passes attribute: it is not a JSON array of passes";
-    return {};
-  }
   std::vector<std::string> terms;
-  for (const nlohmann::json& p : passes) {
-    const auto name = p.is_object() ? p.find("name") : p.end();
-    const auto passClass = p.is_object() ? p.find("class") : p.end();
-    if (!p.is_object() || name == p.end() || !name->is_string() ||
-        (passClass != p.end() && !passClass->is_string())) {
-      note =
-          "unreadable passforge/passes attribute: an entry is not {\"name\": ..., \"class\": ...}";
-      return {};
-    }
-    if (passClass != p.end() && passClass->get<std::string>() == "lighting")
-      terms.push_back(name->get<std::string>());
+  try {
+    terms = readPassManifest(it->second).lightingNames();
+  } catch (const InputError& e) {
+    note = std::string("unreadable passforge/passes attribute: ") + e.what();
+    return {};
   }
   if (terms.empty()) note = "no lighting passes listed in passforge/passes";
   return terms;

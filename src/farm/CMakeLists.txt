@@ -1,6 +1,6 @@
 # farm: job folders for a render farm (Slurm): the settings, the sbatch scripts, the plan of
 # what to (re)submit, and the scheduler seam that runs sbatch/squeue/scancel.
-pf_add_room(farm ROOMS core SOURCES
+pf_add_room(farm ROOMS core LIBS fmt::fmt nlohmann_json::nlohmann_json SOURCES
   farm_job.cpp
   farm_plan.cpp
   process.cpp

@@ -1,5 +1,8 @@
 # io: EXR read/write, OCIO color management, the texture cache, display images.
-pf_add_room(io ROOMS core SOURCES
+pf_add_room(io ROOMS passes core
+  LIBS OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath PkgConfig::OCIO passforge_oiio_util
+       PkgConfig::DEFLATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  SOURCES
   image_types.cpp
   layer_class.cpp
   id_palette.cpp

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/error.h"
@@ -24,6 +23,7 @@
 #include "io/exr_yc_file.h"
 #include "io/layer_class.h"
 #include "io/oiio_loader.h"
+#include "passes/pass_manifest.h"
 
 namespace pf {
 namespace {
@@ -38,24 +38,18 @@ struct PassEntry {
   std::vector<std::string> channels;
 };
 
-// The writer's `passforge/passes` attribute; a malformed one is ignored (classes are guessed).
+// The writer's `passforge/passes` attribute, from the first part that has one. A malformed
+// one is ignored as a whole (passes/pass_manifest.h): the classes are then guessed.
 std::map<std::string, PassEntry> readPassesAttribute(const std::vector<PartInfo>& parts) {
   std::map<std::string, PassEntry> entries;
   for (const PartInfo& part : parts) {
-    auto it = part.metadata.strings.find("passforge/passes");
+    auto it = part.metadata.strings.find(kPassManifestAttribute);
     if (it == part.metadata.strings.end()) continue;
-    nlohmann::json passes = nlohmann::json::parse(it->second, nullptr, false);
-    if (!passes.is_array()) return entries;
-    for (const nlohmann::json& pass : passes) {
-      try {
-        PassEntry entry;
-        entry.order = entries.size();
-        entry.passClass = passClassFromString(pass.at("class").get<std::string>());
-        entry.channels = pass.at("channels").get<std::vector<std::string>>();
-        entries.emplace(pass.at("name").get<std::string>(), std::move(entry));
-      } catch (const std::exception&) {
-        // skip the bad entry, keep the others
-      }
+    try {
+      for (PassManifestEntry& e : readPassManifest(it->second).entries)
+        entries.emplace(e.name, PassEntry{entries.size(), e.passClass, std::move(e.channels)});
+    } catch (const InputError&) {
+      entries.clear();
     }
     return entries;
   }

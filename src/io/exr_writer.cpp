@@ -17,10 +17,12 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/chromaticities.h"
+#include "io/exr_reader.h"
 #include "io/exr_strip_writer.h"
 #include "io/exr_writer_internal.h"
 #include "io/oiio_loader.h"
 #include "io/oiio_windows.h"
+#include "passes/pass_manifest.h"
 
 namespace pf {
 namespace {
@@ -158,14 +160,10 @@ std::vector<PartPlan> planParts(const RenderImage& image, const ExrWriteOptions&
 
 // The `passforge/passes` attribute: one entry per layer, in the image's order.
 std::string passesJson(const RenderImage& image) {
-  nlohmann::json passes = nlohmann::json::array();
+  PassManifest manifest;
   for (const ImageLayer& layer : image.layers)
-    passes.push_back({{"name", layer.name},
-                      {"class", toString(layer.passClass)},
-                      {"channels", layer.channels},
-                      {"type", toString(writtenType(layer))}});
-  // Layer names merged from other files may not be UTF-8: JSON has no other text.
-  return passes.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    manifest.entries.push_back({layer.name, layer.passClass, layer.channels, writtenType(layer)});
+  return writePassManifest(manifest);
 }
 
 // A part's primaries. OpenEXR takes chromaticities as shared by all parts of a multi-part
@@ -205,7 +203,7 @@ oiio::ImageLayout partLayout(const RenderImage& image, const PartPlan& part,
   for (const auto& [name, value] : meta.rationals)
     set.attribute(name, OIIO::TypeRational, value.data());
   // The writer's own attributes win over same-named caller metadata.
-  set.attribute("passforge/passes", passes);
+  set.attribute(kPassManifestAttribute, passes);
   if (!part.colorInteropId.empty()) set.attribute("colorInteropID", part.colorInteropId);
   // The same primaries for readers that predate colorInteropID; none for data parts.
   if (primaries)
@@ -281,7 +279,7 @@ void writeSinglePart(const std::string& path, const RenderImage& image, const Pa
   spec.compression = part.compression;
   spec.metadata = image.metadata;
   // The writer's own attributes win over same-named caller metadata, as in partSpec.
-  spec.metadata.strings["passforge/passes"] = passesJson(image);
+  spec.metadata.strings[kPassManifestAttribute] = passesJson(image);
   if (!part.colorInteropId.empty()) spec.metadata.strings["colorInteropID"] = part.colorInteropId;
   ExrStripWriter writer(path, spec);
   std::vector<float> strip;
@@ -344,6 +342,13 @@ void writeExrAtomically(const std::string& path, const RenderImage& image,
 
 void writeExr(const std::string& path, const RenderImage& image, const ExrWriteOptions& options) {
   detail::writeExrAtomically(path, image, options, {});
+}
+
+ExrWriteOptions writeOptionsOf(const ExrFile& file) {
+  ExrWriteOptions options;
+  options.compression = file.parts().front().compression;
+  options.multipart = file.parts().size() > 1;
+  return options;
 }
 
 }  // namespace pf

@@ -8,23 +8,9 @@
 
 #include "core/box2i.h"
 #include "core/math.h"
+#include "passes/pass_class.h"
 
 namespace pf {
-
-enum class PixelType { Half, Float };
-
-// What a layer means; drives compression limits, diff thresholds and comp defaults.
-enum class PassClass {
-  Lighting,    // sums into beauty (ambient, diffuse, ...)
-  LightGroup,  // per-light-group split of a lighting pass; sums to that pass
-  Utility,     // occlusion, bent normals: shading helpers, not in the beauty sum
-  Data,        // depth, N, P, uv, ids: always float and lossless
-  Beauty,
-};
-
-const char* toString(PixelType t);
-const char* toString(PassClass c);
-PassClass passClassFromString(const std::string& s);  // throws InputError
 
 // One pass as written: EXR channel names are "<name>.<channel>", except beauty
 // which is written as plain R, G, B, A (the Nuke/Arnold convention).
@@ -37,6 +23,14 @@ struct ImageLayer {
 
   std::string exrChannelName(size_t c) const;
 };
+
+// The names of the lighting-class layers, in file order (what comp's default recipe adds).
+std::vector<std::string> lightingLayerNames(const std::vector<ImageLayer>& layers);
+
+// Removes the layers named in `candidates` whose every value is 0 and returns their names
+// (the black-pass rule, passes/black_passes.h, applied to pixels).
+std::vector<std::string> dropBlackLayers(std::vector<ImageLayer>& layers,
+                                         const std::vector<std::string>& candidates);
 
 // Typed EXR header attributes written into every part.
 struct ImageMetadata {

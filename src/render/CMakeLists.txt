@@ -1,8 +1,10 @@
-# render: SceneDesc -> RenderScene (Embree), camera, lights, tiles, passes and the Film.
-pf_add_room(render ROOMS scene shading io core SOURCES
-  black_passes.cpp
+# render: SceneDesc -> RenderScene (Embree), camera, lights, tiles and the Film.
+file(GLOB light_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lights/*.cpp)
+list(FILTER light_sources EXCLUDE REGEX "_test\\.cpp$")
+pf_add_room(render ROOMS merge scene shading io passes core
+  LIBS embree TBB::tbb passforge_oiio_util fmt::fmt
+  SOURCES
   camera.cpp
-  default_recipe.cpp
   embree_scene.cpp
   environment.cpp
   latlong_environment.cpp
@@ -10,8 +12,6 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   film.cpp
   motion_vectors.cpp
   final_gather.cpp
-  pass_layout.cpp
-  pass_registry.cpp
   pixel_renderer.cpp
   render_job.cpp
   render_memory.cpp
@@ -20,29 +20,18 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   render_scene.cpp
   scene_builder.cpp
   shot_render.cpp
-  tile_merge.cpp
   tile_renderer.cpp
   uv_baker.cpp
-  # Lights: one file per type (its table and light), the list of types, the factory.
-  lights/light_registry.cpp
-  lights/light_factory.cpp
-  lights/light_bases.cpp
-  lights/point_light.cpp
-  lights/spot_light.cpp
-  lights/directional_light.cpp
-  lights/rect_light.cpp
-  lights/disc_light.cpp
-  lights/sphere_light.cpp
-  lights/user_light.cpp
+  # Lights: one file per type (its table and light), the list of types, the factory; globbed
+  # above, so a new type is its file plus its entry in lights/light_registry.cpp.
+  ${light_sources}
 )
-# The render tests use the built-in shaders, so they link passes (which links render).
-pf_add_test(render_test LINKS pf_passes SOURCES
+# The render tests use the built-in shaders, so they link shaders (which links render).
+pf_add_test(render_test LINKS pf_shaders SOURCES
   embree_scene_test.cpp
   shot_render_test.cpp
-  black_passes_test.cpp
   render_core_test.cpp
   camera_test.cpp
-  pass_registry_test.cpp
   environment_test.cpp
   latlong_map_test.cpp
   lights/lights_test.cpp

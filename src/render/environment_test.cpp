@@ -12,8 +12,8 @@
 #include "core/error.h"
 #include "io/color_manager.h"
 #include "io/texture_cache.h"
-#include "passes/shader_types.h"
-#include "passes/testing/mock_scene.h"
+#include "shaders/registry.h"
+#include "shaders/testing/mock_scene.h"
 #include "render/environment.h"
 #include "render/latlong_environment.h"
 #include "render/latlong_map.h"
@@ -231,7 +231,7 @@ TEST_F(EnvironmentTest, ShaderNodeSharesTheImplementation) {
   ShaderBuildContext build;
   build.textures = cache_.get();
   build.color = color_.get();
-  const ShaderType& type = passforgeEnvironmentType();
+  const ShaderType& type = builtinShader("passforge_environment");
   std::string file = writeCoordinateMap();
   auto node = type.create(testing::makeInputs(type, {{"type", testing::text("latlong")},
                                                      {"file", testing::text(file)},
@@ -269,7 +269,7 @@ TEST_F(EnvironmentTest, CameraBackgroundIsTheLatLongEnvironment) {
   })";
   SceneDesc desc =
       parseSceneText(text, "env.json", dir_.string(), {}, builtinShaders(), builtinLights());
-  RenderJobResult r = runRenderJob(desc, RenderJobOptions{std::nullopt, 1, false, false});
+  RenderJobResult r = runRenderJob(desc, RenderJobOptions{std::nullopt, 1, false, false}, builtinShaders());
   const ImageLayer* background = nullptr;
   for (const ImageLayer& l : r.image.layers)
     if (l.name == "background") background = &l;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "io/image_types.h"
-#include "render/pass_layout.h"
-#include "shading/terms.h"
+#include "passes/pass_layout.h"
+#include "passes/terms.h"
 
 namespace pf {
 

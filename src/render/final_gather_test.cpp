@@ -10,7 +10,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "passes/shader_types.h"
+#include "shaders/registry.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
-#include "passes/testing/mock_scene.h"
+#include "shaders/testing/mock_scene.h"
 #include "render/latlong_environment.h"
 #include "shading/shading_context.h"
 

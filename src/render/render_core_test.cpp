@@ -4,8 +4,8 @@
 
 #include <cstring>
 
-#include "passes/shader_types.h"
-#include "render/pass_layout.h"
+#include "shaders/registry.h"
+#include "passes/pass_layout.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "support/test_shaders.h"
@@ -205,7 +205,7 @@ TEST(GeneratedMaterials, PhongLiteralsMustNameDeclaredParameters) {
   d.instances[1].material.clear();  // the ball gets the default material
   EXPECT_NO_THROW(buildScene(d, testing::testShaders()));
 
-  const std::vector<ParamDecl>& phong = mibIllumPhongType().params;
+  const std::vector<ParamDecl>& phong = builtinShader("mib_illum_phong").params;
   std::vector<Input> in = literalInputs(phong, {{"exponent", ParamValue::ofScalar(3.f)}});
   ASSERT_EQ(in.size(), phong.size());
   for (size_t i = 0; i < phong.size(); ++i) {

@@ -10,9 +10,9 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "io/cryptomatte.h"
-#include "render/black_passes.h"
-#include "render/default_recipe.h"
-#include "render/pass_layout.h"
+#include "passes/black_passes.h"
+#include "passes/default_recipe.h"
+#include "passes/pass_layout.h"
 #include "render/render_memory.h"
 
 namespace pf {
@@ -164,9 +164,10 @@ RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
   return result;
 }
 
-RenderJobResult runRenderJob(const SceneDesc& desc, const RenderJobOptions& options) {
+RenderJobResult runRenderJob(const SceneDesc& desc, const RenderJobOptions& options,
+                             const ShaderRegistry& shaders) {
   auto start = Clock::now();
-  BuiltScene built = buildScene(desc, builtinShaders());
+  BuiltScene built = buildScene(desc, shaders);
   double buildSeconds = secondsSince(start);
   RenderJobResult result = renderBuiltScene(desc, built, options);
   result.stats.phases.insert(result.stats.phases.begin(), {"build", buildSeconds});

@@ -19,7 +19,7 @@ struct RenderJobOptions {
   bool progress = false;                  // the progress bar on stderr
   ProgressCallback onProgress = nullptr;  // also told the pixels done (core/progress.h)
   // A still render to a file: lighting passes asked for only through a group and black
-  // everywhere are left out (render/black_passes.h). A --region or --tile render of part
+  // everywhere are left out (passes/black_passes.h). A --region or --tile render of part
   // of the frame cannot know; it names them in passforge/dropIfBlack for merge instead.
   bool dropBlackPasses = false;
 };
@@ -33,7 +33,8 @@ struct RenderJobResult {
 
 // Builds (timing the phase), renders and assembles layers and metadata. Before the film is
 // allocated, throws InputError when its memory is over the limit (render/render_memory.h).
-RenderJobResult runRenderJob(const SceneDesc& desc, const RenderJobOptions& options);
+RenderJobResult runRenderJob(const SceneDesc& desc, const RenderJobOptions& options,
+                             const ShaderRegistry& shaders);
 // Renders an already built scene.
 RenderJobResult renderBuiltScene(const SceneDesc& desc, const BuiltScene& built,
                                  const RenderJobOptions& options);

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "render/pass_layout.h"
+#include "passes/pass_layout.h"
 
 namespace pf {
 

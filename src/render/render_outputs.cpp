@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "io/display_image.h"
 #include "io/exr_writer.h"
-#include "render/pass_layout.h"
+#include "passes/pass_layout.h"
 
 namespace pf {
 

@@ -14,8 +14,8 @@
 #include "core/input_file.h"
 #include "io/exr_complete.h"
 #include "io/preview_writer.h"
-#include "render/pass_layout.h"
-#include "render/tile_merge.h"
+#include "passes/pass_layout.h"
+#include "merge/tile_merge.h"
 #include "scene/frame_motion.h"
 #include "scene/gltf_file.h"
 
@@ -94,13 +94,14 @@ void checkRenderSceneFile(const std::string& path) {
   checkInputFile(path, "scene file", isGltfPath(path) ? Limit::ObjFile : Limit::SceneFile);
 }
 
-SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides) {
+SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides,
+                          const SceneRegistries& registries) {
   checkRenderSceneFile(path);
-  return SceneFile::load(path, overrides, builtinShaders(), builtinLights());
+  return SceneFile::load(path, overrides, registries.shaders, registries.lights);
 }
 
-ShotRender::ShotRender(ShotRenderSettings settings)
-    : settings_(std::move(settings)), builder_(builtinShaders()) {}
+ShotRender::ShotRender(ShotRenderSettings settings, const SceneRegistries& registries)
+    : settings_(std::move(settings)), builder_(registries.shaders) {}
 
 RenderedFrame ShotRender::render(const SceneFile& file, int frame, bool sequence, bool fresh) {
   RenderedFrame out;
@@ -109,7 +110,7 @@ RenderedFrame ShotRender::render(const SceneFile& file, int frame, bool sequence
   SceneDesc desc = file.at(frame);
   if (!settings_.output.empty()) desc.outputs.exr = settings_.output;
   if (!settings_.preview.empty()) desc.outputs.preview = settings_.preview;
-  out.exrOptions = ExrWriteOptions{desc.outputs.compression, desc.outputs.multipart};
+  out.exrOptions = desc.outputs.write;
   validateExrWriteOptions(out.exrOptions);
   out.display = desc.options.color.display;
   out.view = desc.options.color.view;

@@ -16,6 +16,7 @@
 #include "render/tile_renderer.h"
 #include "scene/scene_desc.h"
 #include "scene/scene_file.h"
+#include "shading/registries.h"
 
 namespace pf {
 
@@ -30,8 +31,9 @@ std::vector<std::string> renderOptionOverrides(std::vector<std::string> override
 void checkRenderSceneFile(const std::string& path);
 
 // The scene file at `path` with `overrides`, checked as an input (not /dev/zero, not 40 GB),
-// against the built-in shaders and lights.
-SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides);
+// against `registries`.
+SceneFile loadRenderScene(const std::string& path, const std::vector<std::string>& overrides,
+                          const SceneRegistries& registries);
 
 struct ShotRenderSettings {
   std::string output;   // "" = outputs.exr of the scene
@@ -57,7 +59,8 @@ struct RenderedFrame {
 
 class ShotRender {
  public:
-  explicit ShotRender(ShotRenderSettings settings);
+  // Builds scenes with `registries.shaders` (the lights are read with the scene file).
+  ShotRender(ShotRenderSettings settings, const SceneRegistries& registries);
 
   // Renders `frame` of `file`: the same file for every frame of a shot, unless `fresh` (a
   // scene file per frame, built from scratch). `sequence`: one of several frames (the output

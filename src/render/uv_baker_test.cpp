@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/exr_writer.h"
-#include "passes/shader_types.h"
+#include "shaders/registry.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "scene/frame_motion.h"
 #include "scene/scene_file.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/math.h"
 #include "io/color_manager.h"
+#include "io/exr_writer.h"
 #include "io/image_types.h"
 #include "shading/param.h"
 
@@ -140,8 +141,7 @@ struct OutputDesc {
   std::string preview;          // "" = <exr stem>.png; "none" = no preview
   std::vector<std::string> passes{"beauty", "lighting", "data"};  // names or groups
   std::map<std::string, PixelType> pixelTypes;                    // per pass override
-  std::string compression = "zip";
-  bool multipart = false;
+  ExrWriteOptions write;  // compression, multipart (io/exr_writer.h)
   std::vector<std::string> lightGroups;  // explicit; else every group named by a light
   int cryptoDepth = 6;                   // ranks per Cryptomatte pass
   SourceLocation where;

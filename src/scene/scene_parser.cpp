@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/limits.h"
+#include "passes/pass_layout.h"
 #include "scene/gltf_file.h"
 #include "scene/scene_file.h"
 #include "scene/scene_parse_internal.h"
@@ -490,6 +491,9 @@ class SceneParser {
         if (std::find(o.passes.begin(), o.passes.begin() + static_cast<long>(i), o.passes[i]) !=
             o.passes.begin() + static_cast<long>(i))
           n["passes"][i].fail("pass \"" + o.passes[i] + "\" is listed twice");
+      for (size_t i = 0; i < o.passes.size(); ++i)
+        if (const std::string why = passNameProblem(o.passes[i]); !why.empty())
+          n["passes"][i].fail(why);
     }
     if (n.has("pixel_types")) {
       JsonNode types = n["pixel_types"];
@@ -501,8 +505,8 @@ class SceneParser {
                                        ? PixelType::Half
                                        : PixelType::Float;
     }
-    if (n.has("compression")) o.compression = n["compression"].name();
-    n.read("multipart", o.multipart);
+    if (n.has("compression")) o.write.compression = n["compression"].name();
+    n.read("multipart", o.write.multipart);
     n.read("crypto_depth", o.cryptoDepth);
     if (o.cryptoDepth < 1 || o.cryptoDepth > 32)
       n["crypto_depth"].fail(fmt::format(

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/json_source.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {
@@ -274,8 +275,8 @@ TEST_F(SceneParserTest, FullSceneParsesEverySection) {
   EXPECT_EQ(out.passes, (std::vector<std::string>{"beauty", "diffuse", "depth"}));
   EXPECT_EQ(out.pixelTypes.at("diffuse"), PixelType::Half);
   EXPECT_EQ(out.pixelTypes.at("depth"), PixelType::Float);
-  EXPECT_EQ(out.compression, "dwaa");
-  EXPECT_TRUE(out.multipart);
+  EXPECT_EQ(out.write.compression, "dwaa");
+  EXPECT_TRUE(out.write.multipart);
   EXPECT_EQ(out.lightGroups, (std::vector<std::string>{"rim", "default"}));  // default: no group
 }
 
@@ -305,8 +306,8 @@ TEST_F(SceneParserTest, OmittedKeysTakeTheDefaults) {
   EXPECT_EQ(s.instances[0].label, 0);
   EXPECT_EQ(s.outputs.exr, "out.exr");
   EXPECT_EQ(s.outputs.passes, (std::vector<std::string>{"beauty", "lighting", "data"}));
-  EXPECT_EQ(s.outputs.compression, "zip");
-  EXPECT_FALSE(s.outputs.multipart);
+  EXPECT_EQ(s.outputs.write.compression, "zip");
+  EXPECT_FALSE(s.outputs.write.multipart);
 
   SceneDesc empty = parse("{}");
   EXPECT_TRUE(empty.lights.empty());
@@ -440,7 +441,7 @@ TEST_F(SceneParserTest, OverridesApplyBeforeParsing) {
                               "options.samples=25"});
   EXPECT_EQ(s.options.samples, 25);  // the later override wins
   EXPECT_FLOAT_EQ(s.camera.fovDegrees, 30.f);
-  EXPECT_EQ(s.outputs.compression, "dwaa");  // not JSON: taken as a string
+  EXPECT_EQ(s.outputs.write.compression, "dwaa");  // not JSON: taken as a string
   EXPECT_FLOAT_EQ(s.shaders[0].params.at("exponent").value.scalar, 50.f);
   EXPECT_FLOAT_EQ(s.lights[1].params.at("intensity").value.scalar, 2.5f);
   expectColor(s.lights[0].params.at("color").value.color, 1, 0, 0, 1);

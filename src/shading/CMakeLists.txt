@@ -1,5 +1,5 @@
 # shading: the shader seam (parameter tables, inputs, the shading context, terms).
-pf_add_room(shading ROOMS io core SOURCES
+pf_add_room(shading ROOMS io core LIBS fmt::fmt SOURCES
   light.cpp
   light_type.cpp
   param.cpp
@@ -7,4 +7,3 @@ pf_add_room(shading ROOMS io core SOURCES
   reference_docs.cpp
   shading_context.cpp
 )
-pf_add_test(shading_test LINKS pf_shading SOURCES terms_test.cpp)

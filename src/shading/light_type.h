@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/registry.h"
+#include "passes/light_groups.h"
 #include "shading/light.h"
 #include "shading/param.h"
 
@@ -20,11 +21,6 @@ namespace pf {
 
 class Shader;
 struct LightType;
-
-// What a light group's longest channel name adds to the group's name: "specular_" before
-// it and ".R" after (render/pass_registry_test checks it against the passes). With it the
-// group name is checked to fit an EXR channel name when the light is read.
-inline constexpr size_t kLightGroupChannelExtraBytes = 11;
 
 // One light's values by the names of its table (the common rows, then its
 // type's): what the scene gave, else the row's default. Constructing it checks
@@ -100,8 +96,5 @@ const std::vector<ParamDecl>& lightCommonParams();
 // `rows` followed by the rows of a light at a position: falloff,
 // falloff_start, falloff_stop.
 std::vector<ParamDecl> withFalloff(std::vector<ParamDecl> rows);
-
-// The explicit table of built-in light types (src/render/lights/light_registry.cpp).
-const LightRegistry& builtinLights();
 
 }  // namespace pf

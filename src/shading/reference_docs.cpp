@@ -51,7 +51,7 @@ std::string textRows(const std::vector<ParamDecl>& rows) {
 std::string shaderReferenceMarkdown(const ShaderRegistry& registry) {
   std::string out =
       "# Shader reference\n\n"
-      "Generated from the parameter tables in `passes/` by `passforge shaders --markdown`;\n"
+      "Generated from the parameter tables in `shaders/` by `passforge shaders --markdown`;\n"
       "do not edit by hand (a test compares this file with the tables). Prose, examples and\n"
       "behaviour notes are in [shaders.md](shaders.md).\n";
   for (const ShaderType* t : registry.types()) {

@@ -104,7 +104,4 @@ struct ShaderType {
 
 using ShaderRegistry = Registry<ShaderType>;
 
-// The explicit table of built-in shaders (passes/registry.cpp).
-const ShaderRegistry& builtinShaders();
-
 }  // namespace pf

@@ -7,7 +7,7 @@
 #include "core/color.h"
 #include "core/math.h"
 #include "core/sampler.h"
-#include "shading/terms.h"
+#include "passes/terms.h"
 
 namespace pf {
 

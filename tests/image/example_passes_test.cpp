@@ -16,6 +16,7 @@
 #include "image/render_helpers.h"
 #include "render/scene_builder.h"
 #include "support/temp_dir.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {

@@ -12,6 +12,7 @@
 #include "scene/scene_file.h"
 #include "support/gltf_builder.h"
 #include "support/temp_dir.h"
+#include "shaders/registry.h"
 
 namespace pf::imagetest {
 namespace {

@@ -11,6 +11,7 @@
 #include "io/exr_writer.h"
 #include "render/render_job.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 
 namespace pf {
 namespace {
@@ -35,7 +36,7 @@ TEST(RenderExr, SinglePartLayersTypesAndMetadata) {
   SceneDesc d = cornell({"outputs.pixel_types={\"diffuse\": \"half\"}"});
   RenderJobOptions o;
   o.region = Region{4, 2, 36, 28};
-  RenderJobResult r = runRenderJob(d, o);
+  RenderJobResult r = runRenderJob(d, o, builtinShaders());
   fs::path file = tempDir() / "single.exr";
   writeExr(file.string(), r.image, ExrWriteOptions{"piz", false});
 
@@ -73,7 +74,7 @@ TEST(RenderExr, SinglePartLayersTypesAndMetadata) {
 
 TEST(RenderExr, MultipartAndLossyCompressionKeepDataLossless) {
   SceneDesc d = cornell({});
-  RenderJobResult r = runRenderJob(d, RenderJobOptions{});
+  RenderJobResult r = runRenderJob(d, RenderJobOptions{}, builtinShaders());
   fs::path multi = tempDir() / "multi.exr";
   writeExr(multi.string(), r.image, ExrWriteOptions{"zip", true});
   auto in = OIIO::ImageInput::open(multi.string());

@@ -13,6 +13,7 @@
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 
 namespace pf::imagetest {
 

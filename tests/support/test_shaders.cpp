@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "shading/shading_context.h"
+#include "shaders/registry.h"
 
 namespace pf::testing {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "core/json_source.h"
 #include "io/color_manager.h"
+#include "render/lights/light_registry.h"
 
 namespace pf {
 

@@ -1,6 +1,8 @@
 // The built-in light types, in the order `passforge lights` and
-// docs/light-reference.md list them. Each is declared in its own file.
-#include "shading/light_type.h"
+// docs/light-reference.md list them. Adding one: its file x_light.cpp (globbed by
+// src/render/CMakeLists.txt), its declaration and its entry here, then regenerate
+// docs/light-reference.md (passforge lights --markdown).
+#include "render/lights/light_registry.h"
 
 namespace pf {
 

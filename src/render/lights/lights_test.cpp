@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "passes/shader_types.h"
-#include "passes/testing/mock_scene.h"
+#include "shaders/registry.h"
+#include "shaders/testing/mock_scene.h"
 #include "render/lights/light_factory.h"
 
 namespace pf {
@@ -513,7 +513,7 @@ TEST(LightsWithShaders, LambertUnderAPointLightWithInverseSquareFalloff) {
   setString(d, "falloff", "inverse_square");
   setScalar(d, "intensity", 50.f);
   f.scene.addLight(make(d));
-  const ShaderType& type = mibIllumLambertType();
+  const ShaderType& type = builtinShader("mib_illum_lambert");
   ShaderBuildContext build;
   build.lightCount = 1;
   auto shader = type.create(testing::makeInputs(type, {{"diffuse", testing::color(1.f, 1.f, 1.f)},
