@@ -259,17 +259,11 @@ std::shared_ptr<const RgbImage> TextureCache::finestLevelRgb(int handle) {
   return entry.finest;
 }
 
-const std::string& TextureCache::sourcePath(int handle) const {
-  return impl_->entries[static_cast<size_t>(handle)].source;
-}
 const std::string& TextureCache::sourceColorSpace(int handle) const {
   return impl_->entries[static_cast<size_t>(handle)].space;
 }
 const std::string& TextureCache::cachedFile(int handle) const {
   return impl_->entries[static_cast<size_t>(handle)].cached;
-}
-const fs::path& TextureCache::cacheDirectory() const {
-  return impl_->cacheDir;
 }
 
 }  // namespace pf

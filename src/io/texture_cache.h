@@ -67,10 +67,8 @@ class TextureCache {
   std::shared_ptr<const RgbImage> finestLevelRgb(int handle);
 
   // What acquire() resolved, for logs and tests.
-  const std::string& sourcePath(int handle) const;
   const std::string& sourceColorSpace(int handle) const;  // "" when looked up raw
   const std::string& cachedFile(int handle) const;
-  const std::filesystem::path& cacheDirectory() const;
 
  private:
   struct Impl;  // the OIIO TextureSystem and the prepared files
