@@ -14,7 +14,6 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
-#include "comp/chunk_rows.h"
 #include "comp/comp_output.h"
 #include "comp/comp_program.h"
 #include "comp/recipe_parse.h"
@@ -22,6 +21,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "io/color_manager.h"
+#include "io/exr_compression.h"
 #include "io/exr_reader.h"
 #include "io/exr_window_read.h"
 

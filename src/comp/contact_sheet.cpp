@@ -15,13 +15,13 @@
 #include <map>
 #include <memory>
 
-#include "comp/chunk_rows.h"
 #include "comp/thumbnail.h"
 #include "core/error.h"
 #include "core/printable_text.h"
 #include "core/progress.h"
 #include "io/color_manager.h"
 #include "io/display_image.h"
+#include "io/exr_compression.h"
 #include "io/exr_reader.h"
 #include "io/exr_window_read.h"
 #include "io/id_palette.h"

@@ -19,6 +19,7 @@
 #include "diff/recombination.h"
 #include "diff/strip_pair_reader.h"
 #include "diff/verdict.h"
+#include "io/exr_compression.h"
 #include "io/exr_reader.h"
 #include "io/exr_window_read.h"
 
@@ -149,19 +150,8 @@ const char* typeName(const LayerInfo& l) {
 int autoStripRows(const ExrFile& ref, const ExrFile& act, int width, size_t channels) {
   int chunk = 1;
   for (const ExrFile* f : {&ref, &act})
-    for (const PartInfo& p : f->parts()) {
-      const std::string c = p.compression.substr(0, p.compression.find(':'));
-      int lines = 1;
-      if (p.tiled)
-        lines = 64;
-      else if (c == "zip" || c == "pxr24")
-        lines = 16;
-      else if (c == "piz" || c == "b44" || c == "b44a" || c == "dwaa")
-        lines = 32;
-      else if (c == "dwab")
-        lines = 256;
-      chunk = std::max(chunk, lines);
-    }
+    for (const PartInfo& p : f->parts())
+      chunk = std::max(chunk, p.tiled ? 64 : chunkRows(p.compression));
   const size_t rowBytes = std::max<size_t>(1, size_t(width) * channels * sizeof(float));
   const int fit = int(std::min<size_t>(256, (size_t(4) << 20) / rowBytes));
   return std::max(chunk, fit / chunk * chunk);

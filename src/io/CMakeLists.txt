@@ -58,6 +58,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   chromaticities_test.cpp
   color_test.cpp
   exr_writer_test.cpp
+  exr_compression_test.cpp
   exr_reader_test.cpp
   exr_foreign_read_test.cpp
   exr_reader_agreement_test.cpp

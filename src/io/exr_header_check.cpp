@@ -19,6 +19,7 @@
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "io/exr_compression.h"
 
 namespace pf {
 namespace {
@@ -298,10 +299,10 @@ void Checker::readHeader(Part& part) {
   }
 }
 
-// Lines per chunk of each compression (OpenEXR numbers them 0-9).
+// Lines per chunk of a compression by OpenEXR's number; 0 for a number it does not define.
 int linesPerChunk(int compression) {
-  static const int kLines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
-  return compression >= 0 && compression < 10 ? kLines[compression] : 0;
+  const ExrCompression* known = exrCompressionNumbered(compression);
+  return known ? known->linesPerChunk : 0;
 }
 
 // Every channel of the part as 32-bit float, as the readers decode it.
@@ -332,9 +333,8 @@ uint64_t maxExpansion(int compression) {
 }
 
 const char* compressionName(int compression) {
-  static const char* kNames[] = {"none",  "rle", "zips", "zip",  "piz",
-                                 "pxr24", "b44", "b44a", "dwaa", "dwab"};
-  return compression >= 0 && compression < 10 ? kNames[compression] : "unknown";
+  const ExrCompression* known = exrCompressionNumbered(compression);
+  return known ? known->name : "unknown";
 }
 
 int64_t levelSize(int64_t size, int level, bool roundUp) {

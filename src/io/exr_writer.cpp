@@ -17,6 +17,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "io/chromaticities.h"
+#include "io/exr_compression.h"
 #include "io/exr_strip_writer.h"
 #include "io/exr_writer_internal.h"
 #include "io/oiio_loader.h"
@@ -24,14 +25,6 @@
 
 namespace pf {
 namespace {
-
-// Every compression OpenEXR 3.1 offers, by the names OIIO uses.
-const std::vector<std::string> kCompressions = {"none",  "rle", "zip",  "zips", "piz",
-                                                "pxr24", "b44", "b44a", "dwaa", "dwab"};
-// pxr24 rounds float to 24 bits, b44 and dwa quantize: none of them is lossless.
-const std::set<std::string> kLossy = {"pxr24", "b44", "b44a", "dwaa", "dwab"};
-// Compressions whose strength OIIO takes as "name:level".
-const std::set<std::string> kWithLevel = {"zip", "zips", "dwaa", "dwab"};
 
 // Data passes must survive bit-exactly; this is what they get next to a lossy compression.
 constexpr const char* kLosslessForData = "zip";
@@ -41,25 +34,24 @@ constexpr const char* kDataPartName = "data";
 // Rows converted and handed to OIIO at once: bounds the extra memory per part.
 constexpr int kStripRows = 64;
 
-std::string baseCompression(const std::string& compression) {
-  return compression.substr(0, compression.find(':'));
-}
-
 // Throws InputError listing the valid names, or for a bad ":<level>" suffix.
 void validateCompression(const std::string& compression) {
-  std::string base = baseCompression(compression);
-  if (std::find(kCompressions.begin(), kCompressions.end(), base) == kCompressions.end())
+  const std::string_view base = baseCompression(compression);
+  const ExrCompression* known = exrCompressionNamed(base);
+  if (!known) {
+    std::vector<const char*> names;
+    for (const ExrCompression& c : kExrCompressions) names.push_back(c.name);
     throw InputError(fmt::format(
         "unknown EXR compression '{}' (valid: {}; zip, zips, dwaa and dwab accept ':<level>')",
-        compression, fmt::join(kCompressions, ", ")));
+        compression, fmt::join(names, ", ")));
+  }
   if (base.size() == compression.size()) return;
 
   std::string levelText = compression.substr(base.size() + 1);
   int level = 0;
   auto [end, ec] = std::from_chars(levelText.data(), levelText.data() + levelText.size(), level);
   bool numeric = ec == std::errc() && end == levelText.data() + levelText.size();
-  if (!kWithLevel.count(base) || !numeric || level < 1 ||
-      ((base == "zip" || base == "zips") && level > 9))
+  if (!numeric || level < 1 || level > known->maxLevel)
     throw InputError(fmt::format(
         "bad EXR compression level in '{}' (zip and zips take 1-9, dwaa and dwab a positive "
         "integer such as dwaa:45; the other compressions take no level)",
@@ -297,7 +289,8 @@ void writeSinglePart(const std::string& path, const RenderImage& image, const Pa
 }  // namespace
 
 bool isLossyCompression(const std::string& compression) {
-  return kLossy.count(baseCompression(compression)) > 0;
+  const ExrCompression* known = exrCompressionNamed(baseCompression(compression));
+  return known && known->lossy;
 }
 
 void checkExrOutputPath(const std::string& path, const std::string& what, const std::string& hint) {

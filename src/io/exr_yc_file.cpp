@@ -16,15 +16,15 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "io/exr_compression.h"
 #include "io/layer_class.h"
 
 namespace pf {
 namespace {
 
 const char* compressionName(Imf::Compression c) {
-  static const char* kNames[] = {"none",  "rle", "zips", "zip",  "piz",
-                                 "pxr24", "b44", "b44a", "dwaa", "dwab"};
-  return int(c) >= 0 && int(c) < 10 ? kNames[int(c)] : "unknown";
+  const ExrCompression* known = exrCompressionNumbered(int(c));
+  return known ? known->name : "unknown";
 }
 
 Box2i boxOf(const Imath::Box2i& b) {

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "io/exr_compression.h"
 #include "io/exr_metadata_params.h"
 
 namespace pf {
@@ -49,10 +50,8 @@ const std::map<std::string_view, std::string_view> kOiioNames = {
 };
 
 const char* compressionName(exr_compression_t compression) {
-  static const char* const kNames[] = {"none",  "rle", "zips", "zip",  "piz",
-                                       "pxr24", "b44", "b44a", "dwaa", "dwab"};
-  const int i = int(compression);
-  return i >= 0 && i < int(std::size(kNames)) ? kNames[i] : nullptr;
+  const ExrCompression* known = exrCompressionNumbered(int(compression));
+  return known ? known->name : nullptr;
 }
 
 // ImageSpec::attribute: a name already present in any case is replaced in place.

@@ -16,6 +16,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "io/exr_compression.h"
 #include "io/exr_core/exr_core_attributes.h"
 #include "io/exr_core/exr_core_error.h"
 #include "io/exr_core/zip_bytes.h"
@@ -44,12 +45,12 @@ bool parseCompression(const std::string& name, Compression& out) {
   const size_t colon = name.find(':');
   const std::string base = name.substr(0, colon);
   if (base == "none" && colon == std::string::npos) {
-    out = {EXR_COMPRESSION_NONE, 0, 1};
+    out = {EXR_COMPRESSION_NONE, 0, chunkRows(base)};
     return true;
   }
   if (base != "zip" && base != "zips") return false;
   out = {base == "zip" ? EXR_COMPRESSION_ZIP : EXR_COMPRESSION_ZIPS, kDefaultZipLevel,
-         base == "zip" ? 16 : 1};
+         chunkRows(base)};
   if (colon == std::string::npos) return true;
   const std::string level = name.substr(colon + 1);
   if (level.size() != 1 || level[0] < '1' || level[0] > '9') return false;
