@@ -15,6 +15,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
+#include "core/limits.h"
 #include "farm/farm_job.h"
 #include "farm/farm_plan.h"
 #include "farm/slurm.h"
@@ -149,7 +150,8 @@ int runSubmit(const FarmArgs& args) {
   FarmJob job;
   job.scene = absolute(args.scene);
   job.frames = parseFrameRange(args.frames, "--frames");
-  if (args.tiles < 1 || args.tiles > 4096) throw InputError("--tiles must be 1..4096");
+  if (args.tiles < 1 || args.tiles > kMaxFarmTiles)
+    throw InputError(fmt::format("--tiles must be 1..{}", kMaxFarmTiles));
   job.tiles = args.tiles;
   job.overrides = args.overrides;
   job.resolution = args.resolution;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
+
 namespace pf {
 
 // Whether `path` holds a frame placeholder (in its file name or folders). Both functions
@@ -21,6 +23,6 @@ std::string expandFramePattern(const std::string& path, int frame);
 // `what` (e.g. "--frames") for anything else, an end before the start, a step below 1,
 // or more than `maxFrames` frames.
 std::vector<int> parseFrameRange(const std::string& text, const std::string& what,
-                                 size_t maxFrames = 1000000);
+                                 size_t maxFrames = kMaxFramesInRange);
 
 }  // namespace pf

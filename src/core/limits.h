@@ -3,7 +3,8 @@
 // in force comes from the environment variable PASSFORGE_LIMIT_<NAME>, which
 // `passforge --limit NAME=VALUE` (any command) sets for the process and the processes it
 // starts (farm tasks). Limits that protect the stack (JSON nesting) are fixed constants
-// where they are checked. Table and messages: docs/reliability.md ("Limits").
+// where they are checked; fixed limits that several places check are below. Table and
+// messages: docs/reliability.md ("Limits").
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,11 @@ enum class Limit {
   RenderMemory,      // GiB: a render's pass buffers; 0 = the memory this process can get
   RecipeOperations,  // operations in one comp recipe
 };
+
+// Fixed: frames in one range (--frames, a scene's options.frames, a farm job).
+inline constexpr int kMaxFramesInRange = 1000000;
+// Fixed: tiles of one frame on the farm (farm submit --tiles, a farm job).
+inline constexpr int kMaxFarmTiles = 4096;
 
 struct LimitDef {
   Limit id;

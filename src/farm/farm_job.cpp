@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
+#include "core/limits.h"
 
 namespace pf {
 
@@ -165,8 +166,10 @@ FarmJob FarmJob::load(const std::string& directory) {
   } catch (const std::exception& e) {
     throw InputError(path + ": " + e.what());
   }
-  if (job.tiles < 1 || job.tiles > 4096 || job.frames.empty() || job.frames.size() > 1000000)
-    throw InputError(path + ": tiles must be 1..4096 and frames not empty");
+  if (job.tiles < 1 || job.tiles > kMaxFarmTiles || job.frames.empty() ||
+      job.frames.size() > size_t(kMaxFramesInRange))
+    throw InputError(
+        fmt::format("{}: tiles must be 1..{} and frames not empty", path, kMaxFarmTiles));
   return job;
 }
 

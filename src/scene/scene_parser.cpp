@@ -53,7 +53,7 @@ constexpr int kMaxSamples = 65536;
 constexpr int kMaxTileSize = 4096;
 constexpr int kMaxTraceDepth = 64;
 constexpr int kMaxGatherRays = 65536;
-constexpr int kMaxFrames = 1000000;  // frames in one range
+constexpr int kMaxFrames = kMaxFramesInRange;  // frames in one range (core/limits.h)
 constexpr int kMaxMotionSteps = 16;  // transform samples over the shutter
 
 const std::vector<std::string> kSections = {"options", "camera",    "environment",
