@@ -7,12 +7,12 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 #include "cmd/command.h"
 #include "cmd/render_run.h"
 #include "core/atomic_output.h"
+#include "core/atomic_text.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/limits.h"
@@ -82,10 +82,9 @@ void evaluateFrames(FarmJob& job) {
   }
 }
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw RuntimeError("cannot write " + path);
+// A job script: written whole (never half a script for sbatch to run), then executable.
+void writeScript(const std::string& path, const std::string& text) {
+  writeTextAtomically(path, text);
   fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
 }
 
@@ -182,8 +181,8 @@ int runSubmit(const FarmArgs& args) {
   createOutputFolder((fs::path(job.logDirectory()) / ".").string());
   createOutputFolder((fs::path(job.directory) / "tiles" / ".").string());
   createOutputFolder(job.output);
-  writeFile(job.renderScriptPath(), job.renderScript());
-  writeFile(job.mergeScriptPath(), job.mergeScript());
+  writeScript(job.renderScriptPath(), job.renderScript());
+  writeScript(job.mergeScriptPath(), job.mergeScript());
   job.save();
   submitPlan(job, planSubmission(job, {}, exrReadsBackComplete), slurm, false);
   return 0;

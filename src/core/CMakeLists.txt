@@ -3,6 +3,7 @@
 # Links no other room.
 pf_add_room(core SOURCES
   atomic_output.cpp
+  atomic_text.cpp
   error.cpp
   exr_names.cpp
   input_file.cpp
@@ -24,5 +25,5 @@ pf_add_room(core SOURCES
 set_source_files_properties(sampling.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 pf_add_test(core_test LINKS pf_core SOURCES sampler_test.cpp sampling_test.cpp json_source_test.cpp box2i_test.cpp exr_names_test.cpp
   keyframe_curve_test.cpp frame_pattern_test.cpp
-  atomic_output_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp limits_test.cpp printable_text_test.cpp progress_test.cpp math_test.cpp
+  atomic_output_test.cpp atomic_text_test.cpp input_file_test.cpp interrupt_cleanup_test.cpp limits_test.cpp printable_text_test.cpp progress_test.cpp math_test.cpp
   polynomial_trig_test.cpp thread_count_test.cpp)

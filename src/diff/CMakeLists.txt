@@ -10,7 +10,6 @@ pf_add_room(diff ROOMS io core SOURCES
   strip_pair_reader.cpp
   diff_engine.cpp
   cryptomatte_diff.cpp
-  atomic_text.cpp
   json_report.cpp
   text_report.cpp
   html_report.cpp

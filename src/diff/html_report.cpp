@@ -8,7 +8,7 @@
 #include <map>
 
 #include "core/atomic_output.h"
-#include "diff/atomic_text.h"
+#include "core/atomic_text.h"
 #include "diff/json_report.h"
 #include "diff/verdict.h"
 #include "io/display_image.h"

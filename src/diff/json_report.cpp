@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "diff/atomic_text.h"
+#include "core/atomic_text.h"
 
 namespace pf {
 

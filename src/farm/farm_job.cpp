@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/atomic_output.h"
+#include "core/atomic_text.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
@@ -118,13 +118,7 @@ void FarmJob::save() const {
         {{"render_job", s.renderJob}, {"render_tasks", s.renderTasks}, {"merge_jobs", merges}});
   }
   j["submissions"] = subs;
-  AtomicOutput out(directory + "/job.json");
-  {
-    std::ofstream f(out.tempPath());
-    f << j.dump(2) << "\n";
-    if (!f) throw RuntimeError("cannot write " + directory + "/job.json");
-  }
-  out.commit();
+  writeTextAtomically(directory + "/job.json", j.dump(2) + "\n");
 }
 
 FarmJob FarmJob::load(const std::string& directory) {

@@ -1,5 +1,5 @@
-// Writes report text to a temporary file beside the target, then renames it.
-#include "diff/atomic_text.h"
+// Writes text to a temporary file beside the target, then renames it.
+#include "core/atomic_text.h"
 
 #include <fmt/core.h>
 

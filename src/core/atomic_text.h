@@ -1,4 +1,5 @@
-// Text outputs (reports) written to a temporary file beside the target, then renamed.
+// Text outputs (reports, job files) written to a temporary file beside the target, then
+// renamed (AtomicOutput).
 #pragma once
 
 #include <string>
