@@ -2,6 +2,7 @@
 # (tests/bad_input), which runs passforge's main in forked children.
 add_library(pf_commands OBJECT
   command.cpp
+  command_table.cpp
   render_command.cpp
   merge_command.cpp
   farm_command.cpp

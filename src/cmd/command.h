@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,24 @@ namespace pf {
 
 // Returns the process exit code (see docs/cli.md).
 using CommandAction = std::function<int()>;
+
+// The exit codes of the failures that are not a command's own verdict. A command whose 1 or
+// 2 means something else (diff: warnings, failure) declares its own.
+struct ExitCodes {
+  int runtimeFailure = 1;  // could not read or write, out of memory, a library's exception
+  int usageError = 2;      // a usage error or bad input
+  bool operator==(const ExitCodes&) const = default;
+};
+
+struct CommandEntry {
+  const char* name;
+  const char* description;  // its line in --help
+  CommandAction (*setup)(CLI::App&);
+  ExitCodes exitCodes = {};
+};
+
+// Every subcommand, in the order --help lists them (cmd/command_table.cpp).
+std::span<const CommandEntry> commandTable();
 
 // The transform of every whole-number option: an optional '-' and decimal digits that fit
 // an int, handed on without leading zeros (->transform, since ->check would not hand the
@@ -31,6 +50,7 @@ CommandAction setupInfoCommand(CLI::App& sub);
 CommandAction setupCompCommand(CLI::App& sub);
 CommandAction setupSheetCommand(CLI::App& sub);
 CommandAction setupDiffCommand(CLI::App& sub);
+extern const ExitCodes kDiffExitCodes;  // 4 runtime failure, 5 usage error (docs/diff.md)
 CommandAction setupBakeCommand(CLI::App& sub);
 CommandAction setupShadersCommand(CLI::App& sub);
 CommandAction setupLightsCommand(CLI::App& sub);

@@ -4,8 +4,13 @@
 
 #include "cmd/command.h"
 #include "diff/diff_command_run.h"
+#include "diff/diff_result.h"
 
 namespace pf {
+
+// 1 and 2 are diff's verdicts (warnings, failure), so its other failures have codes of their
+// own: a script never mistakes an unreadable file or a typo for a regression.
+const ExitCodes kDiffExitCodes{.runtimeFailure = kDiffUnreadable, .usageError = kDiffUsage};
 
 CommandAction setupDiffCommand(CLI::App& sub) {
   auto o = std::make_shared<DiffCommandOptions>();

@@ -17,47 +17,21 @@
 
 namespace {
 
-struct CommandEntry {
-  const char* name;
-  const char* description;
-  pf::CommandAction (*setup)(CLI::App&);
-};
-
-// Adding a subcommand is one line here plus its own file.
-const CommandEntry kCommands[] = {
-    {"render", "Render a scene to a multilayer OpenEXR and a preview image",
-     pf::setupRenderCommand},
-    {"merge", "Merge the tiles of one frame (render --tile I/N) into the whole frame, bit-exact",
-     pf::setupMergeCommand},
-    {"farm", "Render a shot on a Slurm cluster: submit, status, resume (docs/farm.md)",
-     pf::setupFarmCommand},
-    {"bake", "Bake a shader (default: bent normals + occlusion) into an instance's uv texture",
-     pf::setupBakeCommand},
-    {"info", "Describe an EXR file: parts, layers, channels, compression, metadata",
-     pf::setupInfoCommand},
-    {"diff", "Compare two multilayer EXRs pass by pass with per-class thresholds",
-     pf::setupDiffCommand},
-    {"comp", "Recombine the passes of a multilayer EXR with a recipe (gains, AO, over, ...)",
-     pf::setupCompCommand},
-    {"sheet", "Contact sheet of every layer of an EXR, labeled with names and ranges",
-     pf::setupSheetCommand},
-    {"shaders", "List the shader library: every shader's parameters, types and defaults",
-     pf::setupShadersCommand},
-    {"lights", "List the light types: every type's keys, types, defaults and ranges",
-     pf::setupLightsCommand},
-    {"passes", "List the passes (AOVs) passforge can write: names, classes, channels",
-     pf::setupPassesCommand},
-};
-
-// Exit codes of failures that are not bad input: 1, but 4 for diff, whose 1 means "warnings"
-// and whose 4 means it could not read or write (docs/diff.md).
-int runtimeFailureCode(const std::string& command) {
-  return command == "diff" ? 4 : 1;
+// The exit codes of the command named `name`; the common ones for a word that names none.
+pf::ExitCodes exitCodesOf(const std::string& name) {
+  for (const pf::CommandEntry& entry : pf::commandTable())
+    if (name == entry.name) return entry.exitCodes;
+  return {};
 }
 
-// Exit codes of usage errors and bad input: 2, but 5 for diff, whose 2 means "failed".
-int usageErrorCode(const std::string& command) {
-  return command == "diff" ? 5 : 2;
+// For the footer: the commands whose failures have codes of their own.
+std::string ownExitCodesNote() {
+  std::vector<std::string> names;
+  for (const pf::CommandEntry& entry : pf::commandTable())
+    if (entry.exitCodes != pf::ExitCodes{}) names.push_back(fmt::format("'{}'", entry.name));
+  if (names.empty()) return "";
+  return fmt::format(" {} {} own codes.", fmt::join(names, ", "),
+                     names.size() == 1 ? "documents its" : "document their");
 }
 
 // The command named on the command line (for the exit code of a line CLI11 refused): the
@@ -79,7 +53,7 @@ std::string commandOf(int argc, char** argv) {
 std::string unknownCommandMessage(const std::string& word) {
   if (word.empty()) return "";
   std::vector<std::string> names;
-  for (const CommandEntry& entry : kCommands) {
+  for (const pf::CommandEntry& entry : pf::commandTable()) {
     if (word == entry.name) return "";
     names.push_back(entry.name);
   }
@@ -110,7 +84,8 @@ int main(int argc, char** argv) {
       "Run 'passforge <command> --help' for a command's options.\n"
       "Exit codes: 0 success, 1 runtime failure (also out of memory), 2 bad input (usage,\n"
       "scene, recipe, output path); 130 interrupted (SIGINT), 143 terminated (SIGTERM), with\n"
-      "temporary files removed and the destination untouched. 'diff' documents its own codes.");
+      "temporary files removed and the destination untouched." +
+      ownExitCodesNote());
 
   // Raisable limits, for every command (before or after its name): core/limits.h.
   std::vector<std::string> limits;
@@ -124,7 +99,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
 
   std::vector<std::pair<CLI::App*, pf::CommandAction>> commands;
-  for (const CommandEntry& entry : kCommands) {
+  for (const pf::CommandEntry& entry : pf::commandTable()) {
     CLI::App* sub = app.add_subcommand(entry.name, entry.description);
     commands.emplace_back(sub, entry.setup(*sub));
   }
@@ -137,7 +112,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
-    return code == 0 ? 0 : usageErrorCode(commandOf(argc, argv));
+    return code == 0 ? 0 : exitCodesOf(commandOf(argc, argv)).usageError;
   }
 
   std::string command = commandOf(argc, argv);
@@ -151,22 +126,22 @@ int main(int argc, char** argv) {
   } catch (const pf::InputError& e) {
     // Messages quote names from files: a layer name must not drive the terminal.
     fmt::print(stderr, "passforge: error: {}\n", pf::printableLines(e.what()));
-    return usageErrorCode(command);
+    return exitCodesOf(command).usageError;
   } catch (const std::bad_alloc&) {
     fmt::print(stderr,
                "passforge: error: out of memory while running '{}': an allocation failed "
                "(std::bad_alloc), the input needs more memory than this process may use; no "
                "output was left half-written (limits: docs/reliability.md)\n",
                command);
-    return runtimeFailureCode(command);
+    return exitCodesOf(command).runtimeFailure;
   } catch (const pf::RuntimeError& e) {
     fmt::print(stderr, "passforge: error: {}\n", pf::printableLines(e.what()));
-    return runtimeFailureCode(command);
+    return exitCodesOf(command).runtimeFailure;
   } catch (const std::exception& e) {
     // A library's exception that no room translated: say so rather than show it bare.
     fmt::print(stderr, "passforge: error: while running '{}': {}\n", command,
                pf::printableLines(e.what()));
-    return runtimeFailureCode(command);
+    return exitCodesOf(command).runtimeFailure;
   }
   return 2;
 }
