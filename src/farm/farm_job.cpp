@@ -8,10 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/atomic_output.h"
+#include "core/atomic_text.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
+#include "core/limits.h"
 
 namespace pf {
 
@@ -117,13 +118,7 @@ void FarmJob::save() const {
         {{"render_job", s.renderJob}, {"render_tasks", s.renderTasks}, {"merge_jobs", merges}});
   }
   j["submissions"] = subs;
-  AtomicOutput out(directory + "/job.json");
-  {
-    std::ofstream f(out.tempPath());
-    f << j.dump(2) << "\n";
-    if (!f) throw RuntimeError("cannot write " + directory + "/job.json");
-  }
-  out.commit();
+  writeTextAtomically(directory + "/job.json", j.dump(2) + "\n");
 }
 
 FarmJob FarmJob::load(const std::string& directory) {
@@ -165,8 +160,10 @@ FarmJob FarmJob::load(const std::string& directory) {
   } catch (const std::exception& e) {
     throw InputError(path + ": " + e.what());
   }
-  if (job.tiles < 1 || job.tiles > 4096 || job.frames.empty() || job.frames.size() > 1000000)
-    throw InputError(path + ": tiles must be 1..4096 and frames not empty");
+  if (job.tiles < 1 || job.tiles > kMaxFarmTiles || job.frames.empty() ||
+      job.frames.size() > size_t(kMaxFramesInRange))
+    throw InputError(
+        fmt::format("{}: tiles must be 1..{} and frames not empty", path, kMaxFarmTiles));
   return job;
 }
 
