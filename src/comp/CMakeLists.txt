@@ -1,7 +1,15 @@
 # comp: recipes, image operations, the contact sheet. Reads the renderer's default recipe.
 pf_add_room(comp ROOMS render io core SOURCES
+  recipe_reader.cpp
   recipe_parse.cpp
-  operations.cpp
+  comp_operation.cpp
+  # The operations (comp_operation.h), each beside its kernel; the list names them all.
+  ops/operation_list.cpp
+  ops/weighted_sum.cpp
+  ops/arithmetic.cpp
+  ops/ambient_occlusion.cpp
+  ops/over.cpp
+  ops/channel_copy.cpp
   comp_program.cpp
   result_slots.cpp
   recipe_source.cpp

@@ -9,7 +9,8 @@
 #include <map>
 #include <set>
 
-#include "comp/operations.h"
+#include "comp/comp_operation.h"
+#include "comp/ops/weighted_sum.h"
 #include "core/error.h"
 #include "io/exr_reader.h"
 
@@ -18,55 +19,16 @@ namespace {
 
 using Kind = CompiledValue::Kind;
 
-// A value while compiling: what it refers to plus its channel names (for messages).
-struct Img {
-  CompiledValue value;
-  std::vector<std::string> names;  // per channel; empty for constants
-  std::string label;
-  std::string path;
-
-  bool isConstant() const { return value.kind == Kind::Constant; }
-  int count() const { return static_cast<int>(value.channels.size()); }
-  std::string describe() const {
-    if (isConstant()) return fmt::format("constant ({} value{})", count(), count() == 1 ? "" : "s");
-    return fmt::format("{} ({} channel{}: {})", label, count(), count() == 1 ? "" : "s",
-                       fmt::join(names, ","));
-  }
+// A light-group regrade (--gain GROUP=...): a weighted sum of the pass and its groups' changes.
+struct Regrade {
+  CompiledStep step;
+  std::vector<std::vector<float>> weights;  // per input of the step
 };
-
-std::vector<int> iota(int n) {
-  std::vector<int> v(n);
-  for (int i = 0; i < n; ++i) v[i] = i;
-  return v;
-}
-
-int findName(const std::vector<std::string>& names, const std::string& name) {
-  auto it = std::find(names.begin(), names.end(), name);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-}
-
-std::vector<int> colorChannels(const std::vector<std::string>& names) {
-  std::vector<int> out;
-  for (int i = 0; i < static_cast<int>(names.size()); ++i)
-    if (names[i] != "A") out.push_back(i);
-  return out;
-}
-
-// Picks channel positions of an image (composing with what it already refers to).
-Img pick(const Img& img, const std::vector<int>& positions) {
-  Img out = img;
-  out.value.channels.clear();
-  out.names.clear();
-  for (int p : positions) {
-    out.value.channels.push_back(img.value.channels[p]);
-    if (!img.isConstant()) out.names.push_back(img.names[p]);
-  }
-  return out;
-}
 
 class Compiler {
  public:
-  Compiler(const Recipe& recipe, const LayerCatalog& catalog) : recipe_(recipe), catalog_(catalog) {
+  Compiler(const Recipe& recipe, const LayerCatalog& catalog)
+      : recipe_(recipe), catalog_(catalog), context_(recipe) {
     program_.files.push_back("");
     program_.fileChannels.emplace_back();
   }
@@ -80,15 +42,20 @@ class Compiler {
     program_.output = it->second;
     for (const PassGain& g : gains) applyGain(g);
     // The regrading steps run first: every step that read a regraded pass now reads them.
-    program_.steps.insert(program_.steps.begin(), regrades_.begin(), regrades_.end());
+    std::vector<CompiledStep> regradeSteps;
+    for (Regrade& r : regrades_) {
+      r.step.kernel = weightedSumKernel(std::move(r.weights));
+      regradeSteps.push_back(std::move(r.step));
+    }
+    program_.steps.insert(program_.steps.begin(), std::make_move_iterator(regradeSteps.begin()),
+                          std::make_move_iterator(regradeSteps.end()));
     finalizeSources();
     return std::move(program_);
   }
 
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw InputError(
-        recipe_.locate ? recipe_.locate(path) : SourceLocation{recipe_.origin, path, 0, 0}, what);
+    context_.fail(path, what);
   }
 
   int fileIndex(const std::string& file) {
@@ -115,8 +82,8 @@ class Compiler {
     return static_cast<int>(program_.sources.size()) - 1;
   }
 
-  Img resolve(const Operand& op) {
-    Img img;
+  StepInput resolve(const Operand& op) {
+    StepInput img;
     img.path = op.jsonPath;
     if (op.isConstant()) {
       img.value.kind = Kind::Constant;
@@ -171,25 +138,6 @@ class Compiler {
     return img;
   }
 
-  // Brings operands to one channel count: one-channel images and one-value constants broadcast.
-  std::vector<std::string> unify(std::vector<Img>& imgs, const std::string& opPath) const {
-    const Img* shape = nullptr;
-    for (const Img& img : imgs)
-      if (!img.isConstant() && (!shape || img.count() > shape->count())) shape = &img;
-    if (!shape) fail(opPath, "needs at least one image operand, not only constants");
-    const Img reference = *shape;
-    const int nch = reference.count();
-    for (Img& img : imgs) {
-      if (img.count() == nch) continue;
-      if (img.count() != 1)
-        fail(img.path, fmt::format("channel-count mismatch: {} against {}; counts must match or "
-                                   "be 1 (select channels with {{\"name\", \"channels\"}})",
-                                   img.describe(), reference.describe()));
-      img = pick(img, std::vector<int>(nch, 0));
-    }
-    return reference.names;
-  }
-
   int addResult(const Operation& op, std::vector<std::string> channels) {
     std::set<std::string> seen;
     for (const std::string& c : channels)
@@ -202,135 +150,15 @@ class Compiler {
     return index;
   }
 
-  // Per-channel factors: `factors` (one, or one per color channel) on color channels, 1 on A.
-  std::vector<float> colorWeights(const std::vector<std::string>& names,
-                                  const std::vector<float>& factors, float scale,
-                                  const std::string& path) const {
-    std::vector<int> colors = colorChannels(names);
-    if (!factors.empty() && factors.size() != 1 && factors.size() != colors.size())
-      fail(path, fmt::format("{} gain values for {} color channels ({})", factors.size(),
-                             colors.size(), fmt::join(names, ",")));
-    std::vector<float> w(names.size(), 1.f);
-    for (size_t k = 0; k < colors.size(); ++k)
-      w[colors[k]] = scale * (factors.empty()       ? 1.f
-                              : factors.size() == 1 ? factors[0]
-                                                    : factors[k]);
-    return w;
-  }
-
+  // The operation's row compiles its resolved operands into the step (comp/ops/).
   void step(const Operation& op) {
-    CompiledStep s;
-    s.kind = op.kind;
-    std::vector<Img> in;
+    std::vector<StepInput> in;
     for (const Operand& o : op.inputs) in.push_back(resolve(o));
-    std::vector<std::string> channels;
-
-    switch (op.kind) {
-      case OpKind::Plus:
-      case OpKind::Multiply:
-      case OpKind::Subtract:
-      case OpKind::Divide:
-      case OpKind::MultiplyAdd:
-        channels = unify(in, op.jsonPath);
-        if (op.kind == OpKind::Plus)
-          s.weights.assign(in.size(), std::vector<float>(channels.size(), 1.f));
-        break;
-      case OpKind::Exposure:
-      case OpKind::Gain:
-        if (in[0].isConstant()) fail(in[0].path, "must name an image");
-        channels = in[0].names;
-        s.kind = OpKind::Plus;
-        s.weights = {op.kind == OpKind::Exposure
-                         ? colorWeights(channels, {}, std::exp2(op.stops), op.jsonPath)
-                         : colorWeights(channels, op.gain, 1.f, op.jsonPath + "/gain")};
-        break;
-      case OpKind::Remix: {
-        for (const RemixTerm& t : op.terms) in.push_back(resolve(t.source));
-        channels = unify(in, op.jsonPath);
-        s.kind = OpKind::Plus;
-        for (size_t i = 0; i < op.terms.size(); ++i)
-          s.weights.push_back(colorWeights(channels, op.terms[i].gain, std::exp2(op.terms[i].stops),
-                                           op.terms[i].source.jsonPath));
-        break;
-      }
-      case OpKind::AoMultiply: {
-        const Img& term = in[0];
-        if (term.isConstant()) fail(term.path, "must name an image");
-        channels = term.names;
-        std::vector<int> colors = colorChannels(channels);
-        std::vector<int> occColors =
-            in[1].isConstant() ? iota(in[1].count()) : colorChannels(in[1].names);
-        if (occColors.size() != 1 && occColors.size() != colors.size())
-          fail(in[1].path,
-               fmt::format("occlusion {} must have 1 or {} color channels to multiply {}",
-                           in[1].describe(), colors.size(), term.describe()));
-        std::vector<int> positions;
-        for (size_t c = 0, k = 0; c < channels.size(); ++c)
-          positions.push_back(channels[c] == "A" ? occColors[0]
-                                                 : occColors[occColors.size() == 1 ? 0 : k++]);
-        in[1] = pick(in[1], positions);
-        s.alphaChannel = findName(channels, "A");
-        s.strength = op.strength;
-        break;
-      }
-      case OpKind::Over: {
-        const Img& fg = in[0];
-        if (fg.isConstant()) fail(fg.path, "must name an image");
-        channels = fg.names;
-        s.alphaChannel = findName(channels, "A");
-        if (s.alphaChannel < 0)
-          fail(fg.path, fmt::format("over needs the foreground's alpha, but {} has no A channel "
-                                    "(add one with copy_alpha)",
-                                    fg.describe()));
-        const int nch = static_cast<int>(channels.size());
-        const int plateCount = in[1].count();
-        if (plateCount != nch) {
-          if (plateCount != nch - 1 && plateCount != 1)
-            fail(in[1].path,
-                 fmt::format("plate {} does not fit foreground {}: it needs {} channels "
-                             "(or {} without alpha, or 1)",
-                             in[1].describe(), fg.describe(), nch, nch - 1));
-          std::vector<int> positions;
-          for (int c = 0, k = 0; c < nch; ++c)
-            positions.push_back(c == s.alphaChannel ? 0 : plateCount == 1 ? 0 : k++);
-          in[1] = pick(in[1], positions);
-          s.plateIsOpaque = true;
-        }
-        break;
-      }
-      case OpKind::CopyAlpha: {
-        const Img& base = in[0];
-        if (base.isConstant()) fail(base.path, "must name an image");
-        const Img& from = in[1];
-        int alpha = from.isConstant() ? (from.count() == 1 ? 0 : -1) : findName(from.names, "A");
-        if (alpha < 0 && from.count() == 1) alpha = 0;
-        if (alpha < 0) fail(from.path, fmt::format("{} has no A channel to copy", from.describe()));
-        s.kind = OpKind::Shuffle;
-        std::vector<Img> perChannel;
-        for (int c : colorChannels(base.names)) {
-          perChannel.push_back(pick(base, {c}));
-          channels.push_back(base.names[c]);
-        }
-        perChannel.push_back(pick(from, {alpha}));
-        channels.push_back("A");
-        in = std::move(perChannel);
-        break;
-      }
-      case OpKind::Shuffle: {
-        static const char* kDefaultNames[] = {"R", "G", "B", "A"};
-        in.clear();
-        for (size_t i = 0; i < op.shuffle.size(); ++i) {
-          Img img = resolve(op.shuffle[i].source);
-          if (img.count() != 1)
-            fail(img.path, "each shuffle channel is one channel name or one number");
-          in.push_back(img);
-          channels.push_back(op.channelNames.empty() ? kDefaultNames[i] : op.channelNames[i]);
-        }
-        break;
-      }
-    }
-    for (const Img& img : in) s.inputs.push_back(img.value);
-    s.result = addResult(op, std::move(channels));
+    CompiledOperation compiled = op.type->compile(context_, op, std::move(in));
+    CompiledStep s;
+    for (const StepInput& input : compiled.inputs) s.inputs.push_back(input.value);
+    s.kernel = std::move(compiled.kernel);
+    s.result = addResult(op, std::move(compiled.channels));
     program_.steps.push_back(std::move(s));
   }
 
@@ -387,31 +215,31 @@ class Compiler {
       for (size_t k = 0; k < colors.size(); ++k)
         delta[colors[k]] = (gain.factors.size() == 1 ? gain.factors[0] : gain.factors[k]) - 1.f;
       const int group = sourceIndex("", groupLayer, groupLayer, *channels);
-      CompiledStep& step = regradeOf(static_cast<int>(i));
+      Regrade& regrade = regradeOf(static_cast<int>(i));
       CompiledValue value;
       value.kind = Kind::Source;
       value.index = group;
       value.channels = iota(static_cast<int>(channels->size()));
-      step.inputs.push_back(value);
-      step.weights.push_back(delta);
+      regrade.step.inputs.push_back(value);
+      regrade.weights.push_back(delta);
     }
     return matched;
   }
 
   // The step that regrades source `source` (created on first use): a weighted sum starting
   // from the pass itself, which every step reading the pass reads instead.
-  CompiledStep& regradeOf(int source) {
-    for (CompiledStep& r : regrades_)
-      if (r.inputs.front().index == source) return r;
+  Regrade& regradeOf(int source) {
+    for (Regrade& r : regrades_)
+      if (r.step.inputs.front().index == source) return r;
     const std::vector<std::string>& channels = layerChannels_[size_t(source)];
-    CompiledStep step;
-    step.kind = OpKind::Plus;
+    Regrade regrade;
+    CompiledStep& step = regrade.step;
     CompiledValue pass;
     pass.kind = Kind::Source;
     pass.index = source;
     pass.channels = iota(static_cast<int>(channels.size()));
     step.inputs.push_back(pass);
-    step.weights.push_back(std::vector<float>(channels.size(), 1.f));
+    regrade.weights.push_back(std::vector<float>(channels.size(), 1.f));
     program_.resultNames.push_back(program_.sources[size_t(source)].layer + " (light groups regraded)");
     program_.resultChannels.push_back(channels);
     step.result = static_cast<int>(program_.resultNames.size()) - 1;
@@ -422,7 +250,7 @@ class Compiler {
           v.kind = Kind::Result;
           v.index = step.result;
         }
-    regrades_.push_back(std::move(step));
+    regrades_.push_back(std::move(regrade));
     return regrades_.back();
   }
 
@@ -456,11 +284,12 @@ class Compiler {
 
   const Recipe& recipe_;
   const LayerCatalog& catalog_;
+  CompileContext context_;
   CompProgram program_;
   std::map<std::string, int> latest_;                    // result name -> newest result index
   std::vector<std::vector<std::string>> layerChannels_;  // per source: all channels of the layer
   std::vector<std::vector<float>> fullScale_;            // per source, per layer channel
-  std::vector<CompiledStep> regrades_;                   // light-group regrading, run first
+  std::vector<Regrade> regrades_;                        // light-group regrading, run first
 };
 
 }  // namespace
@@ -557,37 +386,7 @@ const float* StripEvaluator::run(const std::vector<float*>& fileStrips, size_t n
     views.clear();
     for (const CompiledValue& v : step.inputs)
       views.push_back(viewOf(v, prog, fileStrips, slots_, buffers_));
-    switch (step.kind) {
-      case OpKind::Plus:
-        weightedSum(views, step.weights, out.data(), nch, n);
-        break;
-      case OpKind::Multiply:
-        product(views, out.data(), nch, n);
-        break;
-      case OpKind::Subtract:
-        subtract(views[0], views[1], out.data(), nch, n);
-        break;
-      case OpKind::Divide:
-        divide(views[0], views[1], out.data(), nch, n);
-        break;
-      case OpKind::MultiplyAdd:
-        multiplyAdd(views[0], views[1], views[2], out.data(), nch, n);
-        break;
-      case OpKind::AoMultiply:
-        aoMultiply(views[0], views[1], step.strength, step.alphaChannel, out.data(), nch, n);
-        break;
-      case OpKind::Over:
-        over(views[0], views[1], step.alphaChannel, step.plateIsOpaque, out.data(), nch, n);
-        break;
-      case OpKind::Shuffle:
-        shuffle(views, out.data(), n);
-        break;
-      case OpKind::Exposure:
-      case OpKind::Gain:
-      case OpKind::Remix:
-      case OpKind::CopyAlpha:
-        break;  // lowered to Plus / Shuffle by the compiler
-    }
+    step.kernel(views, out.data(), nch, n);
   }
   return buffers_[size_t(slots_.slotOf[size_t(prog.output)])].data();
 }

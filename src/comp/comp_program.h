@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "comp/channel_view.h"
 #include "comp/recipe.h"
 #include "comp/result_slots.h"
 
@@ -58,14 +59,9 @@ struct CompiledValue {
 };
 
 struct CompiledStep {
-  OpKind kind = OpKind::Plus;  // Plus = weighted sum (also exposure, gain, remix);
-                               // Shuffle = per-channel copy (also copy_alpha)
   int result = -1;
-  std::vector<CompiledValue> inputs;
-  std::vector<std::vector<float>> weights;  // Plus: per input, per channel
-  float strength = 1.f;                     // AoMultiply
-  int alphaChannel = -1;                    // AoMultiply, Over
-  bool plateIsOpaque = false;               // Over
+  std::vector<CompiledValue> inputs;  // what the kernel reads, in its order
+  StepKernel kernel;
 };
 
 struct CompProgram {

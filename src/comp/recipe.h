@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,46 +24,21 @@ struct Operand {
   bool isConstant() const { return name.empty(); }
 };
 
-enum class OpKind {
-  Plus,         // inputs summed left to right
-  Multiply,     // inputs multiplied left to right
-  Subtract,     // a - b
-  Divide,       // a / b, 0 where b == 0
-  MultiplyAdd,  // a * b + c
-  Exposure,     // in * 2^stops (color channels)
-  Gain,         // in * gain, per channel (color channels)
-  Remix,        // sum of terms, each scaled by its own stops and gain
-  AoMultiply,   // in * mix(1, occlusion, strength) (color channels)
-  Over,         // premultiplied in over plate
-  CopyAlpha,    // in's color channels + A taken from `from`
-  Shuffle,      // channels picked from images or set to constants
-};
+struct CompOperation;  // comp/comp_operation.h: an operation's name, keys, parse and compile
 
-const char* toString(OpKind kind);
-
-struct RemixTerm {
-  Operand source;
-  float stops = 0.f;
-  std::vector<float> gain;  // empty, one value, or one per channel
-};
-
-struct ShuffleChannel {
-  Operand source;  // name + exactly one channel, or a one-value constant
+// What an operation reads besides its operands (exposure's stops, shuffle's channel names),
+// as its parse function found them. Each operation (comp/ops/) derives its own, and only its
+// own compile function reads it back.
+struct OperationSettings {
+  virtual ~OperationSettings() = default;
 };
 
 struct Operation {
-  OpKind kind = OpKind::Plus;
-  std::string jsonPath;          // e.g. /operations/3
-  std::string out;               // result name; later operands refer to it by this name
-  std::vector<Operand> inputs;   // Plus/Multiply: 2+; Subtract/Divide: a, b; MultiplyAdd: a, b, c;
-                                 // Exposure/Gain: in; AoMultiply: in, occlusion;
-                                 // Over: in, plate; CopyAlpha: in, from
-  float stops = 0.f;             // Exposure
-  std::vector<float> gain;       // Gain: one value or one per color channel
-  float strength = 1.f;          // AoMultiply
-  std::vector<RemixTerm> terms;  // Remix
-  std::vector<ShuffleChannel> shuffle;    // Shuffle
-  std::vector<std::string> channelNames;  // Shuffle: names of the result's channels
+  const CompOperation* type = nullptr;  // from compOperations()
+  std::string jsonPath;                 // e.g. /operations/3
+  std::string out;                      // result name; later operands refer to it by this name
+  std::vector<Operand> inputs;          // every operand, in the order the operation reads them
+  std::shared_ptr<const OperationSettings> settings;  // null when it has none
 };
 
 struct Recipe {

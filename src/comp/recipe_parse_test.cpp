@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "comp/comp_operation.h"
 #include "render/default_recipe.h"
 #include "core/error.h"
 
@@ -43,12 +44,12 @@ TEST(RecipeParse, OperationsPastTheLimitAreRefusedWhereTheFirstOneIsBeforeParsin
 TEST(RecipeParse, DefaultRecipeSumsPassesInTheGivenOrderThenCopiesAlpha) {
   Recipe r = parseRecipe(defaultRecipeJson({"ambient", "diffuse", "emission"}), "default");
   ASSERT_EQ(r.operations.size(), 2u);
-  EXPECT_EQ(r.operations[0].kind, OpKind::Plus);
+  EXPECT_STREQ(r.operations[0].type->name, "plus");
   ASSERT_EQ(r.operations[0].inputs.size(), 3u);
   EXPECT_EQ(r.operations[0].inputs[0].name, "ambient");
   EXPECT_EQ(r.operations[0].inputs[1].name, "diffuse");
   EXPECT_EQ(r.operations[0].inputs[2].name, "emission");
-  EXPECT_EQ(r.operations[1].kind, OpKind::CopyAlpha);
+  EXPECT_STREQ(r.operations[1].type->name, "copy_alpha");
   EXPECT_EQ(r.operations[1].inputs[1].name, "beauty");
   EXPECT_EQ(r.output, "comp");
 }
@@ -56,7 +57,7 @@ TEST(RecipeParse, DefaultRecipeSumsPassesInTheGivenOrderThenCopiesAlpha) {
 TEST(RecipeParse, DefaultRecipeWithoutLightingPassesIsBeautyAsItIs) {
   Recipe r = parseRecipe(defaultRecipeJson({}), "default");
   ASSERT_EQ(r.operations.size(), 1u);
-  EXPECT_EQ(r.operations[0].kind, OpKind::Plus);
+  EXPECT_STREQ(r.operations[0].type->name, "plus");
   ASSERT_EQ(r.operations[0].inputs.size(), 1u);
   EXPECT_EQ(r.operations[0].inputs[0].name, "beauty");
   EXPECT_EQ(r.output, "comp");
@@ -79,16 +80,15 @@ TEST(RecipeParse, OperandForms) {
 TEST(RecipeParse, OutDefaultsToTheInputSoOperationsCanWorkInPlace) {
   Recipe r =
       parseRecipe(R"({"operations": [{"op": "exposure", "in": "diffuse", "stops": 1}]})", "r.json");
-  EXPECT_EQ(r.operations[0].out, "diffuse");
-  EXPECT_FLOAT_EQ(r.operations[0].stops, 1.f);
+  EXPECT_EQ(r.operations[0].out, "diffuse");  // its stops: CompOps.ExposureScalesColorButNotAlpha
 }
 
 TEST(RecipeParse, DefaultsForAoAndCopyAlpha) {
   Recipe r = parseRecipe(R"({"operations": [{"op": "ao", "in": "indirect", "out": "i"},
                                             {"op": "copy_alpha", "in": "i", "out": "c"}]})",
                          "r.json");
+  // Their strength's default, 1, is checked on pixels: CompOps.AoMultiplyOnAChosenTerm.
   EXPECT_EQ(r.operations[0].inputs[1].name, "occlusion");
-  EXPECT_FLOAT_EQ(r.operations[0].strength, 1.f);
   EXPECT_EQ(r.operations[1].inputs[1].name, "beauty");
 }
 
@@ -97,14 +97,16 @@ TEST(RecipeParse, ShuffleChannelForms) {
       "channels": ["B", 0.5, {"name": "depth", "channel": "Z"}], "names": ["R", "G", "Z"],
       "out": "s"}]})",
                          "r.json");
+  // One one-channel operand per entry; "names" is checked on the result
+  // (CompOps.ShuffleWithConstants).
   const Operation& op = r.operations[0];
-  ASSERT_EQ(op.shuffle.size(), 3u);
-  EXPECT_EQ(op.shuffle[0].source.name, "diffuse");
-  EXPECT_EQ(op.shuffle[0].source.channels, std::vector<std::string>{"B"});
-  EXPECT_EQ(op.shuffle[1].source.constant, std::vector<float>{0.5f});
-  EXPECT_EQ(op.shuffle[2].source.name, "depth");
-  EXPECT_EQ(op.shuffle[2].source.channels, std::vector<std::string>{"Z"});
-  EXPECT_EQ(op.channelNames, (std::vector<std::string>{"R", "G", "Z"}));
+  ASSERT_EQ(op.inputs.size(), 3u);
+  EXPECT_EQ(op.inputs[0].name, "diffuse");
+  EXPECT_EQ(op.inputs[0].channels, std::vector<std::string>{"B"});
+  EXPECT_EQ(op.inputs[0].jsonPath, "/operations/0/channels/0");
+  EXPECT_EQ(op.inputs[1].constant, std::vector<float>{0.5f});
+  EXPECT_EQ(op.inputs[2].name, "depth");
+  EXPECT_EQ(op.inputs[2].channels, std::vector<std::string>{"Z"});
 }
 
 TEST(RecipeParse, RemixTermsAndLayerMap) {
@@ -114,11 +116,13 @@ TEST(RecipeParse, RemixTermsAndLayerMap) {
        "out": "diffuse"}]})",
                          "r.json");
   EXPECT_EQ(r.layerNames.at("diffuse_key"), "ViewLayer.Key");
+  // One operand per term; the stops and gains are checked on pixels
+  // (CompOps.RemixWeightsLightGroups).
   const Operation& op = r.operations[0];
-  ASSERT_EQ(op.terms.size(), 3u);
-  EXPECT_FLOAT_EQ(op.terms[0].stops, -1.f);
-  EXPECT_EQ(op.terms[1].gain, (std::vector<float>{1.f, 0.5f, 0.5f}));
-  EXPECT_EQ(op.terms[2].source.name, "diffuse_rim");
+  ASSERT_EQ(op.inputs.size(), 3u);
+  EXPECT_EQ(op.inputs[0].name, "diffuse_key");
+  EXPECT_EQ(op.inputs[0].jsonPath, "/operations/0/terms/0/in");
+  EXPECT_EQ(op.inputs[2].name, "diffuse_rim");
 }
 
 TEST(RecipeParse, PlateFileResolvesAgainstTheRecipeDirectory) {
