@@ -12,6 +12,7 @@ add_library(pf_commands OBJECT
   sheet_command.cpp
   reference_commands.cpp
   passes_command.cpp
+  operations_command.cpp
 )
 target_include_directories(pf_commands PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(pf_commands PUBLIC pf_passes pf_comp pf_diff pf_farm)
@@ -45,6 +46,22 @@ if(PASSFORGE_BUILD_TESTS)
     COMMAND sh -c "sed -n '/^<!-- BEGIN passforge passes --markdown/,/^<!-- END/p' \"$2\" | sed -e 1d -e '$d' > \"$3\" && \"$1\" passes --markdown | diff -u \"$3\" -"
             sh $<TARGET_FILE:passforge> ${CMAKE_SOURCE_DIR}/docs/passes.md
             ${CMAKE_BINARY_DIR}/passes-doc-table.md)
+  # The operations table in docs/compositing.md (between its BEGIN/END markers) is generated
+  # from the operation rows; it must be current (regenerate with passforge operations --markdown).
+  add_test(NAME operation_table_doc_is_current
+    COMMAND sh -c "sed -n '/^<!-- BEGIN passforge operations --markdown/,/^<!-- END/p' \"$2\" | sed -e 1d -e '$d' > \"$3\" && \"$1\" operations --markdown | diff -u \"$3\" -"
+            sh $<TARGET_FILE:passforge> ${CMAKE_SOURCE_DIR}/docs/compositing.md
+            ${CMAKE_BINARY_DIR}/operations-doc-table.md)
+  # passforge operations NAME: one operation's keys; an unknown name exits 2 with a suggestion.
+  add_test(NAME passforge_operations_remix
+    COMMAND passforge operations remix)
+  set_tests_properties(passforge_operations_remix PROPERTIES
+    PASS_REGULAR_EXPRESSION "remix: .*terms +\\(a list of")
+  add_test(NAME passforge_operations_unknown_exits_2
+    COMMAND sh -c "\"$1\" operations remx 2>&1; test $? -eq 2 || echo WRONG-EXIT" sh $<TARGET_FILE:passforge>)
+  set_tests_properties(passforge_operations_unknown_exits_2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "unknown operation 'remx' \\(did you mean \"remix\"\\?\\)"
+    FAIL_REGULAR_EXPRESSION "WRONG-EXIT")
   # passforge info: JSON for a shared EXR, and exit code 2 for a file that is not there.
   add_test(NAME passforge_info_json
     COMMAND passforge info --json ${PASSFORGE_SHARED_DIR}/envmaps/studio.exr)

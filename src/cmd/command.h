@@ -35,6 +35,7 @@ CommandAction setupBakeCommand(CLI::App& sub);
 CommandAction setupShadersCommand(CLI::App& sub);
 CommandAction setupLightsCommand(CLI::App& sub);
 CommandAction setupPassesCommand(CLI::App& sub);
+CommandAction setupOperationsCommand(CLI::App& sub);
 CommandAction setupMergeCommand(CLI::App& sub);
 CommandAction setupFarmCommand(CLI::App& sub);
 

@@ -47,6 +47,8 @@ const CommandEntry kCommands[] = {
      pf::setupLightsCommand},
     {"passes", "List the passes (AOVs) passforge can write: names, classes, channels",
      pf::setupPassesCommand},
+    {"operations", "List the comp operations: every operation's keys and what it computes",
+     pf::setupOperationsCommand},
 };
 
 // Exit codes of failures that are not bad input: 1, but 4 for diff, whose 1 means "warnings"

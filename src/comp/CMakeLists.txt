@@ -10,6 +10,7 @@ pf_add_room(comp ROOMS render io core SOURCES
   ops/ambient_occlusion.cpp
   ops/over.cpp
   ops/channel_copy.cpp
+  operation_reference.cpp
   comp_program.cpp
   result_slots.cpp
   recipe_source.cpp
