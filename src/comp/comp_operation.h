@@ -11,7 +11,7 @@
 
 #include "comp/comp_program.h"
 #include "comp/recipe.h"
-#include "core/json_source.h"
+#include "core/json_object_reader.h"
 
 namespace pf {
 
@@ -82,8 +82,9 @@ struct CompOperation {
   // result of the input file, so the operation works in place; else "out" is required.
   bool outDefaultsToFirstOperand;
   // Fills op.inputs (the operands, in the order compile gets them resolved) and
-  // op.settings from `node`, whose keys are already checked against `keys`.
-  void (*parse)(const RecipeReader& reader, const JsonNode& node, Operation& op);
+  // op.settings from the operation's object, whose keys are already checked against `keys`
+  // (a key not listed there is an unknown key, even if parse would read it).
+  void (*parse)(const RecipeReader& reader, JsonObjectReader& object, Operation& op);
   // Builds the step from op.inputs resolved, in order.
   CompiledOperation (*compile)(const CompileContext& context, const Operation& op,
                                std::vector<StepInput> inputs);

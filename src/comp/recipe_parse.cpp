@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "comp/comp_operation.h"
 #include "comp/recipe_reader.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/json_object_reader.h"
 #include "core/json_source.h"
 #include "core/limits.h"
 
@@ -26,31 +28,34 @@ class Parser {
   Parser(const JsonSource& source, std::string baseDir)
       : source_(source), reader_(source, baseDir) {}
 
-  Recipe parse(const JsonNode& root) {
-    if (!root.json().is_object()) reader_.fail(root, "a recipe is a JSON object");
-    reader_.checkKeys(root, {"passforge_recipe", "description", "layers", "operations", "output"});
+  Recipe parse(const JsonNode& rootNode) {
+    if (!rootNode.json().is_object()) reader_.fail(rootNode, "a recipe is a JSON object");
+    JsonObjectReader root(rootNode, "the recipe");
+    const std::optional<JsonNode> version = root.find("passforge_recipe");
+    const std::optional<JsonNode> description = root.find("description");
+    const std::optional<JsonNode> layers = root.find("layers");
+    root.find("operations");  // read below, once the keys are known to be right
+    const std::optional<JsonNode> output = root.find("output");
+    root.reportUnread();  // before the values: a misspelt key is named first
     Recipe recipe;
     recipe.origin = source_.fileName();
-    if (root.has("passforge_recipe")) {
-      const json& v = root["passforge_recipe"].json();
+    if (version) {
+      const json& v = version->json();
       if (!v.is_number_integer() || v.get<int>() != 1)
-        reader_.fail("/passforge_recipe",
-                     "unsupported recipe version " + jsonExcerpt(v) + " (expected 1)");
+        reader_.fail(*version, "unsupported recipe version " + jsonExcerpt(v) + " (expected 1)");
     }
-    if (root.has("description")) recipe.description = reader_.string(root["description"]);
-    if (root.has("layers")) {
-      const JsonNode layers = root["layers"];
-      if (!layers.json().is_object())
-        reader_.fail(layers, "expected an object mapping recipe names to layer names in the file");
-      for (const auto& item : layers.json().items())
-        recipe.layerNames[item.key()] = reader_.string(layers[item.key()]);
+    if (description) recipe.description = reader_.string(*description);
+    if (layers) {
+      if (!layers->json().is_object())
+        reader_.fail(*layers, "expected an object mapping recipe names to layer names in the file");
+      for (const auto& item : layers->json().items())
+        recipe.layerNames[item.key()] = reader_.string((*layers)[item.key()]);
     }
     const JsonNode ops = reader_.nonEmptyArray(root, "operations");
     checkOperationCount(ops);
     recipe.operations.reserve(ops.size());
     for (size_t i = 0; i < ops.size(); ++i) recipe.operations.push_back(operation(ops[i]));
-    recipe.output =
-        root.has("output") ? reader_.string(root["output"]) : recipe.operations.back().out;
+    recipe.output = output ? reader_.string(*output) : recipe.operations.back().out;
     if (recipe.output.empty()) reader_.fail("/output", "must name a result");
     return recipe;
   }
@@ -81,14 +86,14 @@ class Parser {
       reader_.fail(v["op"], fmt::format("unknown operation \"{}\" (known: {})", opName,
                                         fmt::join(known, ", ")));
     }
-    std::vector<std::string> allowed{"op", "out"};
-    for (const OperationKey& key : op.type->keys) allowed.push_back(key.name);
-    reader_.checkKeys(v, allowed);
-    op.type->parse(reader_, v, op);
+    JsonObjectReader object(v, fmt::format("the \"{}\" operation", opName));
+    object.find("op");
+    rejectKeysNotInTheRow(object, *op.type);
+    op.type->parse(reader_, object, op);
 
-    if (v.has("out")) {
-      op.out = reader_.string(v["out"]);
-      if (op.out.empty()) reader_.fail(v["out"], "empty result name");
+    if (std::optional<JsonNode> out = object.find("out")) {
+      op.out = reader_.string(*out);
+      if (op.out.empty()) reader_.fail(*out, "empty result name");
     } else {
       const Operand* first =
           op.type->outDefaultsToFirstOperand && !op.inputs.empty() ? &op.inputs[0] : nullptr;
@@ -97,6 +102,24 @@ class Parser {
       op.out = first->name;  // modify in place: later operands see the new image
     }
     return op;
+  }
+
+  // The row's keys are what an operation accepts, checked before it reads any: a misspelt key
+  // is named first, and a key the row does not list is unknown even where parse would read it.
+  static void rejectKeysNotInTheRow(const JsonObjectReader& object, const CompOperation& type) {
+    auto inRow = [&type](const std::string& key) {
+      if (key == "op" || key == "out") return true;
+      for (const OperationKey& k : type.keys)
+        if (key == k.name) return true;
+      return false;
+    };
+    bool allKnown = true;  // the text's order costs a lookup per key: only for a bad key
+    for (const auto& item : object.node().json().items()) allKnown &= inRow(item.key());
+    if (allKnown) return;
+    std::vector<std::string> candidates{"out"};
+    for (const OperationKey& k : type.keys) candidates.push_back(k.name);
+    for (const std::string& key : object.unreadKeys())
+      if (!inRow(key)) object.failUnknownKey(key, candidates);
   }
 
   const JsonSource& source_;

@@ -136,9 +136,6 @@ TEST(RecipeParse, ErrorsNameTheJsonPath) {
   EXPECT_NE(errorOf(R"({"operations": [{"op": "blend", "a": "x"}]})")
                 .find("r.json:1:18: at /operations/0/op: unknown operation \"blend\""),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a"], "outt": "x"}]})")
-                .find("/operations/0/outt: unknown key \"outt\""),
-            std::string::npos);
   EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a", true]}]})")
                 .find("/operations/0/inputs/1"),
             std::string::npos);
@@ -158,6 +155,40 @@ TEST(RecipeParse, ErrorsNameTheJsonPath) {
   EXPECT_NE(
       errorOf(R"({"operations": [{"op": "gain", "in": "a", "gain": 1e39}]})").find("out of range"),
       std::string::npos);
+}
+
+// One sentence for an unknown key at every level (core/json_object_reader.h), at the key,
+// before any value of that object is read; an operation's keys are those of its row.
+TEST(RecipeParse, UnknownKeysAreNamedAtTheirPlaceInOneSentence) {
+  EXPECT_EQ(errorOf(R"({"operatons": []})"),
+            "r.json:1:2: at /operatons: unknown key \"operatons\" in the recipe (did you mean "
+            "\"operations\"?)");
+  EXPECT_EQ(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a"], "outt": "x"}]})"),
+            "r.json:1:49: at /operations/0/outt: unknown key \"outt\" in the \"plus\" operation "
+            "(did you mean \"out\"?)");
+  // Named before the missing "stops" the typo causes.
+  EXPECT_EQ(errorOf(R"({"operations": [{"op": "exposure", "in": "a", "stop": 1}]})"),
+            "r.json:1:47: at /operations/0/stop: unknown key \"stop\" in the \"exposure\" "
+            "operation (did you mean \"stops\"?)");
+  EXPECT_EQ(
+      errorOf(R"({"operations": [{"op": "shuffle", "channels": [1], "zzz": 1, "out": "x"}]})"),
+      "r.json:1:52: at /operations/0/zzz: unknown key \"zzz\" in the \"shuffle\" operation "
+      "(valid keys: op, out, channels, in, names)");
+  // A key of another operation is not one of this one's.
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a"], "stops": 1}]})")
+                .find("at /operations/0/stops: unknown key \"stops\" in the \"plus\" operation"),
+            std::string::npos);
+  EXPECT_EQ(errorOf(R"({"operations": [{"op": "plus", "inputs": [{"nme": "a"}]}]})"),
+            "r.json:1:44: at /operations/0/inputs/0/nme: unknown key \"nme\" in an operand (did "
+            "you mean \"name\"?)");
+  EXPECT_EQ(errorOf(R"({"operations": [{"op": "remix", "terms": [{"in": "a", "stps": 1}]}]})"),
+            "r.json:1:55: at /operations/0/terms/0/stps: unknown key \"stps\" in a remix term "
+            "(did you mean \"stops\"?)");
+  EXPECT_EQ(
+      errorOf(
+          R"({"operations": [{"op": "shuffle", "channels": [{"name": "a", "chanel": "R"}], "out": "x"}]})"),
+      "r.json:1:62: at /operations/0/channels/0/chanel: unknown key \"chanel\" in a shuffle "
+      "channel (did you mean \"channel\"?)");
 }
 
 TEST(RecipeParse, SyntaxErrorsGiveLineAndColumn) {

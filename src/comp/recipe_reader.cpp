@@ -4,10 +4,8 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <optional>
 
 #include "core/error.h"
 
@@ -19,13 +17,6 @@ void RecipeReader::fail(const std::string& path, const std::string& what) const 
   SourceLocation where = source_.locate(path);
   if (where.jsonPath.empty()) where.jsonPath = "/";
   throw InputError(where, what);
-}
-
-void RecipeReader::checkKeys(const JsonNode& obj, const std::vector<std::string>& allowed) const {
-  std::vector<std::string> keys = allowed;
-  std::sort(keys.begin(), keys.end());
-  if (std::optional<std::string> key = obj.unknownKey(keys))
-    fail(obj[*key], fmt::format("unknown key \"{}\" (expected {})", *key, fmt::join(keys, ", ")));
 }
 
 std::string RecipeReader::string(const JsonNode& v) const {
@@ -49,9 +40,14 @@ std::vector<float> RecipeReader::numbers(const JsonNode& v) const {
   return out;
 }
 
-JsonNode RecipeReader::nonEmptyArray(const JsonNode& obj, const std::string& key) const {
-  if (!obj.has(key)) fail(obj, "missing \"" + key + "\"");
-  JsonNode array = obj[key];
+JsonNode RecipeReader::require(JsonObjectReader& object, const std::string& key) const {
+  std::optional<JsonNode> member = object.find(key);
+  if (!member) fail(object.node(), "missing \"" + key + "\"");
+  return *member;
+}
+
+JsonNode RecipeReader::nonEmptyArray(JsonObjectReader& object, const std::string& key) const {
+  JsonNode array = require(object, key);
   if (!array.json().is_array() || array.json().empty()) fail(array, "expected a non-empty array");
   return array;
 }
@@ -61,16 +57,18 @@ std::string RecipeReader::resolveFile(const std::string& file) const {
   return (std::filesystem::path(baseDir_) / file).lexically_normal().string();
 }
 
-Operand RecipeReader::namedOperand(const JsonNode& v) const {
+Operand RecipeReader::namedOperand(const JsonNode& v, const std::optional<JsonNode>& name,
+                                   const std::optional<JsonNode>& file,
+                                   const std::optional<JsonNode>& view) const {
   Operand op;
   op.jsonPath = v.path();
-  if (!v.has("name")) fail(v, "missing \"name\"");
-  op.name = string(v["name"]);
-  if (op.name.empty()) fail(v["name"], "empty name");
-  if (v.has("file")) op.file = resolveFile(string(v["file"]));
-  if (v.has("view")) {
-    op.view = string(v["view"]);
-    if (op.view.empty()) fail(v["view"], "empty view");
+  if (!name) fail(v, "missing \"name\"");
+  op.name = string(*name);
+  if (op.name.empty()) fail(*name, "empty name");
+  if (file) op.file = resolveFile(string(*file));
+  if (view) {
+    op.view = string(*view);
+    if (op.view.empty()) fail(*view, "empty view");
   }
   return op;
 }
@@ -85,13 +83,17 @@ Operand RecipeReader::operand(const JsonNode& v) const {
   } else if (j.is_number() || j.is_array()) {
     op.constant = numbers(v);
   } else if (j.is_object()) {
-    checkKeys(v, {"name", "file", "view", "channels"});
-    op = namedOperand(v);
-    if (v.has("channels")) {
-      const JsonNode ch = v["channels"];
-      if (!ch.json().is_array() || ch.json().empty())
-        fail(ch, "expected an array of channel names");
-      for (size_t i = 0; i < ch.size(); ++i) op.channels.push_back(string(ch[i]));
+    JsonObjectReader object(v, "an operand");
+    const std::optional<JsonNode> name = object.find("name");
+    const std::optional<JsonNode> file = object.find("file");
+    const std::optional<JsonNode> view = object.find("view");
+    const std::optional<JsonNode> channels = object.find("channels");
+    object.reportUnread();  // before the values: a misspelt key is named first
+    op = namedOperand(v, name, file, view);
+    if (channels) {
+      if (!channels->json().is_array() || channels->json().empty())
+        fail(*channels, "expected an array of channel names");
+      for (size_t i = 0; i < channels->size(); ++i) op.channels.push_back(string((*channels)[i]));
     }
   } else {
     fail(v, "expected a layer name, a number, an array of numbers or {\"name\": ...}, got " +
@@ -100,24 +102,24 @@ Operand RecipeReader::operand(const JsonNode& v) const {
   return op;
 }
 
-std::vector<Operand> RecipeReader::operandList(const JsonNode& obj, const std::string& key) const {
-  const JsonNode list = nonEmptyArray(obj, key);
+std::vector<Operand> RecipeReader::operandList(JsonObjectReader& object,
+                                               const std::string& key) const {
+  const JsonNode list = nonEmptyArray(object, key);
   std::vector<Operand> operands;
   for (size_t i = 0; i < list.size(); ++i) operands.push_back(operand(list[i]));
   return operands;
 }
 
-Operand RecipeReader::required(const JsonNode& obj, const std::string& key) const {
-  if (!obj.has(key)) fail(obj, "missing \"" + key + "\"");
-  return operand(obj[key]);
+Operand RecipeReader::required(JsonObjectReader& object, const std::string& key) const {
+  return operand(require(object, key));
 }
 
-Operand RecipeReader::optionalName(const JsonNode& obj, const std::string& key,
+Operand RecipeReader::optionalName(JsonObjectReader& object, const std::string& key,
                                    const std::string& fallback) const {
-  if (obj.has(key)) return operand(obj[key]);
+  if (std::optional<JsonNode> member = object.find(key)) return operand(*member);
   Operand op;
   op.name = fallback;
-  op.jsonPath = obj.path();
+  op.jsonPath = object.node().path();
   return op;
 }
 

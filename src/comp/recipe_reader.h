@@ -1,12 +1,15 @@
 // Reads the values of a recipe's JSON: strings, numbers, operands. What the top level
-// (recipe_parse.cpp) and each operation's parse function (comp/ops/) read with; every
-// failure is an InputError at the value's file:line:column and JSON path.
+// (recipe_parse.cpp) and each operation's parse function (comp/ops/) read with; objects are
+// read through core/json_object_reader.h, so an unknown key is reported in the one wording.
+// Every failure is an InputError at the value's file:line:column and JSON path.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "comp/recipe.h"
+#include "core/json_object_reader.h"
 #include "core/json_source.h"
 
 namespace pf {
@@ -21,25 +24,28 @@ class RecipeReader {
   [[noreturn]] void fail(const std::string& path, const std::string& what) const;
   [[noreturn]] void fail(const JsonNode& v, const std::string& what) const { fail(v.path(), what); }
 
-  // Fails at the first key of the object `obj` not in `allowed`.
-  void checkKeys(const JsonNode& obj, const std::vector<std::string>& allowed) const;
-
   std::string string(const JsonNode& v) const;
   float number(const JsonNode& v) const;                // finite, in float range
   std::vector<float> numbers(const JsonNode& v) const;  // a number or an array of numbers
-  // The member `key` of `obj`, a non-empty array ("missing" when absent).
-  JsonNode nonEmptyArray(const JsonNode& obj, const std::string& key) const;
+
+  // The member `key`, which must be present ("missing" at the object).
+  JsonNode require(JsonObjectReader& object, const std::string& key) const;
+  // The member `key`, a non-empty array.
+  JsonNode nonEmptyArray(JsonObjectReader& object, const std::string& key) const;
 
   // A layer or result name, a constant, or {"name", "file", "view", "channels"}.
   Operand operand(const JsonNode& v) const;
-  // The "name" and optional "file" and "view" of an object operand (its keys already checked).
-  Operand namedOperand(const JsonNode& v) const;
+  // An object operand from its "name" and optional "file" and "view" members, found (so
+  // read) by the caller before it reported the object's unknown keys.
+  Operand namedOperand(const JsonNode& v, const std::optional<JsonNode>& name,
+                       const std::optional<JsonNode>& file,
+                       const std::optional<JsonNode>& view) const;
   // The operands in the non-empty array under `key`.
-  std::vector<Operand> operandList(const JsonNode& obj, const std::string& key) const;
+  std::vector<Operand> operandList(JsonObjectReader& object, const std::string& key) const;
   // The operand under `key`, which must be present.
-  Operand required(const JsonNode& obj, const std::string& key) const;
+  Operand required(JsonObjectReader& object, const std::string& key) const;
   // The operand under `key`, else the layer or result named `fallback`.
-  Operand optionalName(const JsonNode& obj, const std::string& key,
+  Operand optionalName(JsonObjectReader& object, const std::string& key,
                        const std::string& fallback) const;
 
  private:

@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 
 #include "comp/comp_operation.h"
 #include "comp/recipe_reader.h"
@@ -25,10 +26,12 @@ struct AoSettings : OperationSettings {
   float strength = 1.f;
 };
 
-void parseAo(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "in"), reader.optionalName(v, "occlusion", "occlusion")};
+void parseAo(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "in"),
+               reader.optionalName(object, "occlusion", "occlusion")};
   auto settings = std::make_shared<AoSettings>();
-  if (v.has("strength")) settings->strength = reader.number(v["strength"]);
+  if (std::optional<JsonNode> strength = object.find("strength"))
+    settings->strength = reader.number(*strength);
   op.settings = settings;
 }
 

@@ -48,16 +48,17 @@ void multiplyAdd(const std::vector<ChannelView>& in, float* out, int nch, size_t
     for (int k = 0; k < nch; ++k) out[p * nch + k] = a.at(p, k) * b.at(p, k) + c.at(p, k);
 }
 
-void parseInputList(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = reader.operandList(v, "inputs");
+void parseInputList(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = reader.operandList(object, "inputs");
 }
 
-void parseAB(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "a"), reader.required(v, "b")};
+void parseAB(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "a"), reader.required(object, "b")};
 }
 
-void parseABC(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "a"), reader.required(v, "b"), reader.required(v, "c")};
+void parseABC(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "a"), reader.required(object, "b"),
+               reader.required(object, "c")};
 }
 
 // `kernel` on the inputs brought to one channel count.

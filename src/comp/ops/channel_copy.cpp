@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 
 #include "comp/comp_operation.h"
 #include "comp/recipe_reader.h"
@@ -21,8 +22,8 @@ void shuffle(const std::vector<ChannelView>& perChannel, float* out, int /*nch*/
 
 // --- copy_alpha: in's color channels + A taken from `from`.
 
-void parseCopyAlpha(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "in"), reader.optionalName(v, "from", "beauty")};
+void parseCopyAlpha(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "in"), reader.optionalName(object, "from", "beauty")};
 }
 
 CompiledOperation compileCopyAlpha(const CompileContext& context, const Operation& /*op*/,
@@ -53,26 +54,33 @@ struct ShuffleSettings : OperationSettings {
 
 // One entry of "channels": a channel name of the operation's "in", {"name", "channel"} (the
 // name defaulting to "in"), or a number.
-Operand shuffleChannel(const RecipeReader& reader, const JsonNode& v, const JsonNode& op) {
+Operand shuffleChannel(const RecipeReader& reader, const JsonNode& v, JsonObjectReader& op) {
   Operand source;
   const nlohmann::json& j = v.json();
   if (j.is_number()) {
     source.constant = {reader.number(v)};
   } else if (j.is_string()) {
-    if (!op.has("in")) reader.fail(v, "a channel name needs the operation's \"in\" image");
-    source = reader.operand(op["in"]);
-    if (source.isConstant()) reader.fail(op["in"], "must name an image");
+    const std::optional<JsonNode> in = op.find("in");
+    if (!in) reader.fail(v, "a channel name needs the operation's \"in\" image");
+    source = reader.operand(*in);
+    if (source.isConstant()) reader.fail(*in, "must name an image");
     source.channels = {j.get<std::string>()};
   } else if (j.is_object()) {
-    reader.checkKeys(v, {"name", "file", "view", "channel"});
-    if (!v.has("channel")) reader.fail(v, "missing \"channel\"");
-    if (!v.has("name")) {
-      if (!op.has("in")) reader.fail(v, "missing \"name\" (and the operation has no \"in\")");
-      source = reader.operand(op["in"]);
+    JsonObjectReader object(v, "a shuffle channel");
+    const std::optional<JsonNode> name = object.find("name");
+    const std::optional<JsonNode> file = object.find("file");
+    const std::optional<JsonNode> view = object.find("view");
+    const std::optional<JsonNode> channel = object.find("channel");
+    object.reportUnread();  // before the values: a misspelt key is named first
+    if (!channel) reader.fail(v, "missing \"channel\"");
+    if (!name) {
+      const std::optional<JsonNode> in = op.find("in");
+      if (!in) reader.fail(v, "missing \"name\" (and the operation has no \"in\")");
+      source = reader.operand(*in);
     } else {
-      source = reader.namedOperand(v);
+      source = reader.namedOperand(v, name, file, view);
     }
-    source.channels = {reader.string(v["channel"])};
+    source.channels = {reader.string(*channel)};
   } else {
     reader.fail(v, "expected a channel name, a number or {\"name\", \"channel\"}");
   }
@@ -80,22 +88,21 @@ Operand shuffleChannel(const RecipeReader& reader, const JsonNode& v, const Json
   return source;
 }
 
-void parseShuffle(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  const JsonNode ch = reader.nonEmptyArray(v, "channels");
-  for (size_t i = 0; i < ch.size(); ++i) op.inputs.push_back(shuffleChannel(reader, ch[i], v));
+void parseShuffle(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  const JsonNode ch = reader.nonEmptyArray(object, "channels");
+  for (size_t i = 0; i < ch.size(); ++i) op.inputs.push_back(shuffleChannel(reader, ch[i], object));
   auto settings = std::make_shared<ShuffleSettings>();
-  if (v.has("names")) {
-    const JsonNode names = v["names"];
-    if (!names.json().is_array() || names.size() != ch.size())
-      reader.fail(names, fmt::format("expected {} channel names, one per channel", ch.size()));
-    for (size_t i = 0; i < names.size(); ++i) {
-      settings->channelNames.push_back(reader.string(names[i]));
+  if (std::optional<JsonNode> names = object.find("names")) {
+    if (!names->json().is_array() || names->size() != ch.size())
+      reader.fail(*names, fmt::format("expected {} channel names, one per channel", ch.size()));
+    for (size_t i = 0; i < names->size(); ++i) {
+      settings->channelNames.push_back(reader.string((*names)[i]));
       // They name the output's channels: the EXR writer would refuse them after the work.
       if (const std::string why = exrNameProblem(settings->channelNames.back()); !why.empty())
-        reader.fail(names[i], "the channel name " + why);
+        reader.fail((*names)[i], "the channel name " + why);
     }
   } else if (ch.size() > 4) {
-    reader.fail(v.path() + "/names", "more than 4 channels need explicit \"names\"");
+    reader.fail(object.node().path() + "/names", "more than 4 channels need explicit \"names\"");
   }
   op.settings = settings;
 }

@@ -20,8 +20,8 @@ void over(const ChannelView& fg, const ChannelView& plate, int alphaChannel, boo
   }
 }
 
-void parseOver(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "in"), reader.required(v, "plate")};
+void parseOver(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "in"), reader.required(object, "plate")};
 }
 
 CompiledOperation compileOver(const CompileContext& context, const Operation& /*op*/,

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "comp/comp_operation.h"
 #include "comp/recipe_reader.h"
@@ -28,8 +29,8 @@ void weightedSum(const std::vector<ChannelView>& terms,
 
 // --- plus: inputs summed left to right.
 
-void parsePlus(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = reader.operandList(v, "inputs");
+void parsePlus(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = reader.operandList(object, "inputs");
 }
 
 CompiledOperation compilePlus(const CompileContext& context, const Operation& op,
@@ -45,11 +46,10 @@ struct ExposureSettings : OperationSettings {
   float stops = 0.f;
 };
 
-void parseExposure(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "in")};
-  if (!v.has("stops")) reader.fail(v, "missing \"stops\"");
+void parseExposure(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "in")};
   auto settings = std::make_shared<ExposureSettings>();
-  settings->stops = reader.number(v["stops"]);
+  settings->stops = reader.number(reader.require(object, "stops"));
   op.settings = settings;
 }
 
@@ -69,11 +69,10 @@ struct GainSettings : OperationSettings {
   std::vector<float> gain;
 };
 
-void parseGain(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  op.inputs = {reader.required(v, "in")};
-  if (!v.has("gain")) reader.fail(v, "missing \"gain\"");
+void parseGain(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  op.inputs = {reader.required(object, "in")};
   auto settings = std::make_shared<GainSettings>();
-  settings->gain = reader.numbers(v["gain"]);
+  settings->gain = reader.numbers(reader.require(object, "gain"));
   op.settings = settings;
 }
 
@@ -98,17 +97,22 @@ struct RemixSettings : OperationSettings {
   std::vector<RemixTerm> terms;  // per input
 };
 
-void parseRemix(const RecipeReader& reader, const JsonNode& v, Operation& op) {
-  const JsonNode terms = reader.nonEmptyArray(v, "terms");
+void parseRemix(const RecipeReader& reader, JsonObjectReader& object, Operation& op) {
+  const JsonNode terms = reader.nonEmptyArray(object, "terms");
   auto settings = std::make_shared<RemixSettings>();
   for (size_t i = 0; i < terms.size(); ++i) {
     const JsonNode t = terms[i];
     RemixTerm term;
     if (t.json().is_object()) {
-      reader.checkKeys(t, {"in", "stops", "gain"});
-      op.inputs.push_back(reader.required(t, "in"));
-      if (t.has("stops")) term.stops = reader.number(t["stops"]);
-      if (t.has("gain")) term.gain = reader.numbers(t["gain"]);
+      JsonObjectReader termObject(t, "a remix term");
+      const std::optional<JsonNode> in = termObject.find("in");
+      const std::optional<JsonNode> stops = termObject.find("stops");
+      const std::optional<JsonNode> gain = termObject.find("gain");
+      termObject.reportUnread();  // before the values: a misspelt key is named first
+      if (!in) reader.fail(t, "missing \"in\"");
+      op.inputs.push_back(reader.operand(*in));
+      if (stops) term.stops = reader.number(*stops);
+      if (gain) term.gain = reader.numbers(*gain);
     } else {
       op.inputs.push_back(reader.operand(t));
     }
