@@ -21,11 +21,20 @@ const CompOperation& copyAlphaOperation();
 const CompOperation& shuffleOperation();
 
 const std::vector<const CompOperation*>& compOperations() {
-  static const std::vector<const CompOperation*> list{
-      &plusOperation(),        &multiplyOperation(), &subtractOperation(),  &divideOperation(),
-      &multiplyAddOperation(), &exposureOperation(), &gainOperation(),      &remixOperation(),
-      &aoOperation(),          &overOperation(),     &copyAlphaOperation(), &shuffleOperation(),
-  };
+  static const std::vector<const CompOperation*> list({
+      &plusOperation(),
+      &multiplyOperation(),
+      &subtractOperation(),
+      &divideOperation(),
+      &multiplyAddOperation(),
+      &exposureOperation(),
+      &gainOperation(),
+      &remixOperation(),
+      &aoOperation(),
+      &overOperation(),
+      &copyAlphaOperation(),
+      &shuffleOperation(),
+  });
   return list;
 }
 
