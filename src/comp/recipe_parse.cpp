@@ -83,8 +83,8 @@ class Parser {
     if (!op.type) {
       std::vector<std::string> known;
       for (const CompOperation* candidate : compOperations()) known.push_back(candidate->name);
-      reader_.fail(v["op"], fmt::format("unknown operation \"{}\" (known: {})", opName,
-                                        fmt::join(known, ", ")));
+      reader_.fail(v["op"], fmt::format("unknown operation \"{}\"{} (known: {})", opName,
+                                        didYouMean(opName, known), fmt::join(known, ", ")));
     }
     JsonObjectReader object(v, fmt::format("the \"{}\" operation", opName));
     object.find("op");

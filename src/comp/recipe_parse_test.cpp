@@ -136,6 +136,9 @@ TEST(RecipeParse, ErrorsNameTheJsonPath) {
   EXPECT_NE(errorOf(R"({"operations": [{"op": "blend", "a": "x"}]})")
                 .find("r.json:1:18: at /operations/0/op: unknown operation \"blend\""),
             std::string::npos);
+  EXPECT_NE(errorOf(R"({"operations": [{"op": "plsu", "inputs": ["x"]}]})")
+                .find("unknown operation \"plsu\" (did you mean \"plus\"?) (known: plus, "),
+            std::string::npos);
   EXPECT_NE(errorOf(R"({"operations": [{"op": "plus", "inputs": ["a", true]}]})")
                 .find("/operations/0/inputs/1"),
             std::string::npos);
