@@ -27,6 +27,8 @@ std::span<const CommandEntry> commandTable() {
        setupLightsCommand},
       {"passes", "List the passes (AOVs) passforge can write: names, classes, channels",
        setupPassesCommand},
+      {"operations", "List the comp operations: every operation's keys and what it computes",
+       setupOperationsCommand},
   };
   return kCommands;
 }

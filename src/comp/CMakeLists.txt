@@ -1,7 +1,13 @@
 # comp: recipes, image operations, the contact sheet. Reads the pass model's default recipe.
+file(GLOB operation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ops/*.cpp)
 pf_add_room(comp ROOMS passes io core LIBS TBB::tbb fmt::fmt nlohmann_json::nlohmann_json SOURCES
+  recipe_reader.cpp
   recipe_parse.cpp
-  operations.cpp
+  comp_operation.cpp
+  # The operations (comp_operation.h), each beside its kernel; ops/operation_list.cpp names
+  # them all. Globbed: a new operation is its file and its line in the list.
+  ${operation_sources}
+  operation_reference.cpp
   comp_program.cpp
   result_slots.cpp
   recipe_source.cpp
