@@ -35,6 +35,14 @@ std::optional<JsonNode> JsonObjectReader::find(const std::string& key) {
 
 JsonNode JsonObjectReader::require(const std::string& key) {
   know(key);
+  if (!node_.has(key)) {
+    // A missing key is most often a misspelt one: name the typo, where it is written.
+    const std::vector<std::string> unread = unreadKeys();
+    for (const std::string& k : unread)
+      if (closestMatch(k, {key}) == key &&
+          std::find(known_.begin(), known_.end(), k) == known_.end())
+        failUnknownKey(k);
+  }
   read_.insert(key);
   return node_.require(key);
 }

@@ -35,7 +35,8 @@ class JsonObjectReader {
   bool has(const std::string& key);
   // The member, marked read; nullopt when absent (the key is known all the same).
   std::optional<JsonNode> find(const std::string& key);
-  // The member, marked read; fails "missing required key" at the object when absent.
+  // The member, marked read; fails "missing required key" at the object when absent, or
+  // as an unknown key at an unread key that is a near miss of it ("tpye" for "type").
   JsonNode require(const std::string& key);
 
   // Optional members: `out` keeps its value when `key` is absent; the value is read by
@@ -78,6 +79,8 @@ class JsonObjectReader {
   // `(valid keys: a, b, ...)`.
   [[noreturn]] void failUnknownKey(const std::string& key,
                                    const std::vector<std::string>& moreCandidates = {}) const;
+  // The keys asked about (read, looked for or declared), in the order the reader met them.
+  const std::vector<std::string>& knownKeys() const { return known_; }
 
  private:
   void know(const std::string& key);

@@ -452,19 +452,6 @@ std::string JsonNode::shown() const {
   return jsonExcerpt(*value_, 40);
 }
 
-void JsonNode::expectObject(const std::string& what,
-                            const std::vector<std::string>& allowed) const {
-  if (!value_->is_object()) fail("expected " + what + " (a JSON object), got " + shown());
-  for (const auto& item : value_->items()) {
-    const std::string& key = item.key();
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string hint = didYouMean(key, allowed);
-    if (hint.empty()) hint = fmt::format(" (valid keys: {})", fmt::join(allowed, ", "));
-    source_->fail(path_ + "/" + escapeJsonPointer(key),
-                  "unknown key \"" + key + "\" in " + what + hint);
-  }
-}
-
 std::vector<std::string> JsonNode::keys() const {
   std::vector<std::pair<size_t, std::string>> placed;
   if (value_->is_object())

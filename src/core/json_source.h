@@ -105,8 +105,6 @@ class JsonNode {
   SourceLocation where() const { return source_->locate(path_); }
   [[noreturn]] void fail(const std::string& what) const { source_->fail(path_, what); }
 
-  // Fails unless this is an object whose keys are all in `allowed` ("what" names it).
-  void expectObject(const std::string& what, const std::vector<std::string>& allowed) const;
   void expectArray(const std::string& what) const;
   bool has(const std::string& key) const { return value_->is_object() && value_->contains(key); }
   // An object's keys in the order the text writes them (keys set only by an override last).

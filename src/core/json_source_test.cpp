@@ -106,14 +106,6 @@ TEST(JsonNode, UnknownKeyIsTheFirstInFileOrder) {
   EXPECT_EQ(root.unknownKey({"b"}, true), "zz");
 }
 
-TEST(JsonNode, ExpectObjectSuggestsTheClosestKey) {
-  const JsonSource source("{\n  \"smaples\": 4}", "o.json");
-  InputError e = errorOf([&] { rootOf(source).expectObject("options", {"samples", "width"}); });
-  EXPECT_STREQ(e.what(),
-               "o.json:2:3: at /smaples: unknown key \"smaples\" in options (did you mean "
-               "\"samples\"?)");
-}
-
 TEST(JsonNode, TypedReadersReturnValues) {
   const JsonSource source(
       R"({"f": 0.5, "i": 7, "b": true, "s": "x", "v": [1, 2, 3], "c": [0.1, 0.2, 0.3],

@@ -9,6 +9,7 @@ pf_add_room(render ROOMS scene shading io core SOURCES
   latlong_map.cpp
   film.cpp
   motion_vectors.cpp
+  object_builders.cpp
   final_gather.cpp
   pass_layout.cpp
   pass_registry.cpp
@@ -42,6 +43,7 @@ pf_add_test(render_test LINKS pf_passes SOURCES
   black_passes_test.cpp
   render_core_test.cpp
   camera_test.cpp
+  object_builders_test.cpp
   pass_registry_test.cpp
   environment_test.cpp
   latlong_map_test.cpp

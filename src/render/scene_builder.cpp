@@ -4,7 +4,6 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
-#include <filesystem>
 #include <functional>
 #include <map>
 
@@ -13,14 +12,10 @@
 #include "io/texture_cache.h"
 #include "render/environment.h"
 #include "render/lights/light_factory.h"
-#include "scene/gltf_file.h"
-#include "scene/obj_loader.h"
-#include "scene/primitives.h"
+#include "render/object_builders.h"
 
 namespace pf {
 namespace {
-
-namespace fs = std::filesystem;
 
 // Colors in MTL and glTF files are linear with Rec.709 primaries; glTF colour textures are
 // sRGB-encoded.
@@ -31,11 +26,6 @@ constexpr float kMetalIor = 50.f;
 // The smallest Beckmann slope a glTF roughness maps to (roughness 0 is a mirror, which a
 // highlight lobe cannot draw).
 constexpr float kMinBeckmannSlope = 0.01f;
-
-std::string resolvePath(const SceneDesc& desc, const std::string& file) {
-  fs::path p(file);
-  return p.is_absolute() ? file : (fs::path(desc.directory) / p).lexically_normal().string();
-}
 
 // One instance's transforms for a frame: at the data time, over the shutter (only when they
 // differ), a frame later and earlier.
@@ -262,48 +252,14 @@ class ShotBuilder::Impl {
 
   // Geometry once per shot: objects keep their BVHs from frame to frame.
   void buildObjects(size_t& triangles) {
-    std::map<std::string, std::unique_ptr<GltfFile>> gltfFiles;  // each file read once
+    ObjectBuildContext context;
+    context.sceneDirectory = desc_->directory;
     for (const ObjectDesc& o : desc_->objects) {
       auto g = std::make_unique<Geometry>();
-      if (o.type == "mesh") {
-        g->mesh = loadObj(resolvePath(*desc_, o.file));
-      } else if (o.type == "gltf") {
-        g->mesh = loadGltfObject(o, gltfFiles);
-      } else if (o.type == "sphere") {
-        g->kind = Geometry::Kind::Sphere;
-        g->radius = o.radius;
-      } else if (o.type == "quad") {
-        g->mesh = makeQuad(o.size.x, o.size.y);
-      } else if (o.type == "box") {
-        g->mesh = makeBox(o.boxSize);
-      } else {
-        throw InputError(o.where, "unknown object type '" + o.type + "'");
-      }
+      objectBuilderFor(o).build(o, context, *g);
       triangles += g->kind == Geometry::Kind::Mesh ? g->mesh.triangleCount() : 0;
       objectIndex_[o.name] = scene_->addObject(std::move(g));
     }
-  }
-
-  // One mesh of a glTF file, or its whole scene flattened (`mesh` not given).
-  TriangleMesh loadGltfObject(const ObjectDesc& o,
-                              std::map<std::string, std::unique_ptr<GltfFile>>& files) {
-    const std::string path = resolvePath(*desc_, o.file);
-    std::unique_ptr<GltfFile>& file = files[path];
-    if (!file) file = std::make_unique<GltfFile>(path);
-    if (o.gltfMesh.empty()) return file->flattened();
-    const int mesh = file->findMesh(o.gltfMesh);
-    if (mesh < 0) {
-      // Names cut, and a few of them: a file can have thousands of meshes.
-      const std::vector<std::string>& names = file->meshNames();
-      std::string has;
-      for (size_t k = 0; k < names.size() && k < 8; ++k)
-        has += (k ? ", " : "") + jsonExcerpt(nlohmann::json(names[k]));
-      if (names.size() > 8) has += fmt::format(" and {} more", names.size() - 8);
-      throw InputError(o.where, fmt::format("{} has no mesh named {} (it has: {})",
-                                            jsonExcerpt(nlohmann::json(o.file)),
-                                            jsonExcerpt(nlohmann::json(o.gltfMesh)), has));
-    }
-    return file->mesh(mesh);
   }
 
   // A material per OBJ/MTL or glTF material of each object (docs/scene-format.md).

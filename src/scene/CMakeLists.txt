@@ -8,6 +8,7 @@ pf_add_room(scene ROOMS shading io core SOURCES
   obj_loader.cpp
   obj_materials.cpp
   obj_tinyobj_reader.cpp
+  object_types.cpp
   primitives.cpp
   scene_animation.cpp
   scene_file.cpp

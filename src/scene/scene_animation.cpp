@@ -8,6 +8,8 @@
 #include <functional>
 #include <optional>
 
+#include "core/json_object_reader.h"
+
 namespace pf {
 
 using nlohmann::json;
@@ -130,17 +132,17 @@ class AnimationFinder {
 
   AnimatedValue read(const JsonNode& node) {
     const KeyShape shape = shapeAt(node);
-    node.expectObject("keyframes", {"keys", "interpolation"});
+    JsonObjectReader keyframes(node, "keyframes");
     AnimatedValue v;
     v.pointer = node.path();
     v.matrix = shape.matrix;
-    if (node.has("interpolation")) {
-      const std::string mode = node["interpolation"].choice({"linear", "step", "smooth"});
-      v.interpolation = mode == "step"     ? Interpolation::Step
-                        : mode == "smooth" ? Interpolation::Smooth
-                                           : Interpolation::Linear;
-    }
-    JsonNode keys = node["keys"];
+    std::string mode = "linear";
+    keyframes.readChoice("interpolation", mode, {"linear", "step", "smooth"});
+    v.interpolation = mode == "step"     ? Interpolation::Step
+                      : mode == "smooth" ? Interpolation::Smooth
+                                         : Interpolation::Linear;
+    JsonNode keys = keyframes.require("keys");
+    keyframes.reportUnread();
     keys.expectArray("a list of keys [frame, value]");
     if (keys.size() == 0) keys.fail("the list of keys is empty");
     if (keyCount_ + keys.size() > kMaxSceneKeys)

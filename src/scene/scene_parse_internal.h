@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/json_object_reader.h"
 #include "core/json_source.h"
 #include "scene/scene_desc.h"
 #include "shading/light_type.h"
@@ -44,6 +45,9 @@ std::string readReference(const JsonNode& node, const NameList& list);
 // A file name resolved against `directory`; fails (showing the resolved path) when
 // no such file exists.
 std::string readExistingFile(const JsonNode& node, const std::string& directory);
+
+// An optional number that must be positive ("<key> must be positive, got <v>").
+void readPositive(JsonObjectReader& item, const std::string& key, float& out);
 
 // One value written for the parameter `decl`: a literal of its type (within
 // its choices and range), or a connection to a shader node.

@@ -6,14 +6,13 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/limits.h"
 #include "scene/gltf_file.h"
+#include "scene/object_types.h"
 #include "scene/scene_file.h"
 #include "scene/scene_parse_internal.h"
 
@@ -45,6 +44,14 @@ std::string readExistingFile(const JsonNode& node, const std::string& directory)
   return path.string();
 }
 
+void readPositive(JsonObjectReader& item, const std::string& key, float& out) {
+  std::optional<JsonNode> node = item.find(key);
+  if (!node) return;
+  float v = node->number();
+  if (!(v > 0.f)) node->fail(fmt::format("{} must be positive, got {}", key, v));
+  out = v;
+}
+
 namespace {
 
 // Sizes beyond these are typos (or would exhaust memory), not requests.
@@ -56,76 +63,34 @@ constexpr int kMaxGatherRays = 65536;
 constexpr int kMaxFrames = 1000000;  // frames in one range
 constexpr int kMaxMotionSteps = 16;  // transform samples over the shutter
 
-const std::vector<std::string> kSections = {"options", "camera",    "environment",
-                                            "lights",  "shaders",   "materials",
-                                            "objects", "instances", "outputs"};
-
-const std::vector<std::pair<std::string, std::vector<std::string>>> kObjectTypeKeys = {
-    {"mesh", {"file"}},
-    {"gltf", {"file", "mesh"}},
-    {"sphere", {"radius"}},
-    {"quad", {"size"}},
-    {"box", {"box_size"}}};
-
-std::vector<std::string> typeNames(
-    const std::vector<std::pair<std::string, std::vector<std::string>>>& table) {
-  std::vector<std::string> out;
-  for (const auto& [type, keys] : table) out.push_back(type);
-  return out;
+// The end of an item with a type (a light, an object): an unknown key first (a typo, with
+// the other types' keys as did-you-mean candidates too), then a key of another type.
+void reportTypedItemKeys(const JsonObjectReader& item, const std::string& type,
+                         const std::string& what, const std::vector<std::string>& otherTypesKeys) {
+  const std::vector<std::string> unread = item.unreadKeys();
+  for (const std::string& key : unread)
+    if (std::find(otherTypesKeys.begin(), otherTypesKeys.end(), key) == otherTypesKeys.end())
+      item.failUnknownKey(key, otherTypesKeys);
+  if (!unread.empty())
+    item.node()[unread.front()].fail(fmt::format("\"{}\" does not apply to a {} {} (its keys: {})",
+                                                 unread.front(), type, what,
+                                                 fmt::join(item.knownKeys(), ", ")));
 }
 
-std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
-  for (const std::string& s : b)
-    if (std::find(a.begin(), a.end(), s) == a.end()) a.push_back(s);
-  return a;
-}
-
-// An item with typed keys: unknown keys first (typos), then keys of another type.
-std::string readTypedItem(
-    const JsonNode& item, const std::string& what, const std::vector<std::string>& commonKeys,
-    const std::vector<std::pair<std::string, std::vector<std::string>>>& table) {
-  std::vector<std::string> all = commonKeys;
-  for (const auto& [type, keys] : table) all = concat(all, keys);
-  item.expectObject(std::string(std::strchr("aeiou", what[0]) ? "an " : "a ") + what, all);
-  std::string type = item.require("type").choice(typeNames(table));
-  std::vector<std::string> allowed = commonKeys;
-  for (const auto& [t, keys] : table)
-    if (t == type) allowed = concat(allowed, keys);
-  for (const auto& member : item.json().items())
-    if (std::find(allowed.begin(), allowed.end(), member.key()) == allowed.end())
-      item[member.key()].fail(fmt::format("\"{}\" does not apply to a {} {} (its keys: {})",
-                                          member.key(), type, what, fmt::join(allowed, ", ")));
-  return type;
-}
-
-void readInt(const JsonNode& obj, const std::string& key, int lo, int hi, int& out) {
-  if (!obj.has(key)) return;
-  JsonNode node = obj[key];
-  int v = node.integer();
-  if (v < lo) node.fail(fmt::format("{} must be at least {}, got {}", key, lo, v));
-  if (v > hi) node.fail(fmt::format("{} = {} is too large (at most {})", key, v, hi));
-  out = v;
-}
-
-void readPositive(const JsonNode& obj, const std::string& key, float& out) {
-  if (!obj.has(key)) return;
-  float v = obj[key].number();
-  if (!(v > 0.f)) obj[key].fail(fmt::format("{} must be positive, got {}", key, v));
-  out = v;
-}
-
-void readNonNegative(const JsonNode& obj, const std::string& key, float& out) {
-  if (!obj.has(key)) return;
-  float v = obj[key].number();
-  if (v < 0.f) obj[key].fail(fmt::format("{} must not be negative, got {}", key, v));
+void readNonNegative(JsonObjectReader& obj, const std::string& key, float& out) {
+  std::optional<JsonNode> node = obj.find(key);
+  if (!node) return;
+  float v = node->number();
+  if (v < 0.f) node->fail(fmt::format("{} must not be negative, got {}", key, v));
   out = v;
 }
 
 // A vector used as a direction: any length but zero.
-void readDirection(const JsonNode& obj, const std::string& key, Vec3& out) {
-  if (!obj.has(key)) return;
-  Vec3 v = obj[key].vec3();
-  if (v.length() == 0.f) obj[key].fail(key + " is a zero-length vector");
+void readDirection(JsonObjectReader& obj, const std::string& key, Vec3& out) {
+  std::optional<JsonNode> node = obj.find(key);
+  if (!node) return;
+  Vec3 v = node->vec3();
+  if (v.length() == 0.f) node->fail(key + " is a zero-length vector");
   out = v;
 }
 
@@ -155,19 +120,37 @@ class SceneParser {
   }
 
   SceneDesc parse() {
-    JsonNode root(source_, root_, "");
-    root.expectObject("the scene", kSections);
-    collectNames(root);
+    JsonObjectReader root(JsonNode(source_, root_, ""), "the scene");
+    const JsonNode options = section(root, "options");
+    const JsonNode camera = section(root, "camera");
+    const JsonNode environment = section(root, "environment");
+    const std::vector<JsonNode> lights = items(root, "lights");
+    const std::vector<JsonNode> shaders = items(root, "shaders");
+    const std::vector<JsonNode> materials = items(root, "materials");
+    const std::vector<JsonNode> objects = items(root, "objects");
+    const std::vector<JsonNode> instances = items(root, "instances");
+    const JsonNode outputs = section(root, "outputs");
+    root.reportUnread();  // a misspelt section first: the sections read fine without it
+    NameList instanceNames{"instance"};
+    collectNames(lights, refs_.lights);
+    collectNames(shaders, refs_.shaders);
+    collectNames(materials, refs_.materials);
+    collectNames(objects, refs_.objects);
+    collectNames(instances, instanceNames);
     SceneDesc scene;
-    scene.options = options(section(root, "options"));
-    scene.camera = camera(section(root, "camera"));
-    scene.environment = environment(section(root, "environment"));
-    for (const JsonNode& n : items(root, "lights")) scene.lights.push_back(light(n));
-    for (const JsonNode& n : items(root, "shaders")) scene.shaders.push_back(shader(n));
-    for (const JsonNode& n : items(root, "materials")) scene.materials.push_back(material(n));
-    for (const JsonNode& n : items(root, "objects")) scene.objects.push_back(object(n));
-    for (const JsonNode& n : items(root, "instances")) scene.instances.push_back(instance(n));
-    scene.outputs = outputs(section(root, "outputs"), scene.lights);
+    scene.options = this->options(JsonObjectReader(options, "options"));
+    scene.camera = this->camera(JsonObjectReader(camera, "the camera"));
+    scene.environment = this->environment(JsonObjectReader(environment, "the environment"));
+    for (const JsonNode& n : lights) scene.lights.push_back(light(JsonObjectReader(n, "a light")));
+    for (const JsonNode& n : shaders)
+      scene.shaders.push_back(shader(JsonObjectReader(n, "a shader node")));
+    for (const JsonNode& n : materials)
+      scene.materials.push_back(material(JsonObjectReader(n, "a material")));
+    for (const JsonNode& n : objects)
+      scene.objects.push_back(object(JsonObjectReader(n, "an object")));
+    for (const JsonNode& n : instances)
+      scene.instances.push_back(instance(JsonObjectReader(n, "an instance")));
+    scene.outputs = this->outputs(JsonObjectReader(outputs, "outputs"), scene.lights);
     checkConnectionCycles(scene.shaders);
     checkLightShaders(scene, registry_);
     return scene;
@@ -175,192 +158,176 @@ class SceneParser {
 
  private:
   // An absent section reads as an empty object: every key takes its default.
-  JsonNode section(const JsonNode& root, const std::string& key) const {
-    return root.has(key) ? root[key] : JsonNode(source_, empty_, "/" + key);
+  JsonNode section(JsonObjectReader& root, const std::string& key) const {
+    std::optional<JsonNode> node = root.find(key);
+    return node ? *node : JsonNode(source_, empty_, "/" + key);
   }
 
-  // The items of a list section (checked to be an array of objects by collectNames).
-  std::vector<JsonNode> items(const JsonNode& root, const std::string& key) const {
-    std::vector<JsonNode> out;
-    if (!root.has(key)) return out;
-    JsonNode list = root[key];
-    for (size_t i = 0; i < list.size(); ++i) out.push_back(list[i]);
-    return out;
+  std::vector<JsonNode> items(JsonObjectReader& root, const std::string& key) const {
+    return root.items(key, "the " + key + " list");
   }
 
   // Names first, so references may point forward (a light's shader, a shader's lights).
-  void collectNames(const JsonNode& root) {
-    NameList instances{"instance"};
-    const std::pair<const char*, NameList*> lists[] = {{"lights", &refs_.lights},
-                                                       {"shaders", &refs_.shaders},
-                                                       {"materials", &refs_.materials},
-                                                       {"objects", &refs_.objects},
-                                                       {"instances", &instances}};
-    for (const auto& [key, list] : lists) {
-      if (!root.has(key)) continue;
-      JsonNode items = root[key];
-      items.expectArray(std::string("the ") + key + " list");
-      for (size_t i = 0; i < items.size(); ++i) {
-        JsonNode item = items[i];
-        if (!item.json().is_object())
-          item.fail(fmt::format("expected a {} (a JSON object), got {}", list->what,
-                                jsonExcerpt(item.json())));
-        JsonNode name = item.require("name");
-        if (list->contains(name.name()))
-          name.fail(fmt::format("duplicate {} name \"{}\"", list->what, name.name()));
-        list->add(name.name());
-      }
+  void collectNames(const std::vector<JsonNode>& items, NameList& list) const {
+    for (const JsonNode& item : items) {
+      if (!item.json().is_object())
+        item.fail(fmt::format("expected a {} (a JSON object), got {}", list.what,
+                              jsonExcerpt(item.json())));
+      JsonNode name = item.require("name");
+      if (list.contains(name.name()))
+        name.fail(fmt::format("duplicate {} name \"{}\"", list.what, name.name()));
+      list.add(name.name());
     }
   }
 
-  OptionsDesc options(const JsonNode& n) const {
-    n.expectObject("options", {"width", "height", "samples", "tile_size", "shadows",
-                               "max_reflection_depth", "max_refraction_depth", "final_gather",
-                               "color", "frames", "fps", "motion_blur"});
+  OptionsDesc options(JsonObjectReader n) const {
     OptionsDesc o;
     o.where = n.where();
-    readInt(n, "width", 1, kMaxResolution, o.width);
-    readInt(n, "height", 1, kMaxResolution, o.height);
+    n.read("width", o.width, 1, kMaxResolution);
+    n.read("height", o.height, 1, kMaxResolution);
     if (static_cast<uint64_t>(o.width) * uint64_t(o.height) > limitAmount(Limit::Pixels))
       n.fail(fmt::format("{} x {} is too many pixels (the limit is {}; {})", o.width, o.height,
                          limitAmount(Limit::Pixels), limitHint(Limit::Pixels)));
-    readInt(n, "samples", 1, kMaxSamples, o.samples);
-    readInt(n, "tile_size", 1, kMaxTileSize, o.tileSize);
+    n.read("samples", o.samples, 1, kMaxSamples);
+    n.read("tile_size", o.tileSize, 1, kMaxTileSize);
     n.read("shadows", o.shadows);
-    readInt(n, "max_reflection_depth", 0, kMaxTraceDepth, o.maxReflectionDepth);
-    readInt(n, "max_refraction_depth", 0, kMaxTraceDepth, o.maxRefractionDepth);
-    if (n.has("final_gather")) {
-      JsonNode fg = n["final_gather"];
-      fg.expectObject("options.final_gather", {"enabled", "rays", "max_distance"});
-      fg.read("enabled", o.finalGather.enabled);
-      readInt(fg, "rays", 1, kMaxGatherRays, o.finalGather.rays);
-      readNonNegative(fg, "max_distance", o.finalGather.maxDistance);
+    n.read("max_reflection_depth", o.maxReflectionDepth, 0, kMaxTraceDepth);
+    n.read("max_refraction_depth", o.maxRefractionDepth, 0, kMaxTraceDepth);
+    if (std::optional<JsonObjectReader> fg = n.object("final_gather", "options.final_gather")) {
+      fg->read("enabled", o.finalGather.enabled);
+      fg->read("rays", o.finalGather.rays, 1, kMaxGatherRays);
+      readNonNegative(*fg, "max_distance", o.finalGather.maxDistance);
+      fg->reportUnread();
     }
-    if (n.has("color")) {
-      JsonNode c = n["color"];
-      c.expectObject("options.color", {"config", "scene_color_space", "display", "view"});
-      if (c.has("config")) o.color.configPath = readExistingFile(c["config"], refs_.directory);
-      c.read("scene_color_space", o.color.sceneColorSpace);
-      c.read("display", o.color.display);
-      c.read("view", o.color.view);
+    if (std::optional<JsonObjectReader> c = n.object("color", "options.color")) {
+      if (std::optional<JsonNode> config = c->find("config"))
+        o.color.configPath = readExistingFile(*config, refs_.directory);
+      c->read("scene_color_space", o.color.sceneColorSpace);
+      c->read("display", o.color.display);
+      c->read("view", o.color.view);
+      c->reportUnread();
     }
-    if (n.has("frames")) o.frames = frames(n["frames"]);
-    if (n.has("fps")) {
-      o.fps = n["fps"].number();
+    if (std::optional<JsonObjectReader> f = n.object("frames", "options.frames"))
+      o.frames = frames(*f);
+    if (std::optional<JsonNode> fps = n.find("fps")) {
+      o.fps = fps->number();
       if (!(o.fps > 0.f && o.fps <= 1000.f))
-        n["fps"].fail(fmt::format("fps must be in (0, 1000], got {}", o.fps));
+        fps->fail(fmt::format("fps must be in (0, 1000], got {}", o.fps));
     }
-    if (n.has("motion_blur")) o.motionBlur = motionBlur(n["motion_blur"]);
+    if (std::optional<JsonObjectReader> m = n.object("motion_blur", "options.motion_blur"))
+      o.motionBlur = motionBlur(*m);
+    n.reportUnread();
     return o;
   }
 
   // {"start": A, "end": B, "step": S}: whole frames; only `start` gives a still's frame.
-  FrameRangeDesc frames(const JsonNode& n) const {
-    n.expectObject("options.frames", {"start", "end", "step"});
+  FrameRangeDesc frames(JsonObjectReader& n) const {
     FrameRangeDesc f;
     f.start = n.require("start").integer();
     f.end = f.start;
-    if (n.has("end") && n["end"].integer() < f.start)
-      n["end"].fail(fmt::format("end {} is before start {}", n["end"].integer(), f.start));
-    readInt(n, "end", f.start, f.start + kMaxFrames - 1, f.end);
-    f.endGiven = n.has("end");
-    readInt(n, "step", 1, kMaxFrames, f.step);
+    std::optional<JsonNode> end = n.find("end");
+    if (end && end->integer() < f.start)
+      end->fail(fmt::format("end {} is before start {}", end->integer(), f.start));
+    n.read("end", f.end, f.start, f.start + kMaxFrames - 1);
+    f.endGiven = end.has_value();
+    n.read("step", f.step, 1, kMaxFrames);
+    n.reportUnread();
     return f;
   }
 
-  MotionBlurDesc motionBlur(const JsonNode& n) const {
-    n.expectObject("options.motion_blur", {"enabled", "shutter_open", "shutter_close", "steps"});
+  MotionBlurDesc motionBlur(JsonObjectReader& n) const {
     MotionBlurDesc m;
     n.read("enabled", m.enabled);
-    n.read("shutter_open", m.shutterOpen);
-    n.read("shutter_close", m.shutterClose);
-    for (const char* key : {"shutter_open", "shutter_close"})
-      if (n.has(key) && std::fabs(n[key].number()) > 1.f)
-        n[key].fail(fmt::format("{} is {} frames from the frame: at most 1", key, n[key].number()));
+    for (auto [key, out] :
+         {std::pair{"shutter_open", &m.shutterOpen}, std::pair{"shutter_close", &m.shutterClose}}) {
+      std::optional<JsonNode> node = n.find(key);
+      if (!node) continue;
+      *out = node->number();
+      if (std::fabs(*out) > 1.f)
+        node->fail(fmt::format("{} is {} frames from the frame: at most 1", key, *out));
+    }
+    n.read("steps", m.steps, 2, kMaxMotionSteps);
+    n.reportUnread();
     if (m.shutterClose < m.shutterOpen)
       n.fail(
           fmt::format("shutter_close {} is before shutter_open {}", m.shutterClose, m.shutterOpen));
-    readInt(n, "steps", 2, kMaxMotionSteps, m.steps);
     return m;
   }
 
-  CameraDesc camera(const JsonNode& n) const {
-    n.expectObject("the camera",
-                   {"projection", "eye", "target", "up", "fov", "ortho_height", "matrix"});
+  CameraDesc camera(JsonObjectReader n) const {
     CameraDesc c;
     c.where = n.where();
-    if (n.has("projection")) c.projection = n["projection"].choice({"perspective", "orthographic"});
-    if (n.has("fov")) {
-      c.fovDegrees = n["fov"].number();
+    n.readChoice("projection", c.projection, {"perspective", "orthographic"});
+    if (std::optional<JsonNode> fov = n.find("fov")) {
+      c.fovDegrees = fov->number();
       if (!(c.fovDegrees > 0.f && c.fovDegrees < 180.f))
-        n["fov"].fail(fmt::format("fov must be between 0 and 180 degrees, got {}", c.fovDegrees));
+        fov->fail(fmt::format("fov must be between 0 and 180 degrees, got {}", c.fovDegrees));
     }
     readPositive(n, "ortho_height", c.orthoHeight);
-    if (n.has("matrix")) {
+    if (std::optional<JsonNode> matrix = n.find("matrix")) {
       for (const char* key : {"eye", "target", "up"})
         if (n.has(key))
-          n[key].fail("give either \"matrix\" or \"eye\"/\"target\"/\"up\", not both");
-      c.cameraToWorld = readAffineMatrix(n["matrix"]);
+          n.node()[key].fail("give either \"matrix\" or \"eye\"/\"target\"/\"up\", not both");
+      c.cameraToWorld = readAffineMatrix(*matrix);
+      n.reportUnread();
       return c;
     }
     n.read("eye", c.eye);
     n.read("target", c.target);
     readDirection(n, "up", c.up);
-    JsonNode at = n.has("target") ? n["target"] : n;
+    n.reportUnread();  // before the checks between values: a misspelt "target" is the cause
+    JsonNode at = n.node().has("target") ? n.node()["target"] : n.node();
     if (c.eye == c.target) at.fail("eye and target are the same point");
     if (cross(normalize(c.target - c.eye), normalize(c.up)).length() < 1e-6f)
-      (n.has("up") ? n["up"] : n).fail("up is parallel to the view direction (eye -> target)");
+      (n.node().has("up") ? n.node()["up"] : n.node())
+          .fail("up is parallel to the view direction (eye -> target)");
     return c;
   }
 
-  EnvironmentDesc environment(const JsonNode& n) const {
+  EnvironmentDesc environment(JsonObjectReader n) const {
     // Every key is accepted for every type, so `--set environment.type=...` just works.
-    n.expectObject("the environment",
-                   {"type", "color", "file", "colorspace", "intensity", "rotation"});
     EnvironmentDesc e;
     e.where = n.where();
-    if (n.has("type")) e.type = n["type"].choice(environmentTypes());
+    n.readChoice("type", e.type, environmentTypes());
     n.read("color", e.color);
-    if (n.has("file")) e.file = readExistingFile(n["file"], refs_.directory);
+    if (std::optional<JsonNode> file = n.find("file"))
+      e.file = readExistingFile(*file, refs_.directory);
     n.read("colorspace", e.colorSpace);
     n.read("intensity", e.intensity);
     n.read("rotation", e.rotationDegrees);
+    n.reportUnread();
     if (e.type == "latlong" && e.file.empty())
       n.fail("a latlong environment needs \"file\" (a lat-long image)");
     return e;
   }
 
   // A light: its keys are the rows of its type's table (shading/light_type.h).
-  LightDesc light(const JsonNode& n) const {
+  LightDesc light(JsonObjectReader n) const {
     LightDesc l;
     l.where = n.where();
-    std::vector<std::pair<std::string, std::vector<std::string>>> keysByType;
-    for (const LightType* t : lights_.types()) {
-      std::vector<std::string> keys;
-      for (const ParamDecl& d : t->params) keys.push_back(d.name);
-      keysByType.emplace_back(t->name, std::move(keys));
-    }
-    std::vector<std::string> commonKeys{"name", "type"};
-    for (const ParamDecl& d : lightCommonParams()) commonKeys.push_back(d.name);
-    l.type = readTypedItem(n, "light", commonKeys, keysByType);
-    l.name = n["name"].name();
+    l.name = n.require("name").name();
+    l.type = n.require("type").choice(lights_.names());
     const LightType& type = *lights_.find(l.type);
-    for (const auto& member : n.json().items()) {
-      if (member.key() == "name" || member.key() == "type") continue;
-      l.params[member.key()] =
-          readParamBinding(n[member.key()], *type.findParam(member.key()), refs_);
-    }
+    for (const std::vector<ParamDecl>* rows : {&lightCommonParams(), &type.params})
+      for (const ParamDecl& d : *rows)
+        if (std::optional<JsonNode> value = n.find(d.name))
+          l.params[d.name] = readParamBinding(*value, d, refs_);
+    std::vector<std::string> otherTypesKeys;
+    for (const LightType* t : lights_.types())
+      for (const ParamDecl& d : t->params) otherTypesKeys.push_back(d.name);
+    reportTypedItemKeys(n, l.type, "light", otherTypesKeys);
     // The rules between values (penumbra within the cone, linear falloff, ...).
     LightInputs checked(l.name, l.where, type, l.params);
     return l;
   }
 
-  ShaderDesc shader(const JsonNode& n) const {
-    n.expectObject("a shader node", {"name", "type", "params"});
+  ShaderDesc shader(JsonObjectReader n) const {
     ShaderDesc s;
     s.where = n.where();
-    s.name = n["name"].name();
+    s.name = n.require("name").name();
     JsonNode type = n.require("type");
+    std::optional<JsonNode> params = n.find("params");
+    n.reportUnread();
     s.type = type.name();
     const ShaderType* t = registry_.find(s.type);
     if (!t) {
@@ -369,158 +336,146 @@ class SceneParser {
           "unknown shader type \"{}\"{}", s.type,
           known.empty() ? " (no shader types are registered)" : didYouMean(s.type, known)));
     }
-    if (n.has("params")) s.params = readShaderParams(n["params"], *t, refs_);
+    if (params) s.params = readShaderParams(*params, *t, refs_);
     return s;
   }
 
-  MaterialDesc material(const JsonNode& n) const {
-    n.expectObject("a material", {"name", "surface", "environment"});
+  MaterialDesc material(JsonObjectReader n) const {
     MaterialDesc m;
     m.where = n.where();
-    m.name = n["name"].name();
+    m.name = n.require("name").name();
     m.surface = readReference(n.require("surface"), refs_.shaders);
-    if (n.has("environment")) m.environment = readReference(n["environment"], refs_.shaders);
+    if (std::optional<JsonNode> environment = n.find("environment"))
+      m.environment = readReference(*environment, refs_.shaders);
+    n.reportUnread();
     return m;
   }
 
-  ObjectDesc object(const JsonNode& n) const {
+  // An object: its keys and how they read are its type's row (scene/object_types.h).
+  ObjectDesc object(JsonObjectReader n) const {
     ObjectDesc o;
     o.where = n.where();
-    o.type = readTypedItem(n, "object", {"name", "type"}, kObjectTypeKeys);
-    o.name = n["name"].name();
-    if (o.type == "mesh") {
-      JsonNode file = n.require("file");
-      o.file = readExistingFile(file, refs_.directory);
-      std::string ext = fs::path(o.file).extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(),
-                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-      if (ext != ".obj") file.fail("a mesh file must be a Wavefront OBJ (.obj): " + o.file);
-    }
-    if (o.type == "gltf") {
-      JsonNode file = n.require("file");
-      o.file = readExistingFile(file, refs_.directory);
-      if (!isGltfPath(o.file)) file.fail("a gltf file must be glTF 2.0 (.gltf or .glb): " + o.file);
-      if (n.has("mesh")) o.gltfMesh = n["mesh"].string();
-    }
-    readPositive(n, "radius", o.radius);
-    if (n.has("size")) {
-      o.size = n["size"].vec2();
-      if (!(o.size.x > 0.f && o.size.y > 0.f)) n["size"].fail("size must be positive in X and Z");
-    }
-    if (n.has("box_size")) {
-      o.boxSize = n["box_size"].vec3();
-      if (!(o.boxSize.x > 0.f && o.boxSize.y > 0.f && o.boxSize.z > 0.f))
-        n["box_size"].fail("box_size must be positive in X, Y and Z");
-    }
+    o.name = n.require("name").name();
+    o.type = n.require("type").choice(objectTypeNames());
+    const ObjectType& type = *findObjectType(o.type);
+    type.read(n, refs_.directory, o);
+    std::vector<std::string> otherTypesKeys;
+    for (const ObjectType& t : objectTypes())
+      otherTypesKeys.insert(otherTypesKeys.end(), t.keys.begin(), t.keys.end());
+    reportTypedItemKeys(n, o.type, "object", otherTypesKeys);
     return o;
   }
 
-  InstanceDesc instance(const JsonNode& n) const {
-    n.expectObject("an instance",
-                   {"name", "object", "asset", "transform", "material", "label", "lights"});
+  InstanceDesc instance(JsonObjectReader n) const {
     InstanceDesc i;
     i.where = n.where();
-    i.name = n["name"].name();
+    i.name = n.require("name").name();
     i.object = readReference(n.require("object"), refs_.objects);
-    if (n.has("asset")) i.asset = n["asset"].name();
-    if (n.has("transform")) i.transform = transform(n["transform"]);
-    if (n.has("material")) i.material = readReference(n["material"], refs_.materials);
+    if (std::optional<JsonNode> asset = n.find("asset")) i.asset = asset->name();
+    if (std::optional<JsonObjectReader> t = n.object("transform", "a transform"))
+      i.transform = transform(*t);
+    if (std::optional<JsonNode> material = n.find("material"))
+      i.material = readReference(*material, refs_.materials);
     n.read("label", i.label);
-    if (n.has("lights")) {
-      JsonNode lights = n["lights"];
-      lights.expectArray("a list of light names");
+    if (std::optional<JsonNode> lights = n.find("lights")) {
+      lights->expectArray("a list of light names");
       i.lights.emplace();
-      for (size_t k = 0; k < lights.size(); ++k)
-        i.lights->push_back(readReference(lights[k], refs_.lights));
+      for (size_t k = 0; k < lights->size(); ++k)
+        i.lights->push_back(readReference((*lights)[k], refs_.lights));
     }
+    n.reportUnread();
     return i;
   }
 
   // Scale, then rotate, then translate (row vectors: M = S * R * T), or a full matrix.
-  Mat4 transform(const JsonNode& n) const {
-    n.expectObject("a transform", {"translate", "rotate", "scale", "matrix"});
-    if (n.has("matrix")) {
+  Mat4 transform(JsonObjectReader& n) const {
+    if (std::optional<JsonNode> matrix = n.find("matrix")) {
       for (const char* key : {"translate", "rotate", "scale"})
-        if (n.has(key)) n[key].fail("give either \"matrix\" or translate/rotate/scale, not both");
-      return readAffineMatrix(n["matrix"]);
+        if (n.has(key))
+          n.node()[key].fail("give either \"matrix\" or translate/rotate/scale, not both");
+      n.reportUnread();
+      return readAffineMatrix(*matrix);
     }
     Mat4 scale, rotate, translate;
-    if (n.has("scale")) {
-      JsonNode s = n["scale"];
-      if (!s.json().is_number() && !(s.json().is_array() && s.size() == 3))
-        s.fail("expected a scale: a number or 3 numbers [x, y, z], got " + jsonExcerpt(s.json()));
-      Vec3 v = s.json().is_number() ? Vec3(s.number()) : s.vec3();
+    if (std::optional<JsonNode> s = n.find("scale")) {
+      if (!s->json().is_number() && !(s->json().is_array() && s->size() == 3))
+        s->fail("expected a scale: a number or 3 numbers [x, y, z], got " + jsonExcerpt(s->json()));
+      Vec3 v = s->json().is_number() ? Vec3(s->number()) : s->vec3();
       if (v.x == 0.f || v.y == 0.f || v.z == 0.f)
-        s.fail("a zero scale makes the transform singular");
+        s->fail("a zero scale makes the transform singular");
       scale.setScale(v);
     }
-    if (n.has("rotate")) {
-      JsonNode r = n["rotate"];
-      if (r.json().is_object()) {
-        r.expectObject("an axis-angle rotation", {"axis", "angle"});
-        JsonNode axis = r.require("axis");
+    if (std::optional<JsonNode> r = n.find("rotate")) {
+      if (r->json().is_object()) {
+        JsonObjectReader axisAngle(*r, "an axis-angle rotation");
+        JsonNode axis = axisAngle.require("axis");
+        JsonNode angle = axisAngle.require("angle");
+        axisAngle.reportUnread();
         Vec3 v = axis.vec3();
         if (v.length() == 0.f) axis.fail("axis is a zero-length vector");
-        rotate.setAxisAngle(normalize(v), radians(r.require("angle").number()));
+        rotate.setAxisAngle(normalize(v), radians(angle.number()));
       } else {
-        if (!r.json().is_array())
-          r.fail(
+        if (!r->json().is_array())
+          r->fail(
               "expected a rotation: [x, y, z] degrees or {\"axis\": [x, y, z], \"angle\": "
               "degrees}, got " +
-              jsonExcerpt(r.json()));
-        Vec3 degrees = r.vec3();
+              jsonExcerpt(r->json()));
+        Vec3 degrees = r->vec3();
         rotate.setEulerAngles(Vec3(radians(degrees.x), radians(degrees.y), radians(degrees.z)));
       }
     }
-    if (n.has("translate")) translate.setTranslation(n["translate"].vec3());
+    if (std::optional<JsonNode> t = n.find("translate")) translate.setTranslation(t->vec3());
+    n.reportUnread();
     return scale * rotate * translate;
   }
 
-  OutputDesc outputs(const JsonNode& n, const std::vector<LightDesc>& lights) const {
-    n.expectObject("outputs", {"exr", "preview", "passes", "pixel_types", "compression",
-                               "multipart", "light_groups", "crypto_depth"});
+  OutputDesc outputs(JsonObjectReader n, const std::vector<LightDesc>& lights) const {
     OutputDesc o;
     o.where = n.where();
-    if (n.has("exr")) o.exr = n["exr"].name();
+    if (std::optional<JsonNode> exr = n.find("exr")) o.exr = exr->name();
     n.read("preview", o.preview);
-    if (n.has("passes")) {
-      o.passes = n["passes"].names();
-      if (o.passes.empty()) n["passes"].fail("the list of passes is empty");
+    std::optional<JsonNode> passes = n.find("passes");
+    if (passes) {
+      o.passes = passes->names();
+      if (o.passes.empty()) passes->fail("the list of passes is empty");
       for (size_t i = 1; i < o.passes.size(); ++i)
         if (std::find(o.passes.begin(), o.passes.begin() + static_cast<long>(i), o.passes[i]) !=
             o.passes.begin() + static_cast<long>(i))
-          n["passes"][i].fail("pass \"" + o.passes[i] + "\" is listed twice");
+          (*passes)[i].fail("pass \"" + o.passes[i] + "\" is listed twice");
     }
-    if (n.has("pixel_types")) {
-      JsonNode types = n["pixel_types"];
-      if (!types.json().is_object())
-        types.fail("expected an object of pass: \"half\" | \"float\", got " +
-                   jsonExcerpt(types.json()));
-      for (const auto& item : types.json().items())
-        o.pixelTypes[item.key()] = types[item.key()].choice({"half", "float"}) == "half"
+    if (std::optional<JsonNode> types = n.find("pixel_types")) {
+      if (!types->json().is_object())
+        types->fail("expected an object of pass: \"half\" | \"float\", got " +
+                    jsonExcerpt(types->json()));
+      for (const auto& item : types->json().items())
+        o.pixelTypes[item.key()] = (*types)[item.key()].choice({"half", "float"}) == "half"
                                        ? PixelType::Half
                                        : PixelType::Float;
     }
-    if (n.has("compression")) o.compression = n["compression"].name();
+    if (std::optional<JsonNode> compression = n.find("compression"))
+      o.compression = compression->name();
     n.read("multipart", o.multipart);
-    n.read("crypto_depth", o.cryptoDepth);
-    if (o.cryptoDepth < 1 || o.cryptoDepth > 32)
-      n["crypto_depth"].fail(fmt::format(
-          "crypto_depth {} is not between 1 and 32 (ranks per Cryptomatte pass)", o.cryptoDepth));
-    if (n.has("light_groups")) {
+    if (std::optional<JsonNode> depth = n.find("crypto_depth")) {
+      o.cryptoDepth = depth->integer();
+      if (o.cryptoDepth < 1 || o.cryptoDepth > 32)
+        depth->fail(fmt::format(
+            "crypto_depth {} is not between 1 and 32 (ranks per Cryptomatte pass)", o.cryptoDepth));
+    }
+    if (std::optional<JsonNode> groups = n.find("light_groups")) {
       // Lights without a group form the group "default" (docs/passes.md).
       std::vector<std::string> used;
       for (const LightDesc& l : lights) {
         const std::string group = l.group().empty() ? "default" : l.group();
         if (std::find(used.begin(), used.end(), group) == used.end()) used.push_back(group);
       }
-      o.lightGroups = n["light_groups"].names();
+      o.lightGroups = groups->names();
       for (size_t i = 0; i < o.lightGroups.size(); ++i)
         if (std::find(used.begin(), used.end(), o.lightGroups[i]) == used.end())
-          n["light_groups"][i].fail(fmt::format(
+          (*groups)[i].fail(fmt::format(
               "no light is in group \"{}\"{}", o.lightGroups[i],
               used.empty() ? " (the scene has no lights)" : didYouMean(o.lightGroups[i], used)));
     }
+    n.reportUnread();
     // The group of light-group passes is empty without groups: say so here, located,
     // rather than as an unknown pass whose list of valid names holds it.
     const bool grouped = !o.lightGroups.empty() ||
@@ -528,7 +483,7 @@ class SceneParser {
                                      [](const LightDesc& l) { return !l.group().empty(); });
     for (size_t i = 0; i < o.passes.size() && !grouped; ++i)
       if (o.passes[i] == "light_groups")
-        n["passes"][i].fail(
+        (*passes)[i].fail(
             "the pass group \"light_groups\" is empty: the scene has no light groups (give "
             "lights a \"group\", or leave \"light_groups\" out of the passes)");
     return o;

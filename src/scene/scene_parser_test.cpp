@@ -464,12 +464,48 @@ TEST_F(SceneParserTest, BadOverridesNameTheOverride) {
            {"options.samples=-2", "samples must be at least 1, got -2"},
            {"options.samples", "expected KEY=VALUE"},
            {"options..samples=2", "empty segment"},
-           {"shaders.phong1.params.exponnet=2", "unknown parameter \"exponnet\""},
+           {"shaders.phong1.params.exponnet=2", "unknown key \"exponnet\" in the parameters of"},
        }) {
     InputError e = parseError(scene, {c.assignment});
     EXPECT_EQ(e.where().file, "--set " + c.assignment);
     EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos)
         << c.assignment << " gave: " << e.what();
+  }
+}
+
+// One sentence for every unknown key, each section with its did-you-mean.
+TEST_F(SceneParserTest, UnknownKeysAreOneSentenceWithDidYouMean) {
+  struct Case {
+    std::string scene, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {R"({"camera": {"fvo": 30}})",
+            "at /camera/fvo: unknown key \"fvo\" in the camera (did you mean \"fov\"?)"},
+           {R"({"objects": [{"name": "q", "type": "quad", "szie": [1, 1]}]})",
+            "at /objects/0/szie: unknown key \"szie\" in an object (did you mean \"size\"?)"},
+           // A key of another object type is a candidate too, then "does not apply".
+           {R"({"objects": [{"name": "q", "type": "quad", "radus": 1}]})",
+            "at /objects/0/radus: unknown key \"radus\" in an object (did you mean \"radius\"?)"},
+           {R"({"lights": [{"name": "k", "type": "point", "intensty": 2}]})",
+            "at /lights/0/intensty: unknown key \"intensty\" in a light (did you mean "
+            "\"intensity\"?)"},
+           {R"({"shaders": [{"name": "p", "type": "mib_illum_phong", "params": {"difuse": 1}}]})",
+            "at /shaders/0/params/difuse: unknown key \"difuse\" in the parameters of "
+            "mib_illum_phong (did you mean \"diffuse\"?)"},
+           {R"({"instances": [{"name": "i", "object": "o", "transfrom": {}}],
+                "objects": [{"name": "o", "type": "sphere"}]})",
+            "at /instances/0/transfrom: unknown key \"transfrom\" in an instance (did you mean "
+            "\"transform\"?)"},
+           {R"({"outputs": {"zzzz": 1}})",
+            "at /outputs/zzzz: unknown key \"zzzz\" in outputs (valid keys: exr, preview, "
+            "passes, pixel_types, compression, multipart, crypto_depth, light_groups)"},
+           // A required key misspelt: the typo is named, not the missing key.
+           {R"({"materials": [{"name": "m", "surfce": "p"}]})",
+            "at /materials/0/surfce: unknown key \"surfce\" in a material (did you mean "
+            "\"surface\"?)"},
+       }) {
+    const std::string message = parseError(c.scene).what();
+    EXPECT_NE(message.find(c.message), std::string::npos) << c.scene << " gave: " << message;
   }
 }
 

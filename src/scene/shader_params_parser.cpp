@@ -19,8 +19,9 @@ ParamBinding readParamBinding(const JsonNode& node, const ParamDecl& decl, const
           fmt::format("parameter \"{}\" ({}) cannot be connected to a shader node{}", decl.name,
                       toString(decl.type),
                       decl.type == ParamType::Shader ? "; give the node name as a string" : ""));
-    node.expectObject("a connection", {"connect"});
-    b.connection = readReference(node.require("connect"), refs.shaders);
+    JsonObjectReader connection(node, "a connection");
+    b.connection = readReference(connection.require("connect"), refs.shaders);
+    connection.reportUnread();
     return b;
   }
   switch (decl.type) {
@@ -111,20 +112,12 @@ class CycleFinder {
 
 std::map<std::string, ParamBinding> readShaderParams(const JsonNode& params, const ShaderType& type,
                                                      const SceneRefs& refs) {
-  if (!params.json().is_object())
-    params.fail("expected the parameters (a JSON object of name: value), got " +
-                jsonExcerpt(params.json()));
-  std::vector<std::string> valid;
-  for (const ParamDecl& d : type.params) valid.push_back(d.name);
+  JsonObjectReader reader(params, "the parameters of " + type.name);
   std::map<std::string, ParamBinding> out;
-  for (const auto& item : params.json().items()) {
-    JsonNode node = params[item.key()];
-    const ParamDecl* decl = type.findParam(item.key());
-    if (!decl)
-      node.fail(fmt::format("unknown parameter \"{}\" for {}{}; its parameters are: {}", item.key(),
-                            type.name, didYouMean(item.key(), valid), fmt::join(valid, ", ")));
-    out[item.key()] = readParamBinding(node, *decl, refs);
-  }
+  for (const ParamDecl& decl : type.params)
+    if (std::optional<JsonNode> node = reader.find(decl.name))
+      out[decl.name] = readParamBinding(*node, decl, refs);
+  reader.reportUnread();
   return out;
 }
 
