@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/json_object_reader.h"
 #include "core/json_source.h"
 
 namespace pf {
@@ -72,11 +73,12 @@ class ConfigParser {
       error(j, fmt::format("expected an object, got {}", j.json().type_name()));
   }
 
-  // "$comment" and other keys starting with '$' are comments.
-  void checkKeys(const JsonNode& j, const std::vector<std::string>& allowed) const {
-    if (std::optional<std::string> key = j.unknownKey(allowed, /*dollarComments=*/true))
-      error(j[*key],
-            fmt::format("unknown key '{}' (expected one of: {})", *key, fmt::join(allowed, ", ")));
+  // A config object's reader: "$comment" and other keys starting with '$' are comments.
+  JsonObjectReader reader(const JsonNode& j, const std::string& what) const {
+    expectObject(j);
+    JsonObjectReader r(j, what);
+    r.allowCommentKeys();
+    return r;
   }
 
   double nonNegative(const JsonNode& j, bool nullIsUnlimited) const {
@@ -108,7 +110,8 @@ class ConfigParser {
   }
 
   // The tolerance keys shared by class, layer and recombination entries.
-  void parseTolerances(const JsonNode& j, ToleranceOverride& fail, ToleranceOverride& warn) const {
+  void parseTolerances(JsonObjectReader& j, ToleranceOverride& fail,
+                       ToleranceOverride& warn) const {
     struct Key {
       const char* name;
       ToleranceOverride* target;
@@ -126,61 +129,62 @@ class ConfigParser {
         {"hardWarn", &warn, &ToleranceOverride::hard, true},
     };
     for (const Key& k : keys) {
-      if (!j.has(k.name)) continue;
-      const JsonNode value = j[k.name];
-      double v = nonNegative(value, k.nullIsUnlimited);
+      const std::optional<JsonNode> value = j.find(k.name);
+      if (!value) continue;
+      double v = nonNegative(*value, k.nullIsUnlimited);
       if (std::string(k.name).find("Percent") != std::string::npos && v > 100)
-        error(value, fmt::format("a percentage must be at most 100, got {}", v));
+        error(*value, fmt::format("a percentage must be at most 100, got {}", v));
       (k.target->*k.field) = v;
     }
   }
 
-  LayerOverride parseEntry(const JsonNode& j) const {
-    expectObject(j);
-    checkKeys(j, {"mode", "fail", "failRelative", "failPercent", "hardFail", "warn", "warnRelative",
-                  "warnPercent", "hardWarn", "skip"});
+  LayerOverride parseEntry(const JsonNode& j, const std::string& what) const {
+    JsonObjectReader r = reader(j, what);
     LayerOverride o;
-    if (j.has("mode")) {
-      const JsonNode mode = j["mode"];
-      if (!mode.json().is_string())
-        error(mode, fmt::format("expected a string, got {}", mode.json().type_name()));
-      const std::string m = mode.json().get<std::string>();
+    if (const std::optional<JsonNode> mode = r.find("mode")) {
+      if (!mode->json().is_string())
+        error(*mode, fmt::format("expected a string, got {}", mode->json().type_name()));
+      const std::string m = mode->json().get<std::string>();
       const std::optional<CompareMode> named = valueNamed(kModeNames, m);
       if (!named)
-        error(mode, fmt::format("unknown mode '{}' (expected one of {})", m,
-                                fmt::join(allNames(kModeNames), ", ")));
+        error(*mode, fmt::format("unknown mode '{}' (expected one of {})", m,
+                                 fmt::join(allNames(kModeNames), ", ")));
       o.mode = *named;
     }
-    parseTolerances(j, o.fail, o.warn);
-    if (j.has("skip")) o.skip = boolean(j["skip"]);
+    parseTolerances(r, o.fail, o.warn);
+    if (const std::optional<JsonNode> skip = r.find("skip")) o.skip = boolean(*skip);
+    r.reportUnread();
     return o;
   }
 
-  void apply(const JsonNode& root, DiffThresholds& t) const {
-    expectObject(root);
-    checkKeys(root, {"classes", "layers", "layout", "metadata", "recombination"});
+  void apply(const JsonNode& node, DiffThresholds& t) const {
+    JsonObjectReader root = reader(node, "the thresholds");
+    const std::optional<JsonNode> classes = root.find("classes");
+    const std::optional<JsonNode> layers = root.find("layers");
+    const std::optional<JsonNode> layout = root.find("layout");
+    const std::optional<JsonNode> metadata = root.find("metadata");
+    const std::optional<JsonNode> recombination = root.find("recombination");
+    root.reportUnread();
 
-    if (root.has("classes")) {
-      const JsonNode classes = root["classes"];
-      expectObject(classes);
-      for (const std::string& name : classes.keys()) {  // in the file's order
+    if (classes) {
+      expectObject(*classes);
+      for (const std::string& name : classes->keys()) {  // in the file's order
         if (!name.empty() && name[0] == '$') continue;
         PassClass c;
         try {
           c = passClassFromString(name);
         } catch (const InputError& e) {
-          error(classes[name], e.what());
+          error((*classes)[name], e.what());
         }
-        applyOverride(t.classes[c], parseEntry(classes[name]));
+        applyOverride(t.classes[c], parseEntry((*classes)[name], "classes." + name));
       }
     }
 
-    if (root.has("layers")) {
-      const JsonNode layers = root["layers"];
-      expectObject(layers);
-      for (const std::string& name : layers.keys()) {  // in the file's order: the last glob wins
+    if (layers) {
+      expectObject(*layers);
+      for (const std::string& name : layers->keys()) {  // in the file's order: the last glob wins
         if (!name.empty() && name[0] == '$') continue;
-        LayerOverride o = parseEntry(layers[name]);
+        LayerOverride o = parseEntry((*layers)[name], "layers." + name);
         auto existing = std::find_if(t.layers.begin(), t.layers.end(),
                                      [&](const auto& e) { return e.first == name; });
         if (existing == t.layers.end()) {
@@ -200,29 +204,29 @@ class ConfigParser {
       }
     }
 
-    if (root.has("layout")) {
-      const JsonNode layout = root["layout"];
-      expectObject(layout);
-      checkKeys(layout, {"allowAddedLayers"});
-      if (layout.has("allowAddedLayers")) t.allowAddedLayers = boolean(layout["allowAddedLayers"]);
+    if (layout) {
+      JsonObjectReader r = reader(*layout, "layout");
+      if (const std::optional<JsonNode> allow = r.find("allowAddedLayers"))
+        t.allowAddedLayers = boolean(*allow);
+      r.reportUnread();
     }
 
-    if (root.has("metadata")) {
-      const JsonNode metadata = root["metadata"];
-      expectObject(metadata);
-      checkKeys(metadata, {"ignore", "failOn"});
-      if (metadata.has("ignore")) t.metadata.ignore = stringList(metadata["ignore"]);
-      if (metadata.has("failOn")) t.metadata.failOn = stringList(metadata["failOn"]);
+    if (metadata) {
+      JsonObjectReader r = reader(*metadata, "metadata");
+      if (const std::optional<JsonNode> ignore = r.find("ignore"))
+        t.metadata.ignore = stringList(*ignore);
+      if (const std::optional<JsonNode> failOn = r.find("failOn"))
+        t.metadata.failOn = stringList(*failOn);
+      r.reportUnread();
     }
 
-    if (root.has("recombination")) {
-      const JsonNode recombination = root["recombination"];
-      expectObject(recombination);
-      checkKeys(recombination, {"enabled", "fail", "failRelative", "failPercent", "hardFail",
-                                "warn", "warnRelative", "warnPercent", "hardWarn"});
-      if (recombination.has("enabled")) t.recombination.enabled = boolean(recombination["enabled"]);
+    if (recombination) {
+      JsonObjectReader r = reader(*recombination, "recombination");
+      if (const std::optional<JsonNode> enabled = r.find("enabled"))
+        t.recombination.enabled = boolean(*enabled);
       ToleranceOverride fail, warn;
-      parseTolerances(recombination, fail, warn);
+      parseTolerances(r, fail, warn);
+      r.reportUnread();
       applyTolerance(t.recombination.fail, fail);
       applyTolerance(t.recombination.warn, warn);
     }

@@ -98,9 +98,18 @@ TEST(DiffThresholds, ErrorsNameTheFileAndJsonPath) {
     return errorOf([&] { applyDiffConfig(text, "cfg.json", defaultDiffThresholds()); });
   };
   EXPECT_EQ(apply(R"({"classes": {"lighting": {"fial": 1}}})"),
-            "cfg.json:1:27: at /classes/lighting/fial: unknown key 'fial' (expected one of: mode, "
-            "fail, failRelative, failPercent, hardFail, warn, warnRelative, warnPercent, "
-            "hardWarn, skip)");
+            "cfg.json:1:27: at /classes/lighting/fial: unknown key \"fial\" in classes.lighting "
+            "(did you mean \"fail\"?)");
+  EXPECT_EQ(apply(R"({"layout": {"allowAddedLayer": true}})"),
+            "cfg.json:1:13: at /layout/allowAddedLayer: unknown key \"allowAddedLayer\" in layout "
+            "(did you mean \"allowAddedLayers\"?)");
+  EXPECT_EQ(apply(R"({"recombinaton": {}})"),
+            "cfg.json:1:2: at /recombinaton: unknown key \"recombinaton\" in the thresholds (did "
+            "you mean \"recombination\"?)");
+  // Without a close key, the sentence lists the keys.
+  EXPECT_EQ(apply(R"({"metadata": {"zzz": 1}})"),
+            "cfg.json:1:15: at /metadata/zzz: unknown key \"zzz\" in metadata (valid keys: "
+            "ignore, failOn)");
   EXPECT_EQ(apply(R"({"layers": {"depth": {"fail": -1}}})"),
             "cfg.json:1:23: at /layers/depth/fail: expected a number >= 0, got -1");
   EXPECT_EQ(apply(R"({"layers": {"N": {"mode": "angle"}}})"),
