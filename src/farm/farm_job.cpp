@@ -6,12 +6,13 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
+#include "core/json_object_reader.h"
+#include "core/json_source.h"
 
 namespace pf {
 
@@ -126,47 +127,88 @@ void FarmJob::save() const {
   out.commit();
 }
 
+namespace {
+
+std::vector<std::string> strings(const JsonNode& node) {
+  node.expectArray("a list of strings");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < node.size(); ++i) out.push_back(node[i].string());
+  return out;
+}
+
+std::vector<int> integers(const JsonNode& node) {
+  node.expectArray("a list of integers");
+  std::vector<int> out;
+  for (size_t i = 0; i < node.size(); ++i) out.push_back(node[i].integer());
+  return out;
+}
+
+// {"1001": "..."}: strings by frame number.
+std::map<int, std::string> stringsByFrame(const JsonNode& node) {
+  if (!node.json().is_object())
+    node.fail("expected an object of frame: string, got " + jsonExcerpt(node.json()));
+  std::map<int, std::string> out;
+  for (const std::string& key : node.keys()) {
+    const JsonNode value = node[key];
+    size_t used = 0;
+    int frame = 0;
+    try {
+      frame = std::stoi(key, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != key.size()) value.fail("expected a frame number as the key");
+    out[frame] = value.string();
+  }
+  return out;
+}
+
+}  // namespace
+
 FarmJob FarmJob::load(const std::string& directory) {
   const std::string path = directory + "/job.json";
-  checkInputFile(path, "farm job file", Limit::SceneFile);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const json j = json::parse(text.str(), nullptr, false);
-  if (!j.is_object() || j.value("passforge_farm_job", 0) != 1)
-    throw InputError(path + ": not a passforge farm job (passforge_farm_job: 1)");
+  const JsonSource source(readInputFile(path, "farm job file", Limit::SceneFile), path);
+  const JsonNode rootNode(source, source.root(), "");
+  const nlohmann::json& j = rootNode.json();
+  if (!j.is_object() || !j.contains("passforge_farm_job") || j["passforge_farm_job"] != 1)
+    rootNode.fail("not a passforge farm job (passforge_farm_job: 1)");
+  JsonObjectReader root(rootNode, "the farm job");
   FarmJob job;
-  try {
-    job.directory = directory;
-    job.passforge = j.at("passforge").get<std::string>();
-    job.scene = j.at("scene").get<std::string>();
-    job.frames = j.at("frames").get<std::vector<int>>();
-    job.tiles = j.at("tiles").get<int>();
-    job.overrides = j.at("overrides").get<std::vector<std::string>>();
-    job.resolution = j.at("resolution").get<std::string>();
-    job.samples = j.at("samples").get<int>();
-    job.output = j.at("output").get<std::string>();
-    const json& b = j.at("sbatch");
-    job.sbatch.partition = b.at("partition").get<std::string>();
-    job.sbatch.cpusPerTask = b.at("cpus_per_task").get<int>();
-    job.sbatch.mem = b.at("mem").get<std::string>();
-    job.sbatch.time = b.at("time").get<std::string>();
-    job.sbatch.extra = b.at("extra").get<std::vector<std::string>>();
-    for (const auto& [frame, hash] : j.at("scene_hashes").items())
-      job.sceneHashes[std::stoi(frame)] = hash.get<std::string>();
-    for (const json& s : j.at("submissions")) {
-      Submission sub;
-      sub.renderJob = s.at("render_job").get<std::string>();
-      sub.renderTasks = s.at("render_tasks").get<std::vector<int>>();
-      for (const auto& [frame, id] : s.at("merge_jobs").items())
-        sub.mergeJobs[std::stoi(frame)] = id.get<std::string>();
-      job.submissions.push_back(std::move(sub));
-    }
-  } catch (const std::exception& e) {
-    throw InputError(path + ": " + e.what());
+  job.directory = directory;
+  root.declareKnown({"passforge_farm_job"});
+  job.passforge = root.require("passforge").string();
+  job.scene = root.require("scene").string();
+  const JsonNode frames = root.require("frames");
+  job.frames = integers(frames);
+  const JsonNode tiles = root.require("tiles");
+  job.tiles = tiles.integer();
+  job.overrides = strings(root.require("overrides"));
+  job.resolution = root.require("resolution").string();
+  job.samples = root.require("samples").integer();
+  job.output = root.require("output").string();
+  JsonObjectReader b(root.require("sbatch"), "sbatch");
+  job.sbatch.partition = b.require("partition").string();
+  job.sbatch.cpusPerTask = b.require("cpus_per_task").integer();
+  job.sbatch.mem = b.require("mem").string();
+  job.sbatch.time = b.require("time").string();
+  job.sbatch.extra = strings(b.require("extra"));
+  b.reportUnread();
+  job.sceneHashes = stringsByFrame(root.require("scene_hashes"));
+  const JsonNode submissions = root.require("submissions");
+  submissions.expectArray("a list of submissions");
+  for (size_t i = 0; i < submissions.size(); ++i) {
+    JsonObjectReader s(submissions[i], "a submission");
+    Submission sub;
+    sub.renderJob = s.require("render_job").string();
+    sub.renderTasks = integers(s.require("render_tasks"));
+    sub.mergeJobs = stringsByFrame(s.require("merge_jobs"));
+    s.reportUnread();
+    job.submissions.push_back(std::move(sub));
   }
-  if (job.tiles < 1 || job.tiles > 4096 || job.frames.empty() || job.frames.size() > 1000000)
-    throw InputError(path + ": tiles must be 1..4096 and frames not empty");
+  root.reportUnread();
+  if (job.tiles < 1 || job.tiles > 4096) tiles.fail("tiles must be 1..4096");
+  if (job.frames.empty() || job.frames.size() > 1000000)
+    frames.fail("frames must not be empty (and at most 1000000)");
   return job;
 }
 

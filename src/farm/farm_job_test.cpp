@@ -2,7 +2,13 @@
 // from the files on disk and the queue.
 #include <gtest/gtest.h>
 
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <fstream>
 #include <set>
+#include <sstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "farm/farm_job.h"
@@ -81,6 +87,55 @@ TEST(FarmJob, JobJsonRoundTrips) {
   ASSERT_EQ(back.submissions.size(), 1u);
   EXPECT_EQ(back.submissions[0].mergeJobs.at(1002), "43");
   EXPECT_THROW(FarmJob::load(dir.path().string() + "/missing"), InputError);
+}
+
+// job.json of `job` with `from` replaced by `to`; returns the 1-based line and column where
+// `to` starts, for the expected location.
+std::pair<int, int> editJobJson(const FarmJob& job, const std::string& from,
+                                const std::string& to) {
+  job.save();
+  const std::string path = job.directory + "/job.json";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from << " not in " << s;
+  s.replace(at, from.size(), to);
+  std::ofstream(path) << s;
+  const int line = 1 + static_cast<int>(std::count(s.begin(), s.begin() + long(at), '\n'));
+  const size_t lineStart = s.rfind('\n', at);
+  return {line, static_cast<int>(at - (lineStart == std::string::npos ? 0 : lineStart + 1)) + 1};
+}
+
+std::string loadError(const std::string& dir) {
+  try {
+    FarmJob::load(dir);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(FarmJob, JobJsonErrorsHaveFileLineAndColumn) {
+  test::TempDir dir("pf-farm-");
+  const FarmJob job = threeFramesTwoTiles(dir.path());
+  const std::string path = job.directory + "/job.json";
+  auto [line, column] = editJobJson(job, "\"tiles\": 2", "\"tiles\": \"2\"");
+  EXPECT_EQ(loadError(dir.path()),
+            fmt::format("{}:{}:{}: at /tiles: expected an integer, got \"2\"", path, line, column));
+  std::tie(line, column) = editJobJson(job, "\"tiles\": 2", "\"tilse\": 2, \"tiles\": 2");
+  EXPECT_EQ(loadError(dir.path()),
+            fmt::format("{}:{}:{}: at /tilse: unknown key \"tilse\" in the farm job (did you "
+                        "mean \"tiles\"?)",
+                        path, line, column));
+  std::tie(line, column) = editJobJson(job, "\"mem\": \"\"", "\"mme\": \"\"");
+  EXPECT_EQ(loadError(dir.path()),
+            fmt::format("{}:{}:{}: at /sbatch/mme: unknown key \"mme\" in sbatch (did you mean "
+                        "\"mem\"?)",
+                        path, line, column));
+  editJobJson(job, "\"passforge_farm_job\": 1", "\"passforge_farm_job\": \"x\"");
+  EXPECT_EQ(loadError(dir.path()), path + ":1:1: not a passforge farm job (passforge_farm_job: 1)");
 }
 
 TEST(FarmPlan, AFreshJobSubmitsEveryTaskAndAMergePerFrame) {
