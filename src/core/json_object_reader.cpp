@@ -14,12 +14,20 @@ JsonObjectReader::JsonObjectReader(JsonNode node, std::string what)
     node_.fail("expected " + what_ + " (a JSON object), got " + jsonExcerpt(node_.json()));
 }
 
-void JsonObjectReader::know(const std::string& key) {
-  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
+size_t JsonObjectReader::know(const std::string& key) {
+  const size_t at =
+      static_cast<size_t>(std::find(known_.begin(), known_.end(), key) - known_.begin());
+  if (at == known_.size()) {
+    known_.push_back(key);
+    read_.push_back(false);
+  }
+  return at;
 }
 
 bool JsonObjectReader::isRead(const std::string& key) const {
-  return read_.count(key) != 0 || (commentKeys_ && !key.empty() && key[0] == '$');
+  if (commentKeys_ && !key.empty() && key[0] == '$') return true;
+  const auto at = std::find(known_.begin(), known_.end(), key);
+  return at != known_.end() && read_[static_cast<size_t>(at - known_.begin())];
 }
 
 bool JsonObjectReader::has(const std::string& key) {
@@ -28,13 +36,14 @@ bool JsonObjectReader::has(const std::string& key) {
 }
 
 std::optional<JsonNode> JsonObjectReader::find(const std::string& key) {
-  if (!has(key)) return std::nullopt;
-  read_.insert(key);
+  const size_t at = know(key);
+  if (!node_.has(key)) return std::nullopt;
+  read_[at] = true;
   return node_[key];
 }
 
 JsonNode JsonObjectReader::require(const std::string& key) {
-  know(key);
+  const size_t at = know(key);
   if (!node_.has(key)) {
     // A missing key is most often a misspelt one: name the typo, where it is written.
     const std::vector<std::string> unread = unreadKeys();
@@ -43,7 +52,7 @@ JsonNode JsonObjectReader::require(const std::string& key) {
           std::find(known_.begin(), known_.end(), k) == known_.end())
         failUnknownKey(k);
   }
-  read_.insert(key);
+  read_[at] = true;
   return node_.require(key);
 }
 
@@ -118,10 +127,7 @@ std::vector<JsonNode> JsonObjectReader::items(const std::string& key, const std:
 }
 
 void JsonObjectReader::declareKnown(const std::vector<std::string>& keys) {
-  for (const std::string& key : keys) {
-    know(key);
-    read_.insert(key);
-  }
+  for (const std::string& key : keys) read_[know(key)] = true;
 }
 
 std::vector<std::string> JsonObjectReader::unreadKeys() const {

@@ -13,7 +13,6 @@
 
 #include <optional>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 #include "core/json_source.h"
@@ -83,13 +82,14 @@ class JsonObjectReader {
   const std::vector<std::string>& knownKeys() const { return known_; }
 
  private:
-  void know(const std::string& key);
+  size_t know(const std::string& key);  // its index in known_
   bool isRead(const std::string& key) const;
 
   JsonNode node_;
   std::string what_;
-  std::vector<std::string> known_;        // in the order the reader met them
-  std::unordered_set<std::string> read_;  // read or declared
+  // A few keys each, and a reader per item of scenes with 10^5 items: plain vectors.
+  std::vector<std::string> known_;  // in the order the reader met them
+  std::vector<bool> read_;          // per known_ key: read or declared
   bool commentKeys_ = false;
 };
 
