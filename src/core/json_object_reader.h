@@ -13,7 +13,6 @@
 
 #include <optional>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 #include "core/json_source.h"
@@ -35,7 +34,8 @@ class JsonObjectReader {
   bool has(const std::string& key);
   // The member, marked read; nullopt when absent (the key is known all the same).
   std::optional<JsonNode> find(const std::string& key);
-  // The member, marked read; fails "missing required key" at the object when absent.
+  // The member, marked read; fails "missing required key" at the object when absent, or
+  // as an unknown key at an unread key that is a near miss of it ("tpye" for "type").
   JsonNode require(const std::string& key);
 
   // Optional members: `out` keeps its value when `key` is absent; the value is read by
@@ -78,15 +78,18 @@ class JsonObjectReader {
   // `(valid keys: a, b, ...)`.
   [[noreturn]] void failUnknownKey(const std::string& key,
                                    const std::vector<std::string>& moreCandidates = {}) const;
+  // The keys asked about (read, looked for or declared), in the order the reader met them.
+  const std::vector<std::string>& knownKeys() const { return known_; }
 
  private:
-  void know(const std::string& key);
+  size_t know(const std::string& key);  // its index in known_
   bool isRead(const std::string& key) const;
 
   JsonNode node_;
   std::string what_;
-  std::vector<std::string> known_;        // in the order the reader met them
-  std::unordered_set<std::string> read_;  // read or declared
+  // A few keys each, and a reader per item of scenes with 10^5 items: plain vectors.
+  std::vector<std::string> known_;  // in the order the reader met them
+  std::vector<bool> read_;          // per known_ key: read or declared
   bool commentKeys_ = false;
 };
 

@@ -11,6 +11,7 @@ pf_add_room(render ROOMS merge scene shading io passes core
   latlong_map.cpp
   film.cpp
   motion_vectors.cpp
+  object_builders.cpp
   final_gather.cpp
   pixel_renderer.cpp
   render_job.cpp
@@ -32,6 +33,7 @@ pf_add_test(render_test LINKS pf_shaders SOURCES
   shot_render_test.cpp
   render_core_test.cpp
   camera_test.cpp
+  object_builders_test.cpp
   environment_test.cpp
   latlong_map_test.cpp
   lights/lights_test.cpp
