@@ -1,7 +1,7 @@
 // The explicit list of compositing operations, in the order docs/compositing.md shows them.
 // Adding an operation: its file in comp/ops/ (kernel, parse and compile, and the
-// CompOperation row with its keys and docs), its two lines here, one line in
-// src/comp/CMakeLists.txt; then regenerate docs/compositing.md's table
+// CompOperation row with its keys and docs; src/comp/CMakeLists.txt globs comp/ops/), its
+// two lines here; then regenerate docs/compositing.md's table
 // (passforge operations --markdown), which a test keeps current.
 #include "comp/comp_operation.h"
 
