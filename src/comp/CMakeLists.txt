@@ -7,7 +7,6 @@ pf_add_room(comp ROOMS render io core SOURCES
   recipe_source.cpp
   comp_output.cpp
   comp_runner.cpp
-  thumbnail.cpp
   contact_sheet.cpp
 )
 pf_add_test(comp_test LINKS pf_comp SOURCES
@@ -16,5 +15,4 @@ pf_add_test(comp_test LINKS pf_comp SOURCES
   comp_runner_test.cpp
   contact_sheet_test.cpp
   comp_foreign_test.cpp
-  thumbnail_test.cpp
 )

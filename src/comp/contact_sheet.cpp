@@ -16,7 +16,6 @@
 #include <memory>
 
 #include "comp/chunk_rows.h"
-#include "comp/thumbnail.h"
 #include "core/error.h"
 #include "core/printable_text.h"
 #include "core/progress.h"
@@ -27,6 +26,7 @@
 #include "io/id_palette.h"
 #include "io/layer_class.h"
 #include "io/oiio_loader.h"
+#include "io/strip_downsampler.h"
 
 namespace pf {
 namespace {
@@ -78,8 +78,8 @@ std::string number(float v) {
 struct LayerTile {
   const LayerInfo* layer = nullptr;
   TileKind kind = TileKind::Color;
-  std::unique_ptr<ThumbnailAccumulator> thumbnail;
-  size_t stripOffset = 0;  // of its first channel in its group's strips
+  std::unique_ptr<StripDownsampler> thumbnail;
+  std::vector<size_t> stripSlots;  // of its channels in its group's strips
   int group = 0;
   std::vector<float> rgba;  // display-referred tile
   std::string caption;
@@ -124,7 +124,8 @@ void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTil
   };
   auto accumulate = [&](std::shared_ptr<Strip> s) {
     tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
-      tiles[i]->thumbnail->add(s->data.data(), stride, tiles[i]->stripOffset, s->y0, s->y1);
+      tiles[i]->thumbnail->add(interleavedChannels(s->data.data(), stride, tiles[i]->stripSlots),
+                               s->y0, s->y1);
     });
     progress.advance(size_t(s->y1 - s->y0));
   };
@@ -136,7 +137,7 @@ void readGroup(const ExrFile& file, const ReadGroup& group, std::vector<LayerTil
 
 // Fills tile.rgba (display-referred) and tile.caption from the finished thumbnail.
 void finishTile(LayerTile& tile, const ColorConversion& displayView) {
-  const ThumbnailAccumulator& thumb = *tile.thumbnail;
+  const StripDownsampler& thumb = *tile.thumbnail;
   const std::vector<float> values = thumb.pixels();
   const size_t n = size_t(thumb.width()) * thumb.height();
   const int nch = thumb.channels();
@@ -292,8 +293,10 @@ SheetReport runSheet(const SheetOptions& options) {
     tile.layer = &layer;
     tile.kind = tileKind(layer);
     tile.group = g;
-    tile.stripOffset = groups[g].channels.size();
-    for (const ChannelInfo& c : layer.channels) groups[g].channels.push_back(&c);
+    for (const ChannelInfo& c : layer.channels) {
+      tile.stripSlots.push_back(groups[g].channels.size());
+      groups[g].channels.push_back(&c);
+    }
     int w = std::min(options.tileWidth, window.width());
     int h = std::max(1, int(std::lround(double(w) * window.height() / window.width())));
     const int maxHeight = options.tileWidth * 3 / 2;
@@ -301,9 +304,13 @@ SheetReport runSheet(const SheetOptions& options) {
       h = maxHeight;
       w = std::max(1, int(std::lround(double(h) * window.width() / window.height())));
     }
-    tile.thumbnail = std::make_unique<ThumbnailAccumulator>(
-        window.width(), window.height(), w, h, int(layer.channels.size()),
-        tile.kind == TileKind::Ids || tile.kind == TileKind::Crypto);
+    DownsampleRule rule;  // ids keep one source value per pixel: a mean means nothing there
+    rule.value = tile.kind == TileKind::Ids || tile.kind == TileKind::Crypto ? BoxValue::First
+                                                                             : BoxValue::Mean;
+    rule.finiteOnly = true;
+    tile.thumbnail = std::make_unique<StripDownsampler>(
+        DownsampleGrid::spread(window.width(), window.height(), w, h), int(layer.channels.size()),
+        rule);
     tiles.push_back(std::move(tile));
   }
 

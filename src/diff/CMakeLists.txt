@@ -8,8 +8,13 @@ pf_add_room(diff ROOMS io core SOURCES
   recombination.cpp
   thumbnail.cpp
   strip_pair_reader.cpp
-  diff_engine.cpp
+  file_layout.cpp
+  layer_job.cpp
   cryptomatte_diff.cpp
+  cryptomatte_job.cpp
+  recombination_job.cpp
+  diff_strips.cpp
+  diff_engine.cpp
   atomic_text.cpp
   json_report.cpp
   text_report.cpp

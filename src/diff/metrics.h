@@ -8,15 +8,9 @@
 
 #include "diff/diff_result.h"
 #include "diff/thresholds.h"
+#include "io/strip_channels.h"
 
 namespace pf {
-
-// One file's values of one layer over a strip: value(c, i) = channel[c][i * stride[c]],
-// pixel i = row * width + column.
-struct StripChannels {
-  std::vector<const float*> channel;
-  std::vector<size_t> stride;  // in floats
-};
 
 struct StripGeometry {
   int x0 = 0, y0 = 0;  // display-window coordinates of the strip's first pixel

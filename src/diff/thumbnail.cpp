@@ -11,8 +11,6 @@
 
 namespace pf {
 
-namespace {}  // namespace
-
 ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize) {
   ThumbnailGeometry g;
   const int longest = std::max(dataWidth, dataHeight);
@@ -56,41 +54,55 @@ LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
   return t;
 }
 
-void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const StripChannels& ref,
-                         const StripChannels& actual, const float* pixelError, int row0, int rows,
-                         int width) {
-  const int f = g.factor;
-  const bool pointSample = t.style == ThumbnailStyle::Id || t.style == ThumbnailStyle::CryptoId;
-  for (int ty = row0 / f; ty * f < row0 + rows; ++ty) {
-    const int y0 = ty * f - row0, y1 = std::min(y0 + f, rows);
-    for (int tx = 0; tx < g.width; ++tx) {
-      const int x0 = tx * f, x1 = std::min(x0 + f, width);
-      const size_t out = size_t(ty) * size_t(g.width) + size_t(tx);
-      float sumRef[3] = {0, 0, 0}, sumNew[3] = {0, 0, 0}, maxError = 0;
-      int count = 0;
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const size_t i = size_t(y) * size_t(width) + size_t(x);
-          if (!pointSample || count == 0) {
-            for (int c = 0; c < t.channels; ++c) {
-              sumRef[c] += ref.channel[c][i * ref.stride[c]];
-              sumNew[c] += actual.channel[c][i * actual.stride[c]];
-            }
-            ++count;
-          }
-          if (pixelError) maxError = std::max(maxError, pixelError[i]);
-        }
-      if (count == 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const int src = t.channels == 1 ? 0 : c;  // one channel shows as grey
-        const bool present = src < t.channels;
-        t.reference[out * 4 + c] = present ? sumRef[src] / float(count) : 0.f;
-        t.actual[out * 4 + c] = present ? sumNew[src] / float(count) : 0.f;
-      }
-      t.reference[out * 4 + 3] = t.actual[out * 4 + 3] = 1.f;
-      t.error[out] = maxError;
+namespace {
+
+DownsampleRule thumbnailRule(ThumbnailStyle style) {
+  DownsampleRule rule;
+  const bool pointSample = style == ThumbnailStyle::Id || style == ThumbnailStyle::CryptoId;
+  rule.value = pointSample ? BoxValue::First : BoxValue::Mean;
+  rule.floatSums = true;
+  return rule;
+}
+
+DownsampleRule maxRule() {
+  DownsampleRule rule;
+  rule.value = BoxValue::Max;
+  return rule;
+}
+
+}  // namespace
+
+LayerThumbnailBuilder::LayerThumbnailBuilder(const LayerThumbnail& empty,
+                                             const ThumbnailGeometry& g, int dataWidth,
+                                             int dataHeight)
+    : shown_(empty.channels),
+      reference_(DownsampleGrid::boxes(dataWidth, dataHeight, g.factor), empty.channels,
+                 thumbnailRule(empty.style)),
+      actual_(DownsampleGrid::boxes(dataWidth, dataHeight, g.factor), empty.channels,
+              thumbnailRule(empty.style)),
+      error_(DownsampleGrid::boxes(dataWidth, dataHeight, g.factor), 1, maxRule()) {}
+
+void LayerThumbnailBuilder::add(const StripChannels& ref, const StripChannels& actual,
+                                const float* pixelError, int row0, int rows) {
+  reference_.add(ref, row0, row0 + rows);
+  actual_.add(actual, row0, row0 + rows);
+  if (pixelError) error_.add(StripChannels{{pixelError}, {1}}, row0, row0 + rows);
+}
+
+void LayerThumbnailBuilder::finish(LayerThumbnail& t) const {
+  const std::vector<float> reference = reference_.pixels(), actual = actual_.pixels();
+  const size_t n = size_t(reference_.width()) * size_t(reference_.height());
+  const size_t shown = size_t(shown_);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t c = 0; c < 3; ++c) {
+      const size_t src = shown == 1 ? 0 : c;  // one channel shows as grey
+      const bool present = src < shown;
+      t.reference[i * 4 + c] = present ? reference[i * shown + src] : 0.f;
+      t.actual[i * 4 + c] = present ? actual[i * shown + src] : 0.f;
     }
+    t.reference[i * 4 + 3] = t.actual[i * 4 + 3] = 1.f;
   }
+  t.error = error_.pixels();
 }
 
 void heatColor(float e, float rgb[3]) {

@@ -7,6 +7,7 @@ pf_add_room(io ROOMS core SOURCES
   cryptomatte.cpp
   color_manager.cpp
   display_image.cpp
+  strip_downsampler.cpp
   preview_writer.cpp
   exr_writer.cpp
   exr_reader.cpp
@@ -66,6 +67,7 @@ pf_add_test(io_test LINKS pf_io SOURCES
   layer_class_test.cpp
   id_palette_test.cpp
   cryptomatte_test.cpp
+  strip_downsampler_test.cpp
   exr_strip_writer_test.cpp
   exr_core/zip_bytes_test.cpp
   exr_core/exr_core_scanlines_test.cpp
