@@ -50,8 +50,8 @@ class CryptomatteJob final : public DiffJob {
   }
 
  private:
-  const CryptomattePlan& plan_;
-  size_t result_;  // index in DiffResult::layers
+  CryptomattePlan plan_;  // its own: the accumulators point to it
+  size_t result_;         // index in DiffResult::layers
   LayerThreshold threshold_;
   std::vector<size_t> refSlots_, newSlots_;
 };

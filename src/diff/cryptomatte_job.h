@@ -16,7 +16,7 @@ bool isCryptomatteRankLayer(const std::vector<CryptomattePlan>& plans,
                             const std::string& layerName);
 
 // One job per plan, in order, each with its LayerResult appended to result.layers; a type
-// its threshold skips gets its result, Skipped, and no job. The plans must outlive the jobs.
+// its threshold skips gets its result, Skipped, and no job.
 DiffJobs planCryptomatteJobs(const std::vector<CryptomattePlan>& plans,
                              const DiffThresholds& thresholds, DiffResult& result);
 

@@ -45,11 +45,49 @@ int autoStripRows(const ExrFile& ref, const ExrFile& act, int width, size_t chan
   return std::max(chunk, fit / chunk * chunk);
 }
 
-DiffStatus worse(DiffStatus a, DiffStatus b) {
+// The worse of the layers' and checks' statuses, and of what the metadata set already.
+void settleStatus(DiffResult& result) {
   auto rank = [](DiffStatus s) {
     return s == DiffStatus::Fail ? 2 : s == DiffStatus::Warn ? 1 : 0;
   };
-  return rank(b) > rank(a) ? b : a;
+  auto worse = [&](DiffStatus a, DiffStatus b) { return rank(b) > rank(a) ? b : a; };
+  for (const LayerResult& l : result.layers) result.status = worse(result.status, l.status);
+  for (const RecombinationResult& r : result.recombination)
+    if (r.checked) result.status = worse(result.status, r.residual.status);
+}
+
+struct PlannedJobs {
+  DiffJobs jobs;
+  DiffReads reads;
+  bool scanIdentical = false;  // see StripRun
+};
+
+// The jobs in result order, and what they read: layers value by value, Cryptomatte types by
+// name (their rank layers are not compared value by value), then the recombination check.
+PlannedJobs planJobs(const ExrFile& ref, const ExrFile& act, const LayerMatching& matching,
+                     const DiffThresholds& thresholds, const Box2i& frame, bool thumbnails,
+                     DiffOutputs& out) {
+  PlannedJobs planned;
+  const std::vector<CryptomattePlan> cryptomattes = planCryptomatteComparisons(ref, act);
+  std::vector<const LayerPair*> valueByValue;
+  for (const LayerPair& pair : matching.pairs)
+    if (!isCryptomatteRankLayer(cryptomattes, pair.reference->name)) valueByValue.push_back(&pair);
+  planned.jobs = planLayerJobs(valueByValue, thresholds, frame, thumbnails, out);
+  for (auto& job : planCryptomatteJobs(cryptomattes, thresholds, out.result))
+    planned.jobs.push_back(std::move(job));
+  ReadList &refList = planned.reads.reference, &newList = planned.reads.actual;
+  for (auto& job : planned.jobs) job->plan(planned.reads);
+  // Both lists hold the same channels in the same order so far: whole strips can be
+  // scanned slot by slot unless the recombination check adds channels below.
+  const bool slotsCorrespond = refList.channels.size() == newList.channels.size();
+  if (thresholds.recombination.enabled)
+    if (auto job = planRecombinationJob(planRecombination(ref), planRecombination(act),
+                                        thresholds.recombination, out.result)) {
+      job->plan(planned.reads);
+      planned.jobs.push_back(std::move(job));
+    }
+  planned.scanIdentical = slotsCorrespond && refList.channels.size() == newList.channels.size();
+  return planned;
 }
 
 }  // namespace
@@ -96,43 +134,15 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   const int width = window.dataWindow.width(), height = window.dataWindow.height();
   if (options.thumbnails)
     out.thumbnailGeometry = thumbnailGeometry(width, height, options.thumbnailSize);
-  if (options.differenceImage) {
-    RenderImage& d = out.difference.emplace();
-    // The writer's display window starts at (0, 0), as the difference image always did.
-    d.displayWindow =
-        Box2i::fromOriginSize(0, 0, window.displayWindow.width(), window.displayWindow.height());
-    d.dataWindow = window.dataWindow;
-    d.metadata.strings["software"] = "passforge " PASSFORGE_VERSION " diff";
-    d.metadata.strings["passforge/diff/reference"] = ref->path();
-    d.metadata.strings["passforge/diff/new"] = act->path();
-  }
-
-  // The jobs, and what they read: layers value by value, Cryptomatte types by name (their
-  // rank layers are not compared value by value), then the recombination check.
-  const std::vector<CryptomattePlan> cryptomattes = planCryptomatteComparisons(*ref, *act);
-  std::vector<const LayerPair*> valueByValue;
-  for (const LayerPair& pair : matching.pairs)
-    if (!isCryptomatteRankLayer(cryptomattes, pair.reference->name)) valueByValue.push_back(&pair);
-  DiffJobs jobs =
-      planLayerJobs(valueByValue, thresholds, window.dataWindow, options.thumbnails, out);
-  for (auto& job : planCryptomatteJobs(cryptomattes, thresholds, result))
-    jobs.push_back(std::move(job));
-  DiffReads reads;
-  for (auto& job : jobs) job->plan(reads);
-  // Both lists hold the same channels in the same order so far: whole strips can be
-  // scanned slot by slot unless the recombination check adds channels below.
-  const bool slotsCorrespond = reads.reference.channels.size() == reads.actual.channels.size();
-  if (thresholds.recombination.enabled)
-    if (auto job = planRecombinationJob(planRecombination(*ref), planRecombination(*act),
-                                        thresholds.recombination, result)) {
-      job->plan(reads);
-      jobs.push_back(std::move(job));
-    }
+  if (options.differenceImage) out.difference = emptyDifferenceImage(window, *ref, *act);
+  // The layer jobs refer to `matching`'s pairs, which outlive them.
+  PlannedJobs planned =
+      planJobs(*ref, *act, matching, thresholds, window.dataWindow, options.thumbnails, out);
+  const DiffReads& reads = planned.reads;
 
   StripRun run;
   run.frame = window.dataWindow;
-  run.scanIdentical =
-      slotsCorrespond && reads.reference.channels.size() == reads.actual.channels.size();
+  run.scanIdentical = planned.scanIdentical;
   run.progress = options.progress;
   run.onProgress = options.onProgress;
   // Strips: each box of a thumbnail must lie in one strip.
@@ -146,16 +156,14 @@ DiffOutputs runDiff(const DiffOptions& options, const DiffThresholds& thresholds
   const StripPairReader reader(*ref, *act, reads.reference.channels, reads.actual.channels,
                                window.dataWindow, options.compareStoredChunks);
   try {
-    runDiffJobs(jobs, reads, reader, run, result);
+    runDiffJobs(planned.jobs, reads, reader, run, result);
   } catch (const RuntimeError& e) {
     result.readable = false;
     result.error = e.what();
     return out;
   }
 
-  for (const LayerResult& l : result.layers) result.status = worse(result.status, l.status);
-  for (const RecombinationResult& r : result.recombination)
-    if (r.checked) result.status = worse(result.status, r.residual.status);
+  settleStatus(result);
   out.storedChunks = reader.counts();
   if (out.storedChunks.compared > 0)
     result.storedChunkNote =

@@ -186,6 +186,19 @@ LayerResult describePair(const LayerPair& pair, const DiffThresholds& thresholds
 
 }  // namespace
 
+RenderImage emptyDifferenceImage(const DiffFrame& frame, const ExrFile& reference,
+                                 const ExrFile& actual) {
+  RenderImage d;
+  // The writer's display window starts at (0, 0), as the difference image always did.
+  d.displayWindow =
+      Box2i::fromOriginSize(0, 0, frame.displayWindow.width(), frame.displayWindow.height());
+  d.dataWindow = frame.dataWindow;
+  d.metadata.strings["software"] = "passforge " PASSFORGE_VERSION " diff";
+  d.metadata.strings["passforge/diff/reference"] = reference.path();
+  d.metadata.strings["passforge/diff/new"] = actual.path();
+  return d;
+}
+
 DiffJobs planLayerJobs(const std::vector<const LayerPair*>& pairs, const DiffThresholds& thresholds,
                        const Box2i& frame, bool thumbnails, DiffOutputs& out) {
   DiffJobs jobs;

@@ -7,6 +7,7 @@
 #include "core/box2i.h"
 #include "diff/diff_engine.h"
 #include "diff/diff_job.h"
+#include "diff/file_layout.h"
 #include "diff/layer_match.h"
 #include "diff/thresholds.h"
 
@@ -18,5 +19,10 @@ namespace pf {
 // is the data window compared; out.thumbnailGeometry must be set before, for thumbnails.
 DiffJobs planLayerJobs(const std::vector<const LayerPair*>& pairs, const DiffThresholds& thresholds,
                        const Box2i& frame, bool thumbnails, DiffOutputs& out);
+
+// The difference image's header, before planLayerJobs adds a layer per job: the frame's data
+// window, a display window of the frame's size at (0, 0), and both files' paths.
+RenderImage emptyDifferenceImage(const DiffFrame& frame, const ExrFile& reference,
+                                 const ExrFile& actual);
 
 }  // namespace pf
