@@ -60,13 +60,12 @@ class LayerJob final : public DiffJob {
 
   const std::vector<std::string>& channelNames() const { return channelNames_; }
 
-  void addThumbnail(DiffOutputs& out, const Box2i& frame) {
+  void addThumbnail(DiffOutputs& out) {
     out.thumbnails.push_back(makeLayerThumbnail(pair_.name, pair_.reference->passClass,
                                                 channelNames_, out.thumbnailGeometry));
     thumbnails_ = &out.thumbnails;
     thumbnail_ = out.thumbnails.size() - 1;
-    thumbnailBuilder_ = std::make_unique<LayerThumbnailBuilder>(
-        out.thumbnails.back(), out.thumbnailGeometry, frame.width(), frame.height());
+    thumbnailGeometry_ = out.thumbnailGeometry;
   }
 
   void addDifferenceLayer(RenderImage& difference, const Box2i& frame) {
@@ -99,7 +98,7 @@ class LayerJob final : public DiffJob {
     const StripGeometry& g = strip.geometry;
     const size_t pixelCount = strip.pixelCount();
     float* errorOut = nullptr;  // the thumbnail's heat map
-    if (thumbnailBuilder_) {
+    if (thumbnails_) {
       strip.scratch->resize(pixelCount);
       errorOut = strip.scratch->data();
     }
@@ -116,7 +115,9 @@ class LayerJob final : public DiffJob {
       acc.add(r, a, g, errorOut);
     }
     // Both images take the strip's own rows only, so strips may run at once.
-    if (thumbnailBuilder_) thumbnailBuilder_->add(r, a, errorOut, strip.row0, g.rows);
+    if (thumbnails_)
+      accumulateThumbnail((*thumbnails_)[thumbnail_], thumbnailGeometry_, r, a, errorOut,
+                          strip.row0, g.rows, g.width);
     if (difference_) {
       ImageLayer& d = difference_->layers[differenceLayer_];
       const size_t nc = channelNames_.size();
@@ -142,7 +143,6 @@ class LayerJob final : public DiffJob {
                       "tolerance mode",
                       channelNames_.size()));
     evaluateLayer(layer);
-    if (thumbnailBuilder_) thumbnailBuilder_->finish((*thumbnails_)[thumbnail_]);
   }
 
  private:
@@ -155,7 +155,7 @@ class LayerJob final : public DiffJob {
   bool wholeFrame_ = true;  // region is the frame: whole strips go to the metrics
   std::vector<LayerThumbnail>* thumbnails_ = nullptr;
   size_t thumbnail_ = 0;  // index in *thumbnails_
-  std::unique_ptr<LayerThumbnailBuilder> thumbnailBuilder_;
+  ThumbnailGeometry thumbnailGeometry_;
   RenderImage* difference_ = nullptr;
   size_t differenceLayer_ = 0;  // index in difference_->layers
 };
@@ -211,7 +211,7 @@ DiffJobs planLayerJobs(const std::vector<const LayerPair*>& pairs, const DiffThr
       continue;
     }
     auto job = std::make_unique<LayerJob>(*pair, results.size(), layer.threshold, frame);
-    if (thumbnails) job->addThumbnail(out, frame);
+    if (thumbnails) job->addThumbnail(out);
     if (out.difference) job->addDifferenceLayer(*out.difference, frame);
     jobs.push_back(std::move(job));
     results.push_back(std::move(layer));

@@ -8,6 +8,7 @@
 
 #include "io/id_palette.h"
 #include "io/layer_class.h"
+#include "io/strip_downsampler.h"
 
 namespace pf {
 
@@ -64,45 +65,36 @@ DownsampleRule thumbnailRule(ThumbnailStyle style) {
   return rule;
 }
 
-DownsampleRule maxRule() {
-  DownsampleRule rule;
-  rule.value = BoxValue::Max;
-  return rule;
-}
-
 }  // namespace
 
-LayerThumbnailBuilder::LayerThumbnailBuilder(const LayerThumbnail& empty,
-                                             const ThumbnailGeometry& g, int dataWidth,
-                                             int dataHeight)
-    : shown_(empty.channels),
-      reference_(DownsampleGrid::boxes(dataWidth, dataHeight, g.factor), empty.channels,
-                 thumbnailRule(empty.style)),
-      actual_(DownsampleGrid::boxes(dataWidth, dataHeight, g.factor), empty.channels,
-              thumbnailRule(empty.style)),
-      error_(DownsampleGrid::boxes(dataWidth, dataHeight, g.factor), 1, maxRule()) {}
-
-void LayerThumbnailBuilder::add(const StripChannels& ref, const StripChannels& actual,
-                                const float* pixelError, int row0, int rows) {
-  reference_.add(ref, row0, row0 + rows);
-  actual_.add(actual, row0, row0 + rows);
-  if (pixelError) error_.add(StripChannels{{pixelError}, {1}}, row0, row0 + rows);
-}
-
-void LayerThumbnailBuilder::finish(LayerThumbnail& t) const {
-  const std::vector<float> reference = reference_.pixels(), actual = actual_.pixels();
-  const size_t n = size_t(reference_.width()) * size_t(reference_.height());
-  const size_t shown = size_t(shown_);
-  for (size_t i = 0; i < n; ++i) {
+void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const StripChannels& ref,
+                         const StripChannels& actual, const float* pixelError, int row0, int rows,
+                         int width) {
+  // The strip holds whole boxes: downsampled on its own, its boxes are the thumbnail's rows
+  // from row0 / factor on.
+  const DownsampleGrid grid = DownsampleGrid::boxes(width, rows, g.factor);
+  StripDownsampler reference(grid, t.channels, thumbnailRule(t.style));
+  StripDownsampler actualBoxes(grid, t.channels, thumbnailRule(t.style));
+  DownsampleRule maxRule;
+  maxRule.value = BoxValue::Max;
+  StripDownsampler error(grid, 1, maxRule);
+  reference.add(ref, 0, rows);
+  actualBoxes.add(actual, 0, rows);
+  if (pixelError) error.add(StripChannels{{pixelError}, {1}}, 0, rows);
+  const std::vector<float> r = reference.pixels(), a = actualBoxes.pixels(), e = error.pixels();
+  const size_t shown = size_t(t.channels);
+  const size_t first = size_t(row0 / g.factor) * size_t(g.width);
+  for (size_t i = 0; i < e.size(); ++i) {
+    const size_t out = first + i;
     for (size_t c = 0; c < 3; ++c) {
       const size_t src = shown == 1 ? 0 : c;  // one channel shows as grey
       const bool present = src < shown;
-      t.reference[i * 4 + c] = present ? reference[i * shown + src] : 0.f;
-      t.actual[i * 4 + c] = present ? actual[i * shown + src] : 0.f;
+      t.reference[out * 4 + c] = present ? r[i * shown + src] : 0.f;
+      t.actual[out * 4 + c] = present ? a[i * shown + src] : 0.f;
     }
-    t.reference[i * 4 + 3] = t.actual[i * 4 + 3] = 1.f;
+    t.reference[out * 4 + 3] = t.actual[out * 4 + 3] = 1.f;
+    t.error[out] = e[i];
   }
-  t.error = error_.pixels();
 }
 
 void heatColor(float e, float rgb[3]) {

@@ -8,7 +8,7 @@
 #include "diff/metrics.h"
 #include "io/color_manager.h"
 #include "io/display_image.h"
-#include "io/strip_downsampler.h"
+#include "io/strip_channels.h"
 
 namespace pf {
 
@@ -44,28 +44,13 @@ LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
                                   const std::vector<std::string>& channels,
                                   const ThumbnailGeometry& g);
 
-// Fills a LayerThumbnail from the strips of a diff (io/strip_downsampler.h): the mean of
-// each box of both files (its first pixel for ids), and the largest error in it.
-class LayerThumbnailBuilder {
- public:
-  // `empty` from makeLayerThumbnail gives the style and the channels shown; the data
-  // window is dataWidth x dataHeight.
-  LayerThumbnailBuilder(const LayerThumbnail& empty, const ThumbnailGeometry& g, int dataWidth,
-                        int dataHeight);
-
-  // Adds data-window rows [row0, row0 + rows): row0 must be a multiple of g.factor and rows
-  // too unless the strip ends the image, so every box lies in one strip (strips can be
-  // added in parallel). `pixelError` holds width*rows values from LayerAccumulator::add.
-  void add(const StripChannels& ref, const StripChannels& actual, const float* pixelError, int row0,
-           int rows);
-
-  // Writes the boxes into t.reference, t.actual (RGBA, one channel shown as grey) and t.error.
-  void finish(LayerThumbnail& t) const;
-
- private:
-  int shown_;  // channels shown: 1, 2 or 3
-  StripDownsampler reference_, actual_, error_;
-};
+// Adds data-window rows [row0, row0 + rows): row0 must be a multiple of g.factor and rows
+// too unless the strip ends the image, so every box lies in one strip (strips can run
+// in parallel). `pixelError` holds width*rows values from LayerAccumulator::add. The boxes
+// are the means of io/strip_downsampler.h (the first pixel for ids), the error their max.
+void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const StripChannels& ref,
+                         const StripChannels& actual, const float* pixelError, int row0, int rows,
+                         int width);
 
 // Heat-map colour of an error relative to the fail level: black at 0, blue to cyan
 // below the level, red at the level through yellow (10x) to white (100x); magenta for
