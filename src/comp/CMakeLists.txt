@@ -13,7 +13,6 @@ pf_add_room(comp ROOMS passes io core LIBS TBB::tbb fmt::fmt nlohmann_json::nloh
   recipe_source.cpp
   comp_output.cpp
   comp_runner.cpp
-  thumbnail.cpp
   contact_sheet.cpp
 )
 pf_add_test(comp_test LINKS pf_comp SOURCES
@@ -22,5 +21,4 @@ pf_add_test(comp_test LINKS pf_comp SOURCES
   comp_runner_test.cpp
   contact_sheet_test.cpp
   comp_foreign_test.cpp
-  thumbnail_test.cpp
 )

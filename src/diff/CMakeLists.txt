@@ -8,8 +8,13 @@ pf_add_room(diff ROOMS passes io core LIBS TBB::tbb fmt::fmt nlohmann_json::nloh
   recombination.cpp
   thumbnail.cpp
   strip_pair_reader.cpp
-  diff_engine.cpp
+  file_layout.cpp
+  layer_job.cpp
   cryptomatte_diff.cpp
+  cryptomatte_job.cpp
+  recombination_job.cpp
+  diff_strips.cpp
+  diff_engine.cpp
   json_report.cpp
   text_report.cpp
   html_report.cpp

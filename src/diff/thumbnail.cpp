@@ -8,10 +8,9 @@
 
 #include "io/id_palette.h"
 #include "io/layer_class.h"
+#include "io/strip_downsampler.h"
 
 namespace pf {
-
-namespace {}  // namespace
 
 ThumbnailGeometry thumbnailGeometry(int dataWidth, int dataHeight, int maxSize) {
   ThumbnailGeometry g;
@@ -56,40 +55,45 @@ LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
   return t;
 }
 
+namespace {
+
+DownsampleRule thumbnailRule(ThumbnailStyle style) {
+  DownsampleRule rule;
+  const bool pointSample = style == ThumbnailStyle::Id || style == ThumbnailStyle::CryptoId;
+  rule.value = pointSample ? BoxValue::First : BoxValue::Mean;
+  rule.floatSums = true;
+  return rule;
+}
+
+}  // namespace
+
 void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const StripChannels& ref,
                          const StripChannels& actual, const float* pixelError, int row0, int rows,
                          int width) {
-  const int f = g.factor;
-  const bool pointSample = t.style == ThumbnailStyle::Id || t.style == ThumbnailStyle::CryptoId;
-  for (int ty = row0 / f; ty * f < row0 + rows; ++ty) {
-    const int y0 = ty * f - row0, y1 = std::min(y0 + f, rows);
-    for (int tx = 0; tx < g.width; ++tx) {
-      const int x0 = tx * f, x1 = std::min(x0 + f, width);
-      const size_t out = size_t(ty) * size_t(g.width) + size_t(tx);
-      float sumRef[3] = {0, 0, 0}, sumNew[3] = {0, 0, 0}, maxError = 0;
-      int count = 0;
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const size_t i = size_t(y) * size_t(width) + size_t(x);
-          if (!pointSample || count == 0) {
-            for (int c = 0; c < t.channels; ++c) {
-              sumRef[c] += ref.channel[c][i * ref.stride[c]];
-              sumNew[c] += actual.channel[c][i * actual.stride[c]];
-            }
-            ++count;
-          }
-          if (pixelError) maxError = std::max(maxError, pixelError[i]);
-        }
-      if (count == 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const int src = t.channels == 1 ? 0 : c;  // one channel shows as grey
-        const bool present = src < t.channels;
-        t.reference[out * 4 + c] = present ? sumRef[src] / float(count) : 0.f;
-        t.actual[out * 4 + c] = present ? sumNew[src] / float(count) : 0.f;
-      }
-      t.reference[out * 4 + 3] = t.actual[out * 4 + 3] = 1.f;
-      t.error[out] = maxError;
+  // The strip holds whole boxes: downsampled on its own, its boxes are the thumbnail's rows
+  // from row0 / factor on.
+  const DownsampleGrid grid = DownsampleGrid::boxes(width, rows, g.factor);
+  StripDownsampler reference(grid, t.channels, thumbnailRule(t.style));
+  StripDownsampler actualBoxes(grid, t.channels, thumbnailRule(t.style));
+  DownsampleRule maxRule;
+  maxRule.value = BoxValue::Max;
+  StripDownsampler error(grid, 1, maxRule);
+  reference.add(ref, 0, rows);
+  actualBoxes.add(actual, 0, rows);
+  if (pixelError) error.add(StripChannels{{pixelError}, {1}}, 0, rows);
+  const std::vector<float> r = reference.pixels(), a = actualBoxes.pixels(), e = error.pixels();
+  const size_t shown = size_t(t.channels);
+  const size_t first = size_t(row0 / g.factor) * size_t(g.width);
+  for (size_t i = 0; i < e.size(); ++i) {
+    const size_t out = first + i;
+    for (size_t c = 0; c < 3; ++c) {
+      const size_t src = shown == 1 ? 0 : c;  // one channel shows as grey
+      const bool present = src < shown;
+      t.reference[out * 4 + c] = present ? r[i * shown + src] : 0.f;
+      t.actual[out * 4 + c] = present ? a[i * shown + src] : 0.f;
     }
+    t.reference[out * 4 + 3] = t.actual[out * 4 + 3] = 1.f;
+    t.error[out] = e[i];
   }
 }
 

@@ -8,6 +8,7 @@
 #include "diff/metrics.h"
 #include "io/color_manager.h"
 #include "io/display_image.h"
+#include "io/strip_channels.h"
 
 namespace pf {
 
@@ -45,7 +46,8 @@ LayerThumbnail makeLayerThumbnail(const std::string& layer, PassClass passClass,
 
 // Adds data-window rows [row0, row0 + rows): row0 must be a multiple of g.factor and rows
 // too unless the strip ends the image, so every box lies in one strip (strips can run
-// in parallel). `pixelError` holds width*rows values from LayerAccumulator::add.
+// in parallel). `pixelError` holds width*rows values from LayerAccumulator::add. The boxes
+// are the means of io/strip_downsampler.h (the first pixel for ids), the error their max.
 void accumulateThumbnail(LayerThumbnail& t, const ThumbnailGeometry& g, const StripChannels& ref,
                          const StripChannels& actual, const float* pixelError, int row0, int rows,
                          int width);
