@@ -13,7 +13,6 @@ add_library(pf_commands OBJECT
   sheet_command.cpp
   reference_commands.cpp
   passes_command.cpp
-  operations_command.cpp
 )
 target_include_directories(pf_commands PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(pf_commands PUBLIC pf_shaders pf_merge pf_comp pf_diff pf_farm CLI11::CLI11 TBB::tbb fmt::fmt)

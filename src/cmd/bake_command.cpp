@@ -108,9 +108,7 @@ CommandAction setupBakeCommand(CLI::App& sub) {
                  "Rings of empty texels filled across uv seams (default 4)")
       ->transform(decimalInteger())
       ->check(CLI::Range(0, kMaxThreads));
-  sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->transform(decimalInteger())
-      ->check(CLI::Range(0, kMaxThreads));
+  addThreadsOption(sub, args->threads);
   sub.add_flag("--half", args->half,
                "Write half floats (half the size; bent normals and "
                "occlusion keep 3 decimal digits)");

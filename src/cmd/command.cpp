@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/printable_text.h"
+#include "core/thread_count.h"
 
 namespace pf {
 
@@ -34,6 +35,12 @@ const CLI::Validator& decimalInteger() {
       },
       "", "decimal integer");
   return validator;
+}
+
+void addThreadsOption(CLI::App& sub, int& threads) {
+  sub.add_option("--threads", threads, "Worker threads (default: every core)")
+      ->transform(decimalInteger())
+      ->check(CLI::Range(0, kMaxThreads));
 }
 
 int workerThreads(int requested, bool quiet) {

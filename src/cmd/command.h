@@ -41,6 +41,8 @@ const CLI::Validator& decimalInteger();
 // process may use. TBB itself caps larger arenas, printing its own warning even under -q;
 // passforge says it once in its words instead, unless `quiet`.
 int workerThreads(int requested, bool quiet);
+// --threads N, 0..kMaxThreads (core/thread_count.h); 0, the default, is every core.
+void addThreadsOption(CLI::App& sub, int& threads);
 
 // Under --verbose: where EXR reads left the fast path for OpenImageIO, and why.
 void printFastPathNotes(const std::vector<std::string>& notes);

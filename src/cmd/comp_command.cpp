@@ -38,9 +38,7 @@ CommandAction setupCompCommand(CLI::App& sub) {
                  "Bits per channel of image outputs: 8 or 16 "
                  "(default 8; 16 for TIFF)")
       ->transform(decimalInteger());
-  sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
-      ->transform(decimalInteger())
-      ->check(CLI::Range(0, kMaxThreads));
+  addThreadsOption(sub, options->threads);
   sub.add_option("--strip-rows", options->stripRows,
                  "Scanlines processed at once (default: chosen from the file)")
       ->transform(decimalInteger())

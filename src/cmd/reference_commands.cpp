@@ -1,8 +1,9 @@
-// passforge shaders and passforge lights: the reference tables that also drive
-// scene parsing and validation.
+// passforge shaders, lights and operations: the reference tables that also drive scene and
+// recipe parsing and validation.
 #include <fmt/core.h>
 
 #include "cmd/command.h"
+#include "comp/operation_reference.h"
 #include "shading/reference_docs.h"
 #include "shaders/registry.h"
 
@@ -13,6 +14,7 @@ struct Reference {
   const char* nameHelp;  // the positional NAME
   const char* doc;       // the generated Markdown file
   const char* keys;      // "parameter" / "key", for the footer
+  const char* input;     // what the tables parse: "a scene file" / "a recipe"
   std::function<std::string()> markdown;
   std::function<std::string(const std::string& name)> listing;
 };
@@ -24,9 +26,9 @@ CommandAction setupReferenceCommand(CLI::App& sub, Reference ref) {
   sub.add_flag("--markdown", *markdown,
                fmt::format("Print the full reference as Markdown (this is {})", ref.doc));
   sub.footer(
-      fmt::format("The same tables drive scene parsing and validation: a {} not listed\nhere is an "
-                  "error in a scene file.",
-                  ref.keys));
+      fmt::format("The same tables drive parsing and validation: a {} not listed\nhere is an "
+                  "error in {}.",
+                  ref.keys, ref.input));
   return [name, markdown, ref] {
     fmt::print("{}", *markdown ? ref.markdown() : ref.listing(*name));
     return 0;
@@ -38,15 +40,22 @@ CommandAction setupReferenceCommand(CLI::App& sub, Reference ref) {
 CommandAction setupShadersCommand(CLI::App& sub) {
   return setupReferenceCommand(
       sub, {"A shader type (e.g. mib_illum_phong); omit to list all", "docs/shader-reference.md",
-            "parameter", [] { return shaderReferenceMarkdown(builtinShaders()); },
+            "parameter", "a scene file", [] { return shaderReferenceMarkdown(builtinShaders()); },
             [](const std::string& name) { return shaderListing(builtinShaders(), name); }});
 }
 
 CommandAction setupLightsCommand(CLI::App& sub) {
   return setupReferenceCommand(
       sub, {"A light type (e.g. spot); omit to list all", "docs/light-reference.md",
-            "key for a light's type", [] { return lightReferenceMarkdown(builtinLights()); },
+            "key for a light's type", "a scene file",
+            [] { return lightReferenceMarkdown(builtinLights()); },
             [](const std::string& name) { return lightListing(builtinLights(), name); }});
+}
+
+CommandAction setupOperationsCommand(CLI::App& sub) {
+  return setupReferenceCommand(
+      sub, {"An operation (e.g. remix); omit to list all", "the table in docs/compositing.md",
+            "operation or key", "a recipe", operationTableMarkdown, operationListing});
 }
 
 }  // namespace pf

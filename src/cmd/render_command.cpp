@@ -137,9 +137,7 @@ CommandAction setupRenderCommand(CLI::App& sub) {
   sub.add_option("--preview", args->preview,
                  "Preview image (.png/.jpg/.tif; 'none' to skip; default: the EXR name with "
                  ".png); frames as in -o");
-  sub.add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->transform(decimalInteger())
-      ->check(CLI::Range(0, kMaxThreads));
+  addThreadsOption(sub, args->threads);
   sub.add_option("--region", args->region,
                  "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (the EXR data window); "
                  "the pixels equal those of the full frame")

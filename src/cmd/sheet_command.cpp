@@ -33,9 +33,7 @@ CommandAction setupSheetCommand(CLI::App& sub) {
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--bits", options->bits, "8 or 16 bits per channel (default 8)")
       ->transform(decimalInteger());
-  sub.add_option("--threads", options->threads, "Worker threads (default: every core)")
-      ->transform(decimalInteger())
-      ->check(CLI::Range(0, kMaxThreads));
+  addThreadsOption(sub, options->threads);
   sub.add_flag("-q,--quiet", *quiet, "Print nothing on success");
   sub.add_flag("-v,--verbose", *verbose,
                "Also say where EXR reads left the OpenEXRCore fast path for OpenImageIO, and why");

@@ -57,9 +57,19 @@ std::string RecipeReader::resolveFile(const std::string& file) const {
   return (std::filesystem::path(baseDir_) / file).lexically_normal().string();
 }
 
-Operand RecipeReader::namedOperand(const JsonNode& v, const std::optional<JsonNode>& name,
-                                   const std::optional<JsonNode>& file,
-                                   const std::optional<JsonNode>& view) const {
+RecipeReader::OperandKeys RecipeReader::operandKeys(const JsonNode& v, const char* what,
+                                                    const char* extraKey) const {
+  JsonObjectReader object(v, what);
+  OperandKeys keys{object.find("name"), object.find("file"), object.find("view"),
+                   object.find(extraKey)};
+  object.reportUnread();
+  return keys;
+}
+
+Operand RecipeReader::namedOperand(const JsonNode& v, const OperandKeys& keys) const {
+  const std::optional<JsonNode>& name = keys.name;
+  const std::optional<JsonNode>& file = keys.file;
+  const std::optional<JsonNode>& view = keys.view;
   Operand op;
   op.jsonPath = v.path();
   if (!name) fail(v, "missing \"name\"");
@@ -83,14 +93,9 @@ Operand RecipeReader::operand(const JsonNode& v) const {
   } else if (j.is_number() || j.is_array()) {
     op.constant = numbers(v);
   } else if (j.is_object()) {
-    JsonObjectReader object(v, "an operand");
-    const std::optional<JsonNode> name = object.find("name");
-    const std::optional<JsonNode> file = object.find("file");
-    const std::optional<JsonNode> view = object.find("view");
-    const std::optional<JsonNode> channels = object.find("channels");
-    object.reportUnread();  // before the values: a misspelt key is named first
-    op = namedOperand(v, name, file, view);
-    if (channels) {
+    const OperandKeys keys = operandKeys(v, "an operand", "channels");
+    op = namedOperand(v, keys);
+    if (const std::optional<JsonNode>& channels = keys.extra) {
       if (!channels->json().is_array() || channels->json().empty())
         fail(*channels, "expected an array of channel names");
       for (size_t i = 0; i < channels->size(); ++i) op.channels.push_back(string((*channels)[i]));

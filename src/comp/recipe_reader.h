@@ -35,11 +35,15 @@ class RecipeReader {
 
   // A layer or result name, a constant, or {"name", "file", "view", "channels"}.
   Operand operand(const JsonNode& v) const;
-  // An object operand from its "name" and optional "file" and "view" members, found (so
-  // read) by the caller before it reported the object's unknown keys.
-  Operand namedOperand(const JsonNode& v, const std::optional<JsonNode>& name,
-                       const std::optional<JsonNode>& file,
-                       const std::optional<JsonNode>& view) const;
+  // The members of an object operand ({"name", "file", "view"} and one more key, `extraKey`:
+  // "channels" of an operand, "channel" of a shuffle channel), read and its unknown keys
+  // reported before any value is checked, so a misspelt key is named first.
+  struct OperandKeys {
+    std::optional<JsonNode> name, file, view, extra;
+  };
+  OperandKeys operandKeys(const JsonNode& v, const char* what, const char* extraKey) const;
+  // The operand those keys name ("missing" at `v` without a "name").
+  Operand namedOperand(const JsonNode& v, const OperandKeys& keys) const;
   // The operands in the non-empty array under `key`.
   std::vector<Operand> operandList(JsonObjectReader& object, const std::string& key) const;
   // The operand under `key`, which must be present.

@@ -66,19 +66,15 @@ Operand shuffleChannel(const RecipeReader& reader, const JsonNode& v, JsonObject
     if (source.isConstant()) reader.fail(*in, "must name an image");
     source.channels = {j.get<std::string>()};
   } else if (j.is_object()) {
-    JsonObjectReader object(v, "a shuffle channel");
-    const std::optional<JsonNode> name = object.find("name");
-    const std::optional<JsonNode> file = object.find("file");
-    const std::optional<JsonNode> view = object.find("view");
-    const std::optional<JsonNode> channel = object.find("channel");
-    object.reportUnread();  // before the values: a misspelt key is named first
+    const RecipeReader::OperandKeys keys = reader.operandKeys(v, "a shuffle channel", "channel");
+    const std::optional<JsonNode>& channel = keys.extra;
     if (!channel) reader.fail(v, "missing \"channel\"");
-    if (!name) {
+    if (!keys.name) {
       const std::optional<JsonNode> in = op.find("in");
       if (!in) reader.fail(v, "missing \"name\" (and the operation has no \"in\")");
       source = reader.operand(*in);
     } else {
-      source = reader.namedOperand(v, name, file, view);
+      source = reader.namedOperand(v, keys);
     }
     source.channels = {reader.string(*channel)};
   } else {
