@@ -19,10 +19,14 @@ TEST(PassRegistry, LightingRowsListTheLightingTermsInEnumOrder) {
   std::vector<Term> expected;
   for (int t = 0; t < kLightingTermCount; ++t) expected.push_back(static_cast<Term>(t));
   EXPECT_EQ(lightingTermsInSumOrder(), expected);
-  EXPECT_EQ(
-      lightingPassNamesInSumOrder(),
-      (std::vector<std::string>{"ambient", "diffuse", "specular", "indirect", "glossy_reflection",
-                                "glossy_refraction", "emission", "background"}));
+  // The names are the term rows' (their order and spelling are pinned by the generated
+  // table in docs/passes.md, pass_table_doc_is_current).
+  std::vector<std::string> names;
+  for (const TermPass& row : kTermPasses)
+    if (row.passClass == PassClass::Lighting) names.push_back(row.name);
+  EXPECT_EQ(lightingPassNamesInSumOrder(), names);
+  EXPECT_EQ(names.front(), "ambient");
+  EXPECT_EQ(names.back(), "background");
 }
 
 TEST(PassRegistry, EveryTermHasExactlyOneTermRowOfTheRightClass) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shaders/testing/glossy_test_support.h"
+#include "passes/pass_registry.h"
 
 namespace pf {
 namespace {
@@ -81,7 +82,7 @@ void expectBeautyIsSumOfLightingPasses(const RenderImage& image) {
   std::vector<const ImageLayer*> lighting;
   for (const ImageLayer& l : image.layers)
     if (l.passClass == PassClass::Lighting) lighting.push_back(&l);
-  ASSERT_EQ(lighting.size(), 8u);
+  ASSERT_EQ(lighting.size(), lightingPassNamesInSumOrder().size());
   for (size_t p = 0; p < beauty.pixels.size() / 4; ++p)
     for (int c = 0; c < 3; ++c) {
       float sum = lighting[0]->pixels[p * 3 + c];

@@ -9,6 +9,7 @@
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "support/test_shaders.h"
+#include "passes/pass_registry.h"
 
 namespace pf {
 namespace {
@@ -84,7 +85,7 @@ TEST(RenderCore, BeautyIsExactlyTheFloatSumOfLightingPasses) {
   std::vector<const ImageLayer*> lighting;
   for (const ImageLayer& l : r.image.layers)
     if (l.passClass == PassClass::Lighting) lighting.push_back(&l);
-  ASSERT_EQ(lighting.size(), 8u);  // every lighting pass of the registry
+  ASSERT_EQ(lighting.size(), lightingPassNamesInSumOrder().size());  // every lighting pass
   size_t pixels = beauty.pixels.size() / 4;
   for (size_t p = 0; p < pixels; ++p)
     for (int c = 0; c < 3; ++c) {

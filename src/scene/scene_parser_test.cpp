@@ -498,8 +498,9 @@ TEST_F(SceneParserTest, UnknownKeysAreOneSentenceWithDidYouMean) {
             "at /instances/0/transfrom: unknown key \"transfrom\" in an instance (did you mean "
             "\"transform\"?)"},
            {R"({"outputs": {"zzzz": 1}})",
-            "at /outputs/zzzz: unknown key \"zzzz\" in outputs (valid keys: exr, preview, "
-            "passes, pixel_types, compression, multipart, crypto_depth, light_groups)"},
+            // The list is the keys read, in reading order; its start is enough to pin the
+            // wording without pinning every output option.
+            "at /outputs/zzzz: unknown key \"zzzz\" in outputs (valid keys: exr, preview, "},
            // A required key misspelt: the typo is named, not the missing key.
            {R"({"materials": [{"name": "m", "surfce": "p"}]})",
             "at /materials/0/surfce: unknown key \"surfce\" in a material (did you mean "
