@@ -13,6 +13,7 @@
 #include "comp/ops/weighted_sum.h"
 #include "core/error.h"
 #include "io/exr_reader.h"
+#include "passes/light_groups.h"
 
 namespace pf {
 namespace {
@@ -196,9 +197,10 @@ class Compiler {
     for (size_t i = 0; i < sourceCount; ++i) {
       const SourceRead source = program_.sources[i];  // a copy: sourceIndex grows the list
       if (source.file != 0) continue;
-      const std::string groupLayer = gain.pass.rfind(source.layer + "_", 0) == 0
+      // --gain names a group ("key") or one of its passes ("diffuse_key").
+      const std::string groupLayer = gain.pass.rfind(lightGroupPassName(source.layer, ""), 0) == 0
                                          ? gain.pass
-                                         : source.layer + "_" + gain.pass;
+                                         : lightGroupPassName(source.layer, gain.pass);
       const std::vector<std::string>* channels = catalog_.findLayer("", groupLayer);
       if (!channels) continue;
       if (*channels != layerChannels_[i])
