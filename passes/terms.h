@@ -80,10 +80,16 @@ inline constexpr TermPass kTermPasses[] = {
 
 // The terms TermSink also splits per light group: the rows split by light group
 // (pass_registry_test checks that TermSink keeps a share of exactly these).
+// Indexed by Term and filled at compile time, so the check on every light sample's group
+// share is one load, not a walk over the rows.
+inline constexpr std::array<bool, kTermCount> kTermHasLightGroupShare = [] {
+  std::array<bool, kTermCount> share{};
+  for (const TermPass& row : kTermPasses) share[static_cast<int>(row.term)] = row.splitByLightGroup;
+  return share;
+}();
+
 constexpr bool hasLightGroupShare(Term t) {
-  for (const TermPass& row : kTermPasses)
-    if (row.term == t) return row.splitByLightGroup;
-  return false;
+  return kTermHasLightGroupShare[static_cast<int>(t)];
 }
 
 // What one camera sample's primary hit contributed, per term and light group.
