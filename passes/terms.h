@@ -47,7 +47,7 @@ inline bool isLightingTerm(Term t) {
 struct TermPass {
   Term term;
   const char* name;
-  PassClass passClass;    // Lighting or Utility; lighting passes are RGB, utility RGBA
+  PassClass passClass;     // Lighting or Utility; lighting passes are RGB, utility RGBA
   bool splitByLightGroup;  // one pass per light group too (TermSink keeps a share)
   const char* doc;
 };
@@ -55,7 +55,8 @@ struct TermPass {
 inline constexpr TermPass kTermPasses[] = {
     {Term::Ambient, "ambient", PassClass::Lighting, false,
      "`ambience × ambient` of the illumination shaders"},
-    {Term::Diffuse, "diffuse", PassClass::Lighting, true, "direct diffuse light, summed over lights"},
+    {Term::Diffuse, "diffuse", PassClass::Lighting, true,
+     "direct diffuse light, summed over lights"},
     {Term::Specular, "specular", PassClass::Lighting, true,
      "direct specular / glossy (Ward) highlights"},
     {Term::Indirect, "indirect", PassClass::Lighting, false, "final-gather irradiance × diffuse"},
@@ -78,19 +79,21 @@ inline constexpr TermPass kTermPasses[] = {
      "mode 2, occlusion in A"},
 };
 
-// The terms TermSink also splits per light group: the rows split by light group
-// (pass_registry_test checks that TermSink keeps a share of exactly these).
-// Indexed by Term and filled at compile time, so the check on every light sample's group
-// share is one load, not a walk over the rows.
-inline constexpr std::array<bool, kTermCount> kTermHasLightGroupShare = [] {
-  std::array<bool, kTermCount> share{};
-  for (const TermPass& row : kTermPasses) share[static_cast<int>(row.term)] = row.splitByLightGroup;
-  return share;
-}();
-
+// The terms TermSink also splits per light group: the rows split by light group.
+// Spelled out rather than looked up in kTermPasses: GCC 12 stops vectorizing the shaders'
+// light loop around a table lookup here (illuminate ran 16 % more instructions). TermSink
+// keeps exactly these two shares; the assertion below ties them to the rows.
 constexpr bool hasLightGroupShare(Term t) {
-  return kTermHasLightGroupShare[static_cast<int>(t)];
+  return t == Term::Diffuse || t == Term::Specular;
 }
+
+constexpr bool termRowsMatchLightGroupShares() {
+  for (const TermPass& row : kTermPasses)
+    if (row.splitByLightGroup != hasLightGroupShare(row.term)) return false;
+  return true;
+}
+static_assert(termRowsMatchLightGroupShares(),
+              "a term row split by light group needs a share in TermSink (hasLightGroupShare)");
 
 // What one camera sample's primary hit contributed, per term and light group.
 class TermSink {
