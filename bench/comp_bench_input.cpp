@@ -8,8 +8,8 @@
 #include <exception>
 #include <string>
 
-#include "passes/default_recipe.h"
 #include "io/exr_writer.h"
+#include "passes/default_recipe.h"
 
 int main(int argc, char** argv) {
   if (argc != 2 && argc != 4 && argc != 5) {

@@ -7,9 +7,9 @@
 
 #include "fuzz/fuzz_support.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 #include "shading/light_type.h"
 #include "shading/shader.h"
-#include "shaders/registry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

@@ -14,7 +14,7 @@ struct PassLayoutRequest {
   std::vector<std::string>
       passes;  // names, or the groups "lighting", "utility", "data", "light_groups"
   std::map<std::string, PixelType> pixelTypes;
-  std::vector<std::string> lightGroups;  // group names in index order
+  std::vector<std::string> lightGroups;   // group names in index order
   int cryptoDepth = kDefaultCryptoDepth;  // ranks per Cryptomatte pass (outputs.crypto_depth)
 };
 

@@ -41,7 +41,8 @@ namespace {
 }
 
 PassManifestEntry readEntry(size_t index, const nlohmann::json& p) {
-  if (!p.is_object()) badEntry(index, p, "is not {\"name\": ..., \"class\": ..., \"channels\": [...]}");
+  if (!p.is_object())
+    badEntry(index, p, "is not {\"name\": ..., \"class\": ..., \"channels\": [...]}");
   PassManifestEntry e;
   const auto name = p.find("name");
   if (name == p.end() || !name->is_string()) badEntry(index, p, "has no string \"name\"");
@@ -55,8 +56,7 @@ PassManifestEntry readEntry(size_t index, const nlohmann::json& p) {
     badEntry(index, p, std::string("has an ") + error.what());
   }
   const auto channels = p.find("channels");
-  if (channels == p.end() || !channels->is_array())
-    badEntry(index, p, "has no \"channels\" array");
+  if (channels == p.end() || !channels->is_array()) badEntry(index, p, "has no \"channels\" array");
   for (const nlohmann::json& c : *channels) {
     if (!c.is_string()) badEntry(index, p, "has a channel that is not a string");
     e.channels.push_back(c.get<std::string>());

@@ -74,7 +74,7 @@ TEST(PassManifest, RefusesEachMalformedAttributeWithItsReason) {
             std::string::npos);
   EXPECT_NE(reasonFor(R"([{"name":"a","class":"data","channels":[]},)"
                       R"({"name":"a","class":"data","channels":[]}])")
-                .find("entry 1 (") ,
+                .find("entry 1 ("),
             std::string::npos);
 }
 

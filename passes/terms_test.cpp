@@ -28,7 +28,7 @@ TEST(TermSink, AddFiniteReplacesEveryNonFiniteChannelByZeroAndCountsIt) {
   EXPECT_EQ(sum.get(Term::Diffuse).a, 0.f);
   EXPECT_EQ(sum.get(Term::Specular).r, kMax);  // the largest finite value stays
   EXPECT_EQ(sum.get(Term::Specular).g, -kMax);
-  EXPECT_EQ(sum.get(Term::Specular).b, 1e-45f);  // denormals stay
+  EXPECT_EQ(sum.get(Term::Specular).b, 1e-45f);               // denormals stay
   EXPECT_EQ(bitsOf(sum.get(Term::Specular).a), bitsOf(0.f));  // +0 + -0 = +0
   // Twice: the sum keeps adding.
   EXPECT_EQ(sum.addFinite(sample), 3u);

@@ -10,10 +10,10 @@
 #include "python/progress.h"
 #include "python/results.h"
 #include "render/shot_render.h"
+#include "shaders/registry.h"
 #include "shading/light_type.h"
 #include "shading/shader.h"
 #include "shading/shading_context.h"
-#include "shaders/registry.h"
 
 namespace pf::python {
 namespace {

@@ -9,8 +9,8 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "shaders/testing/glossy_test_support.h"
 #include "passes/pass_registry.h"
+#include "shaders/testing/glossy_test_support.h"
 
 namespace pf {
 namespace {

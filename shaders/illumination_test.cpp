@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "passes/terms.h"
 #include "shaders/illumination.h"
 #include "shaders/registry.h"
 #include "shaders/testing/mock_scene.h"
-#include "passes/terms.h"
 
 namespace pf {
 namespace {
@@ -76,21 +76,27 @@ TEST(IlluminationTables, ParametersInDeclaredOrderWithZeroDefaults) {
     return n;
   };
   using V = std::vector<std::string>;
-  EXPECT_EQ(names(builtinShader("mib_illum_lambert")), (V{"ambience", "ambient", "diffuse", "mode", "lights"}));
+  EXPECT_EQ(names(builtinShader("mib_illum_lambert")),
+            (V{"ambience", "ambient", "diffuse", "mode", "lights"}));
   EXPECT_EQ(names(builtinShader("mib_illum_phong")),
             (V{"ambience", "ambient", "diffuse", "specular", "exponent", "mode", "lights"}));
-  EXPECT_EQ(names(builtinShader("mib_illum_ward")), (V{"ambience", "ambient", "diffuse", "glossy", "shiny_u",
-                                          "shiny_v", "u", "v", "mode", "lights"}));
-  EXPECT_EQ(names(builtinShader("mib_illum_ward_deriv")), (V{"ambience", "ambient", "diffuse", "glossy",
-                                               "shiny_u", "shiny_v", "mode", "lights"}));
-  EXPECT_EQ(names(builtinShader("mib_illum_cooktorr")), (V{"ambience", "ambient", "diffuse", "specular",
-                                              "roughness", "ior", "mode", "lights"}));
-  EXPECT_EQ(names(builtinShader("mib_illum_blinn")), (V{"ambience", "ambient", "diffuse", "specular",
-                                           "roughness", "ior", "mode", "lights"}));
+  EXPECT_EQ(names(builtinShader("mib_illum_ward")),
+            (V{"ambience", "ambient", "diffuse", "glossy", "shiny_u", "shiny_v", "u", "v", "mode",
+               "lights"}));
+  EXPECT_EQ(
+      names(builtinShader("mib_illum_ward_deriv")),
+      (V{"ambience", "ambient", "diffuse", "glossy", "shiny_u", "shiny_v", "mode", "lights"}));
+  EXPECT_EQ(
+      names(builtinShader("mib_illum_cooktorr")),
+      (V{"ambience", "ambient", "diffuse", "specular", "roughness", "ior", "mode", "lights"}));
+  EXPECT_EQ(
+      names(builtinShader("mib_illum_blinn")),
+      (V{"ambience", "ambient", "diffuse", "specular", "roughness", "ior", "mode", "lights"}));
   EXPECT_EQ(builtinShader("mib_illum_cooktorr").findParam("ior")->type, ParamType::Color);
   EXPECT_EQ(builtinShader("mib_illum_blinn").findParam("ior")->type, ParamType::Scalar);
   for (const ShaderType* t :
-       {&builtinShader("mib_illum_lambert"), &builtinShader("mib_illum_phong"), &builtinShader("mib_illum_ward"), &builtinShader("mib_illum_ward_deriv"),
+       {&builtinShader("mib_illum_lambert"), &builtinShader("mib_illum_phong"),
+        &builtinShader("mib_illum_ward"), &builtinShader("mib_illum_ward_deriv"),
         &builtinShader("mib_illum_cooktorr"), &builtinShader("mib_illum_blinn")}) {
     EXPECT_NE(builtinShaders().find(t->name), nullptr) << t->name;
     for (const ParamDecl& d : t->params) {
@@ -110,8 +116,8 @@ TEST(MibIllumLambert, AmbientPlusDotNLTimesDiffuseTimesLight) {
   Fixture f;
   f.light(tilted(60.f), Color(2.f, 1.f, 0.5f));
   f.build(builtinShader("mib_illum_lambert"), {{"ambience", testing::color(0.5f, 0.5f, 0.5f)},
-                                  {"ambient", testing::color(0.2f, 0.4f, 0.6f)},
-                                  {"diffuse", testing::color(0.8f, 0.6f, 0.4f)}});
+                                               {"ambient", testing::color(0.2f, 0.4f, 0.6f)},
+                                               {"diffuse", testing::color(0.8f, 0.6f, 0.4f)}});
   Color c = f.eval();
   const float dotNL = 0.5f;  // cos 60
   Color ambient(0.1f, 0.2f, 0.3f), diffuse(dotNL * 0.8f * 2.f, dotNL * 0.6f, dotNL * 0.4f * 0.5f);
@@ -139,8 +145,8 @@ TEST(MibIllumLambert, SharedLinkedColorFeedsAmbientAndDiffuse) {
   f.light(Vec3(0.f, 0.f, 1.f), Color(1.f, 1.f, 1.f));
   testing::ConstantShader tex(Color(0.25f, 0.5f, 1.f, 1.f));
   f.build(builtinShader("mib_illum_lambert"), {{"ambience", testing::color(0.1f, 0.1f, 0.1f)},
-                                  {"ambient", testing::linked(&tex)},
-                                  {"diffuse", testing::linked(&tex)}});
+                                               {"ambient", testing::linked(&tex)},
+                                               {"diffuse", testing::linked(&tex)}});
   f.eval();
   expectColorNear(f.sink.get(Term::Ambient), Color(0.025f, 0.05f, 0.1f), 1e-6f);
   expectColorNear(f.sink.get(Term::Diffuse), Color(0.25f, 0.5f, 1.f), 1e-6f);
@@ -157,8 +163,8 @@ TEST(MibIllumLambert, TermsOnlyAtPrimaryHits) {
   Fixture f;
   f.light(tilted(30.f), Color(1.f, 1.f, 1.f));
   f.build(builtinShader("mib_illum_lambert"), {{"ambience", testing::color(1.f, 1.f, 1.f)},
-                                  {"ambient", testing::color(0.1f, 0.1f, 0.1f)},
-                                  {"diffuse", testing::color(0.5f, 0.5f, 0.5f)}});
+                                               {"ambient", testing::color(0.1f, 0.1f, 0.1f)},
+                                               {"diffuse", testing::color(0.5f, 0.5f, 0.5f)}});
   Color primary = f.eval();
   ShadingContext secondary = f.ctx.child(7);
   secondary.hit = f.ctx.hit;
@@ -179,7 +185,7 @@ TEST(MibIllumPhong, PeakAlongTheMirrorDirectionAndCosinePowerFalloff) {
     f.viewFrom(tilted(-40.f));  // mirror direction R = tilted(+40)
     f.light(tilted(40.f + offset), Color(1.f, 1.f, 1.f));
     f.build(builtinShader("mib_illum_phong"), {{"specular", testing::color(0.5f, 1.f, 2.f)},
-                                  {"exponent", testing::scalar(exponent)}});
+                                               {"exponent", testing::scalar(exponent)}});
     f.eval();
     float k = std::pow(std::cos(offset * kDeg), exponent);
     expectColorNear(f.sink.get(Term::Specular), Color(0.5f * k, k, 2.f * k), 1e-5f);
@@ -211,8 +217,8 @@ TEST(MibIllumWard, IsotropicMatchesTheFormula) {
   Fixture f;
   f.light(tilted(40.f), Color(1.f, 1.f, 1.f));  // view along N: theta_h = 20 degrees
   f.build(builtinShader("mib_illum_ward"), {{"glossy", testing::color(1.f, 0.5f, 0.25f)},
-                               {"shiny_u", testing::scalar(4.f)},
-                               {"shiny_v", testing::scalar(4.f)}});
+                                            {"shiny_u", testing::scalar(4.f)},
+                                            {"shiny_v", testing::scalar(4.f)}});
   f.eval();
   float k = wardReference(20.f * kDeg, 0.f, 4.f, 4.f, std::cos(40.f * kDeg), 1.f);
   expectColorNear(f.sink.get(Term::Specular), Color(k, 0.5f * k, 0.25f * k), 1e-5f * k + 1e-7f);
@@ -225,10 +231,10 @@ TEST(MibIllumWard, AnisotropicHighlightFollowsTheAxes) {
     Fixture f;
     f.light(toLight, Color(1.f, 1.f, 1.f));
     f.build(builtinShader("mib_illum_ward"), {{"glossy", testing::color(1.f, 1.f, 1.f)},
-                                 {"shiny_u", testing::scalar(su)},
-                                 {"shiny_v", testing::scalar(sv)},
-                                 {"u", testing::vector(u.x, u.y, u.z)},
-                                 {"v", testing::vector(v.x, v.y, v.z)}});
+                                              {"shiny_u", testing::scalar(su)},
+                                              {"shiny_v", testing::scalar(sv)},
+                                              {"u", testing::vector(u.x, u.y, u.z)},
+                                              {"v", testing::vector(v.x, v.y, v.z)}});
     f.eval();
     return f.sink.get(Term::Specular).r;
   };
@@ -259,8 +265,8 @@ TEST(MibIllumWard, OffPeakViewUsesBothCosines) {
   f.viewFrom(tilted(-20.f));
   f.light(tilted(50.f), Color(1.f, 1.f, 1.f));  // H = tilted(15)
   f.build(builtinShader("mib_illum_ward"), {{"glossy", testing::color(1.f, 1.f, 1.f)},
-                               {"shiny_u", testing::scalar(6.f)},
-                               {"shiny_v", testing::scalar(6.f)}});
+                                            {"shiny_u", testing::scalar(6.f)},
+                                            {"shiny_v", testing::scalar(6.f)}});
   f.eval();
   float k = wardReference(15.f * kDeg, 0.f, 6.f, 6.f, std::cos(50.f * kDeg), std::cos(20.f * kDeg));
   EXPECT_NEAR(f.sink.get(Term::Specular).r, k, 1e-5f);
@@ -325,8 +331,8 @@ Color microfacetSpecular(const ShaderType& type, float viewDeg, float lightDeg, 
 }
 
 TEST(MibIllumCookTorr, MatchesTheFormulaPerChannel) {
-  Color s =
-      microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f, testing::color(1.2f, 1.5f, 3.f));
+  Color s = microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f,
+                               testing::color(1.2f, 1.5f, 3.f));
   float cosVH;
   float k = microfacetReference(-10.f, 30.f, 0.3f, cosVH);
   EXPECT_NEAR(s.r, 1.0f * k * fresnelReference(cosVH, 1.2f), 1e-4f * k);
@@ -336,35 +342,39 @@ TEST(MibIllumCookTorr, MatchesTheFormulaPerChannel) {
 
 TEST(MibIllumCookTorr, ColorShiftsWithAngleButBlinnDoesNot) {
   // Near-normal and grazing half-angles.
-  Color nearNormal =
-      microfacetSpecular(builtinShader("mib_illum_cooktorr"), -5.f, 5.f, testing::color(1.2f, 1.5f, 3.f));
-  Color grazing =
-      microfacetSpecular(builtinShader("mib_illum_cooktorr"), -80.f, 80.f, testing::color(1.2f, 1.5f, 3.f));
+  Color nearNormal = microfacetSpecular(builtinShader("mib_illum_cooktorr"), -5.f, 5.f,
+                                        testing::color(1.2f, 1.5f, 3.f));
+  Color grazing = microfacetSpecular(builtinShader("mib_illum_cooktorr"), -80.f, 80.f,
+                                     testing::color(1.2f, 1.5f, 3.f));
   float ratioNear = nearNormal.r / nearNormal.b, ratioGrazing = grazing.r / grazing.b;
   EXPECT_GT(ratioGrazing, 1.5f * ratioNear);  // red catches up at grazing angles
-  Color blinnNear = microfacetSpecular(builtinShader("mib_illum_blinn"), -5.f, 5.f, testing::scalar(1.5f));
-  Color blinnGrazing = microfacetSpecular(builtinShader("mib_illum_blinn"), -80.f, 80.f, testing::scalar(1.5f));
+  Color blinnNear =
+      microfacetSpecular(builtinShader("mib_illum_blinn"), -5.f, 5.f, testing::scalar(1.5f));
+  Color blinnGrazing =
+      microfacetSpecular(builtinShader("mib_illum_blinn"), -80.f, 80.f, testing::scalar(1.5f));
   EXPECT_NEAR(blinnNear.r / blinnNear.b, 1.f / 0.6f, 1e-4f);
   EXPECT_NEAR(blinnGrazing.r / blinnGrazing.b, 1.f / 0.6f, 1e-4f);
   // Blinn with ior n equals cooktorr with (n, n, n).
-  Color cookGray =
-      microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f, testing::color(1.5f, 1.5f, 1.5f));
-  Color blinn = microfacetSpecular(builtinShader("mib_illum_blinn"), -10.f, 30.f, testing::scalar(1.5f));
+  Color cookGray = microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f,
+                                      testing::color(1.5f, 1.5f, 1.5f));
+  Color blinn =
+      microfacetSpecular(builtinShader("mib_illum_blinn"), -10.f, 30.f, testing::scalar(1.5f));
   expectColorNear(cookGray, blinn, 1e-6f);
   EXPECT_GT(blinn.r, 0.f);
 }
 
 TEST(MibIllumCookTorr, IorBelowOneIsClampedToOne) {
-  Color below =
-      microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f, testing::color(0.5f, 0.9f, 2.f));
-  Color clamped =
-      microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f, testing::color(1.f, 1.f, 2.f));
+  Color below = microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f,
+                                   testing::color(0.5f, 0.9f, 2.f));
+  Color clamped = microfacetSpecular(builtinShader("mib_illum_cooktorr"), -10.f, 30.f,
+                                     testing::color(1.f, 1.f, 2.f));
   EXPECT_EQ(below.r, clamped.r);
   EXPECT_EQ(below.g, clamped.g);
   EXPECT_EQ(below.b, clamped.b);
   EXPECT_EQ(below.r, 0.f);  // ior 1: no interface, no reflection
   EXPECT_GT(below.b, 0.f);
-  Color blinnBelow = microfacetSpecular(builtinShader("mib_illum_blinn"), -10.f, 30.f, testing::scalar(0.5f));
+  Color blinnBelow =
+      microfacetSpecular(builtinShader("mib_illum_blinn"), -10.f, 30.f, testing::scalar(0.5f));
   EXPECT_TRUE(blinnBelow.isBlack());
 }
 
@@ -373,8 +383,8 @@ TEST(MibIllumBlinn, RoughnessWidensTheHighlight) {
     Fixture f;
     f.light(tilted(lightDeg), Color(1.f, 1.f, 1.f));
     f.build(builtinShader("mib_illum_blinn"), {{"specular", testing::color(1.f, 1.f, 1.f)},
-                                  {"roughness", testing::scalar(roughness)},
-                                  {"ior", testing::scalar(1.5f)}});
+                                               {"roughness", testing::scalar(roughness)},
+                                               {"ior", testing::scalar(1.5f)}});
     f.eval();
     return f.sink.get(Term::Specular).r;
   };
@@ -403,15 +413,16 @@ TEST(LightLists, ModesAgainstTheInstanceList) {
     f.light(Vec3(0.f, 0.f, 1.f), Color(10.f, 10.f, 10.f));
     if (!c.instanceList.empty()) f.scene.instanceLightLists[0] = c.instanceList;
     f.build(builtinShader("mib_illum_lambert"), {{"diffuse", testing::color(1.f, 1.f, 1.f)},
-                                    {"mode", testing::integer(c.mode)},
-                                    {"lights", testing::lightList(c.listed)}});
+                                                 {"mode", testing::integer(c.mode)},
+                                                 {"lights", testing::lightList(c.listed)}});
     EXPECT_FLOAT_EQ(f.eval().r, c.expected) << "mode " << c.mode;
   }
 }
 
 TEST(LightLists, OtherModesAreLoadErrorsNamingTheNode) {
   for (int mode : {3, 5, -1, 8}) {
-    for (const ShaderType* type : {&builtinShader("mib_illum_lambert"), &builtinShader("mib_illum_ward")}) {
+    for (const ShaderType* type :
+         {&builtinShader("mib_illum_lambert"), &builtinShader("mib_illum_ward")}) {
       ShaderBuildContext build;
       try {
         type->create(makeInputs(*type, {{"mode", testing::integer(mode)}}, "brushed_metal"), build);
@@ -433,8 +444,8 @@ TEST(LightGroups, GroupsSumToDiffuseAndSpecular) {
   f.light(tilted(-35.f), Color(0.3f, 0.3f, 0.9f), /*group=*/1);
   f.light(tilted(50.f, 90.f), Color(0.7f, 0.2f, 0.1f), /*group=*/0, /*samples=*/4, /*lit=*/3);
   f.build(builtinShader("mib_illum_phong"), {{"diffuse", testing::color(0.6f, 0.6f, 0.6f)},
-                                {"specular", testing::color(0.4f, 0.4f, 0.4f)},
-                                {"exponent", testing::scalar(10.f)}});
+                                             {"specular", testing::color(0.4f, 0.4f, 0.4f)},
+                                             {"exponent", testing::scalar(10.f)}});
   f.viewFrom(tilted(-15.f));
   f.eval();
   for (Term t : {Term::Diffuse, Term::Specular}) {

@@ -8,8 +8,8 @@
 
 #include "core/error.h"
 #include "core/sampling.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

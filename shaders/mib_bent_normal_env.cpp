@@ -4,8 +4,8 @@
 #include <fmt/core.h>
 
 #include "core/error.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

@@ -1,8 +1,8 @@
 // mib_fg_occlusion: the occlusion final gathering measured at the point (the
 // unoccluded fraction of its gather rays, as gray); with final gathering off,
 // `result_when_fg_is_off` (typically a mib_amb_occlusion) instead.
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

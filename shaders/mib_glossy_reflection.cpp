@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "shaders/glossy_inputs.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

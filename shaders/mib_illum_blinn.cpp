@@ -1,8 +1,8 @@
 // mib_illum_blinn: the Cook-Torrance highlight with one scalar ior, so the
 // highlight keeps the specular color at every angle.
 #include "shaders/illumination.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

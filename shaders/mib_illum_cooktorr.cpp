@@ -2,8 +2,8 @@
 // Fresnel factor per color channel (one ior each), so the highlight color
 // shifts with the angle.
 #include "shaders/illumination.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

@@ -1,7 +1,7 @@
 // mib_illum_phong: Lambert plus a Phong highlight around the mirror direction.
 #include "shaders/illumination.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

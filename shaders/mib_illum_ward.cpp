@@ -2,8 +2,8 @@
 // directions given explicitly in world space.
 #include "shaders/illumination.h"
 #include "shaders/ward_lobe.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

@@ -2,8 +2,8 @@
 // the surface derivative dP/du (v = cross(N, u)).
 #include "shaders/illumination.h"
 #include "shaders/ward_lobe.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

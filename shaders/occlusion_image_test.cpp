@@ -15,10 +15,10 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "shaders/registry.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 #include "support/test_shaders.h"
 
 namespace pf {

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "passes/terms.h"
 #include "shaders/registry.h"
 #include "shaders/testing/mock_scene.h"
-#include "passes/terms.h"
 
 namespace pf {
 namespace {
@@ -152,10 +152,13 @@ TEST(OcclusionTables, DeclaredAsTheReferenceWithItsDefaults) {
 
 TEST(MibAmbOcclusion, InvalidModesAndSampleCountsAreInputErrors) {
   Fixture f;
-  EXPECT_THROW(f.build(builtinShader("mib_amb_occlusion"), {{"output_mode", testing::integer(5)}}), InputError);
-  EXPECT_THROW(f.build(builtinShader("mib_amb_occlusion"), {{"samples", testing::integer(0)}}), InputError);
-  EXPECT_THROW(f.build(builtinShader("mib_bent_normal_env"), {{"coordinate_space", testing::integer(7)}}),
+  EXPECT_THROW(f.build(builtinShader("mib_amb_occlusion"), {{"output_mode", testing::integer(5)}}),
                InputError);
+  EXPECT_THROW(f.build(builtinShader("mib_amb_occlusion"), {{"samples", testing::integer(0)}}),
+               InputError);
+  EXPECT_THROW(
+      f.build(builtinShader("mib_bent_normal_env"), {{"coordinate_space", testing::integer(7)}}),
+      InputError);
 }
 
 // --- probe directions ------------------------------------------------------------
@@ -195,8 +198,8 @@ TEST(MibAmbOcclusion, ReflectiveProbesAroundTheMirrorDirection) {
   f.ctx.hit.dotNd = dot(f.ctx.hit.I, f.ctx.hit.N);
   const Vec3 R = reflect(f.ctx.hit.I, f.ctx.hit.N);
   f.build(builtinShader("mib_amb_occlusion"), {{"reflective", flag(true)},
-                                  {"spread", testing::scalar(0.f)},
-                                  {"samples", testing::integer(4)}});
+                                               {"spread", testing::scalar(0.f)},
+                                               {"samples", testing::integer(4)}});
   f.eval();
   ASSERT_EQ(f.scene.calls.size(), 4u);
   for (const ProbeCall& c : f.scene.calls) EXPECT_NEAR(angleBetween(c.dir, R), 0.f, 1e-3f);
@@ -205,8 +208,8 @@ TEST(MibAmbOcclusion, ReflectiveProbesAroundTheMirrorDirection) {
   // so the probes stay within twice that of R (minus those below the surface).
   const float s = 0.2f;
   f.build(builtinShader("mib_amb_occlusion"), {{"reflective", flag(true)},
-                                  {"spread", testing::scalar(s)},
-                                  {"samples", testing::integer(64)}});
+                                               {"spread", testing::scalar(s)},
+                                               {"samples", testing::integer(64)}});
   f.eval();
   float widest = 0.f;
   for (const ProbeCall& c : f.scene.calls) widest = std::max(widest, angleBetween(c.dir, R));
@@ -233,18 +236,19 @@ TEST(MibAmbOcclusion, MaxDistanceBoundsTheProbesAndFalloffShapesTheirWeight) {
   Fixture f;
   f.scene.hits = {{0.5f, 0}};
   f.build(builtinShader("mib_amb_occlusion"), {{"max_distance", testing::scalar(2.f)},
-                                  {"falloff", testing::scalar(2.f)},
-                                  {"samples", testing::integer(8)}});
+                                               {"falloff", testing::scalar(2.f)},
+                                               {"samples", testing::integer(8)}});
   Color c = f.eval();
   for (const ProbeCall& call : f.scene.calls) EXPECT_EQ(call.tfar, 2.f);
   // Every probe hits at 0.5 of 2: f = 0.25^2, so occ = 0.0625 exactly.
   expectColor(c, Color(0.0625f, 0.0625f, 0.0625f, 0.0625f), 1e-6f);
 
   f.build(builtinShader("mib_amb_occlusion"), {{"max_distance", testing::scalar(2.f)},
-                                  {"falloff", testing::scalar(0.f)}});  // <= 0 means 1
+                                               {"falloff", testing::scalar(0.f)}});  // <= 0 means 1
   EXPECT_NEAR(f.eval().r, 0.25f, 1e-6f);
 
-  f.build(builtinShader("mib_amb_occlusion"), {{"max_distance", testing::scalar(0.4f)}});  // beyond reach
+  f.build(builtinShader("mib_amb_occlusion"),
+          {{"max_distance", testing::scalar(0.4f)}});  // beyond reach
   EXPECT_EQ(f.eval().r, 1.f);
 
   f.build(builtinShader("mib_amb_occlusion"), {});  // unbounded: any hit occludes fully
@@ -321,9 +325,9 @@ TEST(MibAmbOcclusion, BentNormalModesEncodeInWorldCameraAndObjectSpace) {
   // Open: b = normalize(N + sum of the probe directions).
   f.scene.hits.clear();
   f.build(builtinShader("mib_amb_occlusion"), {{"output_mode", testing::integer(2)},
-                                  {"spread", testing::scalar(1.f)},
-                                  {"samples", testing::integer(16)},
-                                  {"occlusion_in_alpha", flag(true)}});
+                                               {"spread", testing::scalar(1.f)},
+                                               {"samples", testing::integer(16)},
+                                               {"occlusion_in_alpha", flag(true)}});
   Color world = f.eval();
   Vec3 sum = f.ctx.hit.N;
   for (const ProbeCall& c : f.scene.calls) sum += c.dir;
@@ -333,8 +337,8 @@ TEST(MibAmbOcclusion, BentNormalModesEncodeInWorldCameraAndObjectSpace) {
   // Camera space: by worldToCamera (a rotation of 90 degrees about X here).
   f.scene.cameraMatrix.setAxisAngle(Vec3(1.f, 0.f, 0.f), kPi / 2.f);
   f.build(builtinShader("mib_amb_occlusion"), {{"output_mode", testing::integer(3)},
-                                  {"spread", testing::scalar(1.f)},
-                                  {"samples", testing::integer(16)}});
+                                               {"spread", testing::scalar(1.f)},
+                                               {"samples", testing::integer(16)}});
   EXPECT_NEAR(angleBetween(decode(f.eval()), transformDir(f.scene.cameraMatrix, b)), 0.f, 1e-3f);
 
   // Object space: the inverse of the object's rotation.
@@ -344,8 +348,8 @@ TEST(MibAmbOcclusion, BentNormalModesEncodeInWorldCameraAndObjectSpace) {
   f.ctx.hit.objectToWorld = objectToWorld;
   f.ctx.hit.worldToObject = worldToObject;
   f.build(builtinShader("mib_amb_occlusion"), {{"output_mode", testing::integer(4)},
-                                  {"spread", testing::scalar(1.f)},
-                                  {"samples", testing::integer(16)}});
+                                               {"spread", testing::scalar(1.f)},
+                                               {"samples", testing::integer(16)}});
   EXPECT_NEAR(angleBetween(decode(f.eval()), transformDir(worldToObject, b)), 0.f, 1e-3f);
   // The bent_normal pass stays in world space whatever the mode.
   EXPECT_NEAR(angleBetween(decode(f.sink.get(Term::BentNormal)), b), 0.f, 1e-3f);
@@ -355,8 +359,8 @@ TEST(MibAmbOcclusion, WritesItsUtilityPassesOnlyAtCameraHits) {
   Fixture f;
   f.scene.hits = {{0.5f, 0}};
   f.build(builtinShader("mib_amb_occlusion"), {{"max_distance", testing::scalar(1.f)},
-                                  {"output_mode", testing::integer(2)},
-                                  {"bright", rgba(1.f, 0.5f, 0.f, 1.f)}});
+                                               {"output_mode", testing::integer(2)},
+                                               {"bright", rgba(1.f, 0.5f, 0.f, 1.f)}});
   f.eval();
   // The standard mix with the occlusion in alpha, although the shader returns bent normals.
   expectColor(f.sink.get(Term::Occlusion), Color(0.5f, 0.25f, 0.f, 0.5f), 1e-6f);
@@ -395,7 +399,8 @@ class CountingShader : public Shader {
 TEST(MibFgOcclusion, FallbackWhenFinalGatheringIsOffElseTheGatheredOcclusion) {
   Fixture f;
   CountingShader fallback(Color(0.2f, 0.4f, 0.6f, 1.f));
-  f.build(builtinShader("mib_fg_occlusion"), {{"result_when_fg_is_off", testing::linked(&fallback)}});
+  f.build(builtinShader("mib_fg_occlusion"),
+          {{"result_when_fg_is_off", testing::linked(&fallback)}});
   expectColor(f.eval(), Color(0.2f, 0.4f, 0.6f, 1.f), 0.f);
   EXPECT_EQ(f.scene.gathers, 0);
 
@@ -438,8 +443,8 @@ TEST(MibBentNormalEnv, DecodesLooksUpAndScalesByOcclusionAndStrength) {
   // (the scene falls back to the material's, then the scene's).
   f.scene.envShaders.clear();
   f.build(builtinShader("mib_bent_normal_env"), {{"bent_normals", rgba(1.f, 0.5f, 0.5f, 0.f)},
-                                   {"occlusion_in_alpha", flag(false)},
-                                   {"strength", testing::scalar(1.f)}});
+                                                 {"occlusion_in_alpha", flag(false)},
+                                                 {"strength", testing::scalar(1.f)}});
   expectColor(f.eval(), Color(2.f, 4.f, 8.f, 1.f), 1e-6f);
   EXPECT_EQ(f.scene.envShaders[0], nullptr);
 
@@ -489,9 +494,9 @@ TEST(MibBentNormalEnv, MultipleEnvironmentSamplesSpreadAroundTheBentNormal) {
   Fixture f;
   f.scene.env = Color(1.f, 1.f, 1.f, 1.f);
   f.build(builtinShader("mib_bent_normal_env"), {{"bent_normals", rgba(0.5f, 0.5f, 1.f, 1.f)},
-                                   {"env_samples", testing::integer(32)},
-                                   {"samples_spread", testing::scalar(0.5f)},
-                                   {"strength", testing::scalar(1.f)}});
+                                                 {"env_samples", testing::integer(32)},
+                                                 {"samples_spread", testing::scalar(0.5f)},
+                                                 {"strength", testing::scalar(1.f)}});
   expectColor(f.eval(), Color(1.f, 1.f, 1.f, 1.f), 1e-5f);  // the mean of 32 lookups
   ASSERT_EQ(f.scene.envDirs.size(), 32u);
   // Each lookup is normalize(b + u * spread) with u in [-0.5, 0.5)^3.

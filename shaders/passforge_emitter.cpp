@@ -5,8 +5,8 @@
 // a light, the scene's lights light the scene (examples/cornell.json has a rect light at
 // the lamp), and a small bright patch seen by gather rays would count the lamp twice and
 // scatter fireflies over every wall.
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "scene/scene_desc.h"
-#include "shading/shader.h"
 #include "shaders/registry.h"
+#include "shading/shader.h"
 
 namespace pf {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "core/error.h"
 #include "io/texture_cache.h"
-#include "shading/shading_context.h"
 #include "shading/shader.h"
+#include "shading/shading_context.h"
 
 namespace pf {
 namespace {

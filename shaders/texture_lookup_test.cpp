@@ -36,9 +36,7 @@ class TextureTest : public ::testing::Test {
     color_ = ColorManager::load(settings);
     cache_ = std::make_unique<TextureCache>(*color_, dir_ / "cache");
   }
-  void TearDown() override {
-    cache_.reset();
-  }
+  void TearDown() override { cache_.reset(); }
 
   // A uniform image of `value` in every channel.
   std::string writeUniform(const std::string& name, float value, OIIO::TypeDesc type,
@@ -63,8 +61,8 @@ class TextureTest : public ::testing::Test {
     build.textures = cache_.get();
     build.color = color_.get();
     build.sceneDirectory = sceneDirectory;
-    return builtinShader("texture_lookup").create(testing::makeInputs(builtinShader("texture_lookup"), args, "wood_tex"),
-                                      build);
+    return builtinShader("texture_lookup")
+        .create(testing::makeInputs(builtinShader("texture_lookup"), args, "wood_tex"), build);
   }
 
   test::TempDir tempDir_{"pf-texture-"};

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "shaders/glossy_sampling.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"
-#include "shading/shading_context.h"
+#include "shaders/glossy_sampling.h"
 #include "shaders/registry.h"
+#include "shading/shading_context.h"
 
 namespace pf::testing {
 

@@ -4,8 +4,8 @@
 
 #include "cmd/command.h"
 #include "comp/operation_reference.h"
-#include "shading/reference_docs.h"
 #include "shaders/registry.h"
+#include "shading/reference_docs.h"
 
 namespace pf {
 namespace {

@@ -173,8 +173,8 @@ void describeOutput(const CompOptions& options, const ChosenRecipe& recipe,
   bool allFloat =
       std::all_of(types.begin(), types.end(), [](PixelType t) { return t == PixelType::Float; });
   PassManifest manifest;
-  manifest.entries.push_back({"beauty", PassClass::Beauty, channels,
-                              allFloat ? PixelType::Float : PixelType::Half});
+  manifest.entries.push_back(
+      {"beauty", PassClass::Beauty, channels, allFloat ? PixelType::Float : PixelType::Half});
   spec.metadata.strings[kPassManifestAttribute] = writePassManifest(manifest);
   spec.metadata.strings["passforge/comp/input"] = options.input;
   spec.metadata.strings["passforge/comp/recipeOrigin"] = recipe.recipe.origin;

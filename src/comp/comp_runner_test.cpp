@@ -11,10 +11,10 @@
 #include <random>
 
 #include "comp/comp_test_support.h"
-#include "passes/default_recipe.h"
 #include "core/error.h"
 #include "io/exr_reader.h"
 #include "io/exr_writer.h"
+#include "passes/default_recipe.h"
 
 namespace pf {
 namespace {

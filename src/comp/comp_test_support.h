@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "passes/default_recipe.h"
 #include "io/image_types.h"
+#include "passes/default_recipe.h"
 #include "support/temp_dir.h"
 
 namespace pf::comp_test {

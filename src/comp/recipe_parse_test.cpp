@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "comp/comp_operation.h"
-#include "passes/default_recipe.h"
 #include "core/error.h"
+#include "passes/default_recipe.h"
 
 namespace pf {
 namespace {

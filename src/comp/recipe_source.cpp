@@ -5,10 +5,10 @@
 
 #include <algorithm>
 
-#include "passes/default_recipe.h"
-#include "passes/pass_registry.h"
 #include "comp/recipe_parse.h"
 #include "core/error.h"
+#include "passes/default_recipe.h"
+#include "passes/pass_registry.h"
 
 namespace pf {
 namespace {

@@ -11,9 +11,9 @@
 #include "core/error.h"
 #include "core/frame_pattern.h"
 #include "core/input_file.h"
-#include "core/limits.h"
 #include "core/json_object_reader.h"
 #include "core/json_source.h"
+#include "core/limits.h"
 
 namespace pf {
 

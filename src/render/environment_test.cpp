@@ -12,13 +12,13 @@
 #include "core/error.h"
 #include "io/color_manager.h"
 #include "io/texture_cache.h"
-#include "shaders/registry.h"
-#include "shaders/testing/mock_scene.h"
 #include "render/environment.h"
 #include "render/latlong_environment.h"
 #include "render/latlong_map.h"
 #include "render/render_job.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
+#include "shaders/testing/mock_scene.h"
 #include "support/temp_dir.h"
 
 namespace pf {
@@ -269,7 +269,8 @@ TEST_F(EnvironmentTest, CameraBackgroundIsTheLatLongEnvironment) {
   })";
   SceneDesc desc =
       parseSceneText(text, "env.json", dir_.string(), {}, builtinShaders(), builtinLights());
-  RenderJobResult r = runRenderJob(desc, RenderJobOptions{std::nullopt, 1, false, false}, builtinShaders());
+  RenderJobResult r =
+      runRenderJob(desc, RenderJobOptions{std::nullopt, 1, false, false}, builtinShaders());
   const ImageLayer* background = nullptr;
   for (const ImageLayer& l : r.image.layers)
     if (l.name == "background") background = &l;

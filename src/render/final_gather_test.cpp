@@ -10,10 +10,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "shaders/registry.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 #include "shading/shading_context.h"
 
 namespace pf {

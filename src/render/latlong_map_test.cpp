@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "core/error.h"
-#include "shaders/testing/mock_scene.h"
 #include "render/latlong_environment.h"
+#include "shaders/testing/mock_scene.h"
 #include "shading/shading_context.h"
 
 namespace pf {

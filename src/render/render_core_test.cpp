@@ -4,12 +4,12 @@
 
 #include <cstring>
 
-#include "shaders/registry.h"
 #include "passes/pass_layout.h"
+#include "passes/pass_registry.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
+#include "shaders/registry.h"
 #include "support/test_shaders.h"
-#include "passes/pass_registry.h"
 
 namespace pf {
 namespace {

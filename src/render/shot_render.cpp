@@ -14,8 +14,8 @@
 #include "core/input_file.h"
 #include "io/exr_complete.h"
 #include "io/preview_writer.h"
-#include "passes/pass_layout.h"
 #include "merge/tile_merge.h"
+#include "passes/pass_layout.h"
 #include "scene/frame_motion.h"
 #include "scene/gltf_file.h"
 

@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "io/exr_writer.h"
-#include "shaders/registry.h"
 #include "render/render_job.h"
 #include "render/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "shaders/registry.h"
 #include "shading/shading_context.h"
 #include "support/temp_dir.h"
 

@@ -141,7 +141,7 @@ struct OutputDesc {
   std::string preview;          // "" = <exr stem>.png; "none" = no preview
   std::vector<std::string> passes{"beauty", "lighting", "data"};  // names or groups
   std::map<std::string, PixelType> pixelTypes;                    // per pass override
-  ExrWriteOptions write;  // compression, multipart (io/exr_writer.h)
+  ExrWriteOptions write;                 // compression, multipart (io/exr_writer.h)
   std::vector<std::string> lightGroups;  // explicit; else every group named by a light
   int cryptoDepth = 6;                   // ranks per Cryptomatte pass
   SourceLocation where;

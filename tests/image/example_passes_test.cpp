@@ -15,8 +15,8 @@
 
 #include "image/render_helpers.h"
 #include "render/scene_builder.h"
-#include "support/temp_dir.h"
 #include "shaders/registry.h"
+#include "support/temp_dir.h"
 
 namespace pf {
 namespace {

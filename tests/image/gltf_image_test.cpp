@@ -10,9 +10,9 @@
 
 #include "image/render_helpers.h"
 #include "scene/scene_file.h"
+#include "shaders/registry.h"
 #include "support/gltf_builder.h"
 #include "support/temp_dir.h"
-#include "shaders/registry.h"
 
 namespace pf::imagetest {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <limits>
 
-#include "shading/shading_context.h"
 #include "shaders/registry.h"
+#include "shading/shading_context.h"
 
 namespace pf::testing {
 namespace {

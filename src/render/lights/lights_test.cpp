@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/lights/light_factory.h"
 #include "shaders/registry.h"
 #include "shaders/testing/mock_scene.h"
-#include "render/lights/light_factory.h"
 
 namespace pf {
 namespace {
